@@ -1,0 +1,12 @@
+"""drillstem: drill-string vibration analysis.
+
+Finite-element statics, modal analysis and critical speeds of drill strings, verified against
+exact solutions and published cases. SI units inside; rotary speeds in rpm at the interface.
+"""
+
+from .analysis import assemble, campbell, modal, statics
+from .case import Case, CaseError, load_case
+
+__version__ = "0.1.0"
+
+__all__ = ["Case", "CaseError", "assemble", "campbell", "load_case", "modal", "statics"]

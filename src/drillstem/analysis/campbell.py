@@ -1,0 +1,154 @@
+"""Campbell diagram (MODEL.md §6): BHA lateral frequencies against rotary speed, tracked by MAC."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.optimize import brentq, linear_sum_assignment
+
+from ..case.loader import load_case
+from ..case.model import Case
+from .modal import RPM_TO_RAD_S, Mode, bar_modes, lateral_modes
+from .statics import static_state
+from .system import bha_system, full_system
+
+
+@dataclass
+class Branch:
+    """One tracked mode: frequency (Hz) at each rotary speed of the diagram."""
+
+    type: str
+    whirl: str | None
+    frequency_hz: np.ndarray
+    shapes: list[np.ndarray] = field(default_factory=list, repr=False)
+
+
+@dataclass
+class CampbellDiagram:
+    """Frequencies against rpm with order lines and their crossings (critical speeds)."""
+
+    case_name: str
+    rpm: np.ndarray
+    branches: list[Branch]
+    orders: list[float]
+    crossings: list[dict]
+    warnings: list[str] = field(default_factory=list)
+
+    def to_dict(self) -> dict:
+        return {
+            "case": self.case_name,
+            "rpm": [float(r) for r in self.rpm],
+            "branches": [
+                {"type": b.type, "whirl": b.whirl, "frequency_hz": [float(f) for f in b.frequency_hz]}
+                for b in self.branches
+            ],
+            "crossings": self.crossings,
+        }
+
+    def to_frame(self):
+        """Crossings as a DataFrame (type, whirl, order, rpm, frequency_hz)."""
+        import pandas as pd
+
+        return pd.DataFrame(self.crossings, columns=["type", "whirl", "order", "rpm", "frequency_hz"])
+
+    def plot(self, path=None):
+        from .plots import plot_campbell
+
+        return plot_campbell(self, path=path)
+
+
+def _mac(a: np.ndarray, b: np.ndarray) -> float:
+    x, y = a.ravel(), b.ravel()
+    den = np.vdot(x, x).real * np.vdot(y, y).real
+    return float(abs(np.vdot(x, y)) ** 2 / den) if den > 0 else 0.0
+
+
+def _lateral_at(system, count: int, rpm: float) -> list[Mode]:
+    return lateral_modes(system, count, rpm * RPM_TO_RAD_S, "bha", [1.0])
+
+
+def _split(modes: list[Mode]) -> dict[str, list[Mode]]:
+    """Modes by whirl; a planar pair of multiplicity 2 stands in both classes."""
+    out: dict[str, list[Mode]] = {"forward": [], "backward": []}
+    for m in modes:
+        if m.whirl in ("forward", "backward"):
+            out[m.whirl].append(m)
+        else:
+            out["forward"].append(m)
+            out["backward"].append(m)
+    return out
+
+
+def campbell(
+    case: Case | dict | str, rpm: np.ndarray | list[float], modes_per_type: int | None = None
+) -> CampbellDiagram:
+    """Campbell diagram of a case over the rotary speeds ``rpm`` (rev/min, ascending)."""
+    case = load_case(case)
+    rpm = np.asarray(rpm, dtype=float)
+    if rpm.ndim != 1 or len(rpm) < 2 or np.any(np.diff(rpm) <= 0) or rpm[0] < 0:
+        raise ValueError("rpm: expected at least two ascending rotary speeds ≥ 0")
+    count = modes_per_type or min(case.analysis.modes_per_type, 6)
+    orders = case.excitation_orders()
+    full = full_system(case)
+    state = static_state(full)
+    warnings = list(state.warnings)
+    branches: list[Branch] = []
+    crossings: list[dict] = []
+    for kind in ("axial", "torsional"):
+        for mode in bar_modes(full, kind, count, orders[kind]):
+            branches.append(Branch(kind, None, np.full(len(rpm), mode.frequency_hz)))
+            for n in orders[kind]:
+                crit = 60 * mode.frequency_hz / n
+                if rpm[0] <= crit <= rpm[-1]:
+                    crossings.append({"type": kind, "whirl": None, "order": n, "rpm": crit,
+                                      "frequency_hz": mode.frequency_hz})
+    if state.buckled:
+        warnings.append("the string is buckled: no lateral branches")
+        return CampbellDiagram(case.name, rpm, branches, _all_orders(orders), crossings, warnings)
+    if case.bha_top_depth >= case.total_length - 1e-9:
+        warnings.append("the string has no BHA: no lateral branches")
+        return CampbellDiagram(case.name, rpm, branches, _all_orders(orders), crossings, warnings)
+    system = bha_system(case)
+    samples = [_split(_lateral_at(system, count, r)) for r in rpm]
+    for whirl in ("forward", "backward"):
+        n_branches = min(len(s[whirl]) for s in samples)
+        current = samples[0][whirl][:n_branches]
+        tracks = [[m] for m in current]
+        for sample in samples[1:]:
+            candidates = sample[whirl]
+            cost = np.array([[-_mac(t[-1].shape[:, 1:5], c.shape[:, 1:5]) for c in candidates]
+                             for t in tracks])
+            rows, cols = linear_sum_assignment(cost)
+            for r, c in zip(rows, cols, strict=True):
+                tracks[r].append(candidates[c])
+        for track in tracks:
+            freq = np.array([m.frequency_hz for m in track])
+            branch = Branch("lateral", whirl, freq, [m.shape for m in track])
+            branches.append(branch)
+            for n in orders["lateral"]:
+                crossings += _crossings(system, count, rpm, branch, n)
+    crossings.sort(key=lambda c: c["rpm"])
+    return CampbellDiagram(case.name, rpm, branches, _all_orders(orders), crossings, warnings)
+
+
+def _all_orders(orders: dict[str, list[float]]) -> list[float]:
+    return sorted({o for v in orders.values() for o in v})
+
+
+def _crossings(system, count, rpm, branch: Branch, order: float) -> list[dict]:
+    """Crossings of ``branch`` with the order line, refined by root finding on true solves."""
+    g = branch.frequency_hz - order * rpm / 60
+    out = []
+    for i in np.flatnonzero(np.sign(g[:-1]) * np.sign(g[1:]) < 0):
+        reference = branch.shapes[i]
+
+        def residual(r: float, reference=reference) -> float:
+            modes = _split(_lateral_at(system, count, r))[branch.whirl]
+            best = max(modes, key=lambda m: _mac(reference[:, 1:5], m.shape[:, 1:5]))
+            return best.frequency_hz - order * r / 60
+
+        root = brentq(residual, rpm[i], rpm[i + 1], xtol=1e-3, maxiter=30)
+        out.append({"type": "lateral", "whirl": branch.whirl, "order": order, "rpm": float(root),
+                    "frequency_hz": float(order * root / 60)})
+    return out

@@ -1,0 +1,66 @@
+"""Eigen solvers: shift-invert Lanczos for the undamped problem, Arnoldi for the first-order form.
+
+Start vectors are fixed, so that repeated runs (and runs on other workers) give the same modes.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.linalg as la
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+
+DENSE_LIMIT = 400  # DOFs: below this a dense solver is faster and exact
+SHIFT = -1e-3  # (rad/s)²: a small negative shift keeps the factorisation definite
+
+
+def _start_vector(n: int) -> np.ndarray:
+    return np.random.default_rng(12345).standard_normal(n)
+
+
+def undamped_modes(K: sp.spmatrix, M: sp.spmatrix, count: int) -> tuple[np.ndarray, np.ndarray]:
+    """Lowest ``count`` solutions of K φ = ω² M φ: (ω² in (rad/s)², mass-normalised shapes)."""
+    n = K.shape[0]
+    count = min(count, n)
+    if count <= 0:
+        return np.zeros(0), np.zeros((n, 0))
+    if n <= DENSE_LIMIT or count >= n - 1:
+        vals, vecs = la.eigh(K.toarray(), M.toarray(), subset_by_index=[0, count - 1])
+    else:
+        vals, vecs = spla.eigsh(
+            K.tocsc(), k=count, M=M.tocsc(), sigma=SHIFT, which="LM", v0=_start_vector(n)
+        )
+    order = np.argsort(vals)
+    return vals[order], vecs[:, order]
+
+
+def first_order_modes(
+    K: sp.spmatrix, D: sp.spmatrix, M: sp.spmatrix, count: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """Eigenvalues λ = σ + iω of M ẍ + D ẋ + K x = 0 with Im λ > 0, lowest ``count`` by ω.
+
+    Returns (λ in rad/s, displacement shapes). Overdamped (real) roots are left out.
+    """
+    n = K.shape[0]
+    if n == 0 or count <= 0:
+        return np.zeros(0, complex), np.zeros((n, 0), complex)
+    eye = sp.identity(n, format="csr")
+    zero = sp.csr_matrix((n, n))
+    A = sp.bmat([[zero, eye], [-K, -D]], format="csc")
+    B = sp.bmat([[eye, zero], [zero, M]], format="csc")
+    wanted = min(2 * count + 4, 2 * n)
+    if 2 * n <= DENSE_LIMIT or wanted >= 2 * n - 2:
+        vals, vecs = la.eig(A.toarray(), B.toarray())
+    else:
+        lu = spla.splu((A - SHIFT * B).tocsc())
+        op = spla.LinearOperator(
+            (2 * n, 2 * n), matvec=lambda x: lu.solve(B @ x), dtype=float
+        )
+        mu, vecs = spla.eigs(op, k=wanted, which="LM", v0=_start_vector(2 * n))
+        vals = SHIFT + 1.0 / mu
+    finite = np.isfinite(vals)
+    vals, vecs = vals[finite], vecs[:, finite]
+    keep = vals.imag > 1e-9 * np.maximum(np.abs(vals), 1e-12)
+    vals, vecs = vals[keep], vecs[:n, keep]
+    order = np.argsort(vals.imag)
+    return vals[order][:count], vecs[:, order][:, :count]

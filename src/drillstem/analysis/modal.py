@@ -1,0 +1,370 @@
+"""Modal analysis (MODEL.md §5–6): axial, torsional and lateral blocks solved separately."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.sparse as sp
+
+from ..case.loader import load_case
+from ..case.model import Case
+from .eigen import first_order_modes, undamped_modes
+from .statics import StaticsResult, static_state
+from .system import StringSystem, bha_system, full_system
+
+RPM_TO_RAD_S = 2 * np.pi / 60
+EQUAL_FREQUENCY = 1e-6  # relative: two lateral modes closer than this are one, multiplicity 2
+WHIRL_EPSILON = 1e-3  # |whirl index| below this is planar
+UNSTABLE = 1e-8  # σ > UNSTABLE |λ| is an unstable mode
+BOUNDARY_SENSITIVE = 0.05  # a BHA mode moving more than this with twice the stub is sensitive
+
+
+@dataclass
+class Mode:
+    """One mode: frequency in Hz, critical rotary speeds in rpm, shape on its model's nodes.
+
+    ``shape`` has one row per node and the six DOFs ``(u, v, φv, w, φw, θ)`` (complex), normalised
+    by its translational entry of largest modulus; ``depth_m`` are the node depths from the top.
+    """
+
+    type: str
+    scope: str
+    frequency_hz: float
+    critical_rpm: list[float]
+    damping_ratio: float
+    multiplicity: int
+    whirl: str | None
+    stable: bool
+    growth_rate_1_s: float
+    bha_energy_share: float
+    peak_depth_m: float
+    depth_m: np.ndarray
+    shape: np.ndarray
+    boundary_sensitive: bool = False
+    index: int = 0
+
+    @property
+    def energy_share(self) -> dict[str, float]:
+        """Kinetic-energy share per DOF group (the blocks do not couple, MODEL.md §5.5)."""
+        return {t: (1.0 if t == self.type else 0.0) for t in ("axial", "torsional", "lateral")}
+
+    def to_dict(self) -> dict:
+        return {
+            "index": self.index,
+            "type": self.type,
+            "scope": self.scope,
+            "frequency_hz": self.frequency_hz,
+            "critical_rpm": list(self.critical_rpm),
+            "damping_ratio": self.damping_ratio,
+            "multiplicity": self.multiplicity,
+            "whirl": self.whirl,
+            "stable": self.stable,
+            "boundary_sensitive": self.boundary_sensitive,
+            "bha_energy_share": self.bha_energy_share,
+            "peak_depth_m": self.peak_depth_m,
+            "energy_share": self.energy_share,
+        }
+
+
+@dataclass
+class ModalResult:
+    """Modes of a case with its static state; ``modes`` sorted by frequency."""
+
+    case_name: str
+    theory: str
+    rpm: float
+    statics: StaticsResult
+    modes: list[Mode]
+    warnings: list[str] = field(default_factory=list)
+
+    def of_type(self, kind: str, scope: str | None = None) -> list[Mode]:
+        return [m for m in self.modes if m.type == kind and (scope is None or m.scope == scope)]
+
+    def frequencies(self, kind: str, scope: str | None = None) -> np.ndarray:
+        """Frequencies (Hz) of one mode type (and scope), ascending."""
+        return np.array([m.frequency_hz for m in self.of_type(kind, scope)])
+
+    def to_dict(self) -> dict:
+        """The JSON object of ``drillstem modal --json``."""
+        return {
+            "case": self.case_name,
+            "theory": self.theory,
+            "statics": self.statics.to_dict(),
+            "modes": [m.to_dict() for m in self.modes],
+        }
+
+    def to_frame(self):
+        """One row per mode (pandas DataFrame); critical speeds joined as text."""
+        import pandas as pd
+
+        rows = []
+        for m in self.modes:
+            row = m.to_dict()
+            row.pop("energy_share")
+            row["critical_rpm"] = ", ".join(f"{r:.1f}" for r in m.critical_rpm)
+            rows.append(row)
+        return pd.DataFrame(rows)
+
+    def plot(self, path=None, kinds=("axial", "torsional", "lateral"), count: int = 4):
+        """Mode shapes against depth, one panel per mode type."""
+        from .plots import plot_mode_shapes
+
+        return plot_mode_shapes(self, path=path, kinds=kinds, count=count)
+
+
+# -- helpers ------------------------------------------------------------------------------------
+def _is_zero(matrix: sp.spmatrix) -> bool:
+    return matrix.nnz == 0 or not np.any(matrix.data)
+
+
+def _solve(K, M, C, count: int) -> tuple[np.ndarray, np.ndarray]:
+    """Eigenvalues λ (rad/s) and shapes of M ẍ + C ẋ + K x = 0, lowest ``count``."""
+    if _is_zero(C):
+        w2, vecs = undamped_modes(K, M, count)
+        root = np.sqrt(np.abs(w2))
+        lam = np.where(w2 < 0, root + 0j, 1j * root)  # ω² < 0: a divergent root, unstable
+        return lam, vecs.astype(complex)
+    return first_order_modes(K, C, M, count)
+
+
+def _lambda_fields(lam: complex) -> tuple[float, float, bool, float]:
+    """(frequency Hz, damping ratio, stable, growth rate 1/s) of an eigenvalue λ = σ + iω."""
+    size = abs(lam)
+    sigma = lam.real
+    damping = (-sigma / size if size > 0 else 0.0) + 0.0  # no negative zero
+    stable = not sigma > UNSTABLE * size
+    return lam.imag / (2 * np.pi), damping, stable, sigma
+
+
+def _element_energy(values: np.ndarray, element_mass: np.ndarray, width: int) -> np.ndarray:
+    """Kinetic energy per element of nodal values (``width`` DOFs per node, chain of elements)."""
+    ne = element_mass.shape[0]
+    idx = np.arange(ne)[:, None] * width + np.arange(2 * width)[None, :]
+    local = values[idx]
+    return np.real(np.einsum("ei,eij,ej->e", local.conj(), element_mass, local))
+
+
+def _bha_share(system: StringSystem, energy: np.ndarray) -> float:
+    total = energy.sum()
+    if total <= 0:
+        return 0.0
+    return float(energy[system.mesh.bha & ~system.mesh.stub].sum() / total)
+
+
+def _normalise(shape: np.ndarray, columns: tuple[int, ...]) -> np.ndarray:
+    translational = shape[:, columns]
+    k = np.unravel_index(np.argmax(np.abs(translational)), translational.shape)
+    scale = translational[k]
+    return shape / scale if abs(scale) > 0 else shape
+
+
+# -- axial and torsional ------------------------------------------------------------------------
+def bar_modes(system: StringSystem, kind: str, count: int, orders: list[float]) -> list[Mode]:
+    """Axial (``kind='axial'``) or torsional modes of the full string."""
+    mesh = system.mesh
+    if kind == "axial":
+        K, M, C = system.axial_block()
+        cons = system.axial_constraints()
+        column = 0
+        per_length = mesh.rho * mesh.area
+    else:
+        K, M, C = system.torsion_block(system.axial_force())
+        cons = system.torsion_constraints()
+        column = 5
+        per_length = mesh.rho * mesh.polar
+    lam, vecs = _solve(cons.reduce(K), cons.reduce(M), cons.reduce(C), count)
+    unit = np.array([[2.0, 1.0], [1.0, 2.0]]) / 6.0
+    element_mass = (per_length * mesh.length)[:, None, None] * unit
+    modes = []
+    for j in range(len(lam)):
+        nodal = cons.expand(vecs[:, j : j + 1])[:, 0]
+        shape = np.zeros((mesh.n_nodes, 6), complex)
+        shape[:, column] = nodal
+        shape = _normalise(shape, (column,))
+        freq, zeta, stable, sigma = _lambda_fields(lam[j])
+        energy = _element_energy(shape[:, column], element_mass, 1)
+        modes.append(
+            Mode(
+                type=kind,
+                scope="string",
+                frequency_hz=float(freq),
+                critical_rpm=[float(60 * freq / n) for n in orders],
+                damping_ratio=float(zeta),
+                multiplicity=1,
+                whirl=None,
+                stable=stable,
+                growth_rate_1_s=float(max(sigma, 0.0)),
+                bha_energy_share=_bha_share(system, energy),
+                peak_depth_m=float(mesh.x[np.argmax(np.abs(shape[:, column]))]),
+                depth_m=mesh.x,
+                shape=shape,
+            )
+        )
+    return modes
+
+
+# -- lateral ------------------------------------------------------------------------------------
+def lateral_modes(
+    system: StringSystem, count: int, spin: float, scope: str, orders: list[float]
+) -> list[Mode]:
+    """Lateral modes of ``system`` at spin speed ``spin`` (rad/s): ``count`` frequencies.
+
+    Without spin (or without gyroscopic terms) one plane is solved and each mode has
+    multiplicity 2; with spin both planes are solved and forward/backward whirl is reported.
+    """
+    mesh = system.mesh
+    force = system.axial_force()
+    K1, M1, C1 = system.plane_block(force)
+    gyro = system.fe.lateral_gyroscopic()
+    rotating = spin != 0.0 and not _is_zero(gyro)
+    element_mass = system.fe.bending.mass + system.fe.bending.translational_mass * (
+        system.fluid.added_mass[:, None, None]
+    )
+    modes: list[Mode] = []
+    if not rotating:
+        cons = system.lateral_constraints(planes=1)
+        lam, vecs = _solve(cons.reduce(K1), cons.reduce(M1), cons.reduce(C1), count)
+        for j in range(len(lam)):
+            plane = cons.expand(vecs[:, j : j + 1])[:, 0]
+            shape = np.zeros((mesh.n_nodes, 6), complex)
+            shape[:, 1] = plane[0::2]
+            shape[:, 2] = plane[1::2]
+            shape = _normalise(shape, (1,))
+            energy = 2 * _element_energy(np.ravel(shape[:, 1:3]), element_mass, 2)
+            modes.append(_lateral_mode(system, lam[j], shape, energy, 2, None, scope, orders))
+            if spin != 0.0:
+                modes[-1].whirl = "planar"
+        return modes
+    K, M, D = system.lateral_block(force, spin)
+    cons = system.lateral_constraints(planes=2)
+    lam, vecs = _solve(cons.reduce(K), cons.reduce(M), cons.reduce(D), 2 * count)
+    weights = system.translational_mass_weights()
+    j = 0
+    while j < len(lam):
+        full = cons.expand(vecs[:, j : j + 1])[:, 0].reshape(-1, 4)
+        shape = np.zeros((mesh.n_nodes, 6), complex)
+        shape[:, 1:5] = full
+        shape = _normalise(shape, (1, 3))
+        v, w = shape[:, 1], shape[:, 3]
+        s = np.sum(weights * np.imag(v * np.conj(w))) / np.sum(weights * (abs(v) ** 2 + abs(w) ** 2))
+        whirl = "forward" if s > WHIRL_EPSILON else "backward" if s < -WHIRL_EPSILON else "planar"
+        multiplicity = 1
+        if j + 1 < len(lam) and abs(lam[j + 1].imag - lam[j].imag) < EQUAL_FREQUENCY * lam[j].imag:
+            multiplicity, whirl = 2, "planar"
+        energy = _element_energy(np.ravel(shape[:, 1:3]), element_mass, 2) + _element_energy(
+            np.ravel(shape[:, 3:5]), element_mass, 2
+        )
+        modes.append(_lateral_mode(system, lam[j], shape, energy, multiplicity, whirl, scope, orders))
+        j += multiplicity
+    return modes
+
+
+def _lateral_mode(system, lam, shape, energy, multiplicity, whirl, scope, orders) -> Mode:
+    freq, zeta, stable, sigma = _lambda_fields(lam)
+    amplitude = np.sqrt(np.abs(shape[:, 1]) ** 2 + np.abs(shape[:, 3]) ** 2)
+    return Mode(
+        type="lateral",
+        scope=scope,
+        frequency_hz=float(freq),
+        critical_rpm=[float(60 * freq / n) for n in orders] if scope == "bha" else [],
+        damping_ratio=float(zeta),
+        multiplicity=multiplicity,
+        whirl=whirl,
+        stable=stable,
+        growth_rate_1_s=float(max(sigma, 0.0)),
+        bha_energy_share=_bha_share(system, energy),
+        peak_depth_m=float(system.mesh.x[np.argmax(amplitude)]),
+        depth_m=system.mesh.x,
+        shape=shape,
+    )
+
+
+def _mac_on_common_nodes(a: Mode, b: Mode, bha_top: float) -> float:
+    da = np.round(a.depth_m, 6)
+    db = np.round(b.depth_m, 6)
+    common = np.intersect1d(da[da >= bha_top - 1e-6], db)
+    ia = np.searchsorted(da, common)
+    ib = np.searchsorted(db, common)
+    x = a.shape[ia][:, [1, 3]].ravel()
+    y = b.shape[ib][:, [1, 3]].ravel()
+    den = np.vdot(x, x).real * np.vdot(y, y).real
+    return float(abs(np.vdot(x, y)) ** 2 / den) if den > 0 else 0.0
+
+
+def bha_lateral_modes(case: Case, count: int, spin: float, refine: float = 1.0) -> list[Mode]:
+    """Lateral critical-speed modes of the BHA sub-model, with ``boundary_sensitive`` marked."""
+    orders = case.excitation_orders()["lateral"]
+    stub = case.analysis.bha_model.pipe_length
+    base = bha_system(case, refine=refine)
+    modes = lateral_modes(base, count, spin, "bha", orders)
+    if base.top == 0.0:
+        return modes  # the sub-model is the whole string: no pin to be sensitive to
+    alternative = bha_system(case, pipe_length=2 * stub if stub > 0 else 28.0, refine=refine)
+    other = lateral_modes(alternative, 2 * count + 2, spin, "bha", orders)
+    for mode in modes:
+        candidates = [o for o in other if o.whirl == mode.whirl] or other
+        if not candidates:
+            continue
+        best = max(candidates, key=lambda o: _mac_on_common_nodes(mode, o, case.bha_top_depth))
+        change = abs(best.frequency_hz - mode.frequency_hz) / mode.frequency_hz
+        mode.boundary_sensitive = bool(change > BOUNDARY_SENSITIVE)
+    return modes
+
+
+def _with_theory(case: Case, theory: str | None) -> Case:
+    if theory is None or theory == case.analysis.theory:
+        return case
+    data = case.model_dump()
+    data["analysis"]["theory"] = theory
+    if theory == "timoshenko":
+        data["analysis"]["rotary_inertia"] = True
+    new = Case.model_validate(data)
+    new._source_dir = case.source_dir
+    return new
+
+
+def modal(
+    case: Case | dict | str,
+    *,
+    rpm: float | None = None,
+    modes_per_type: int | None = None,
+    all_lateral: bool = False,
+    theory: str | None = None,
+) -> ModalResult:
+    """Modes of a case at ``rpm`` (None: the case's ``operation.rpm``; 0: not rotating).
+
+    Axial and torsional modes come from the full string; lateral critical speeds from the BHA
+    sub-model (``scope: bha``); ``all_lateral`` adds the full string's lateral modes
+    (``scope: string``). A buckled string lists its axial and torsional modes only.
+    """
+    case = _with_theory(load_case(case), theory)
+    count = modes_per_type or case.analysis.modes_per_type
+    rpm = case.operation.rpm if rpm is None else float(rpm)
+    if rpm < 0:
+        raise ValueError(f"rpm: {rpm:g} — expected a rotary speed ≥ 0")
+    spin = rpm * RPM_TO_RAD_S
+    orders = case.excitation_orders()
+    system = full_system(case)
+    state = static_state(system)
+    warnings = list(state.warnings)
+    modes = bar_modes(system, "axial", count, orders["axial"])
+    modes += bar_modes(system, "torsional", count, orders["torsional"])
+    if state.buckled:
+        warnings.append("no lateral modes or lateral critical speeds: the string is buckled")
+    else:
+        if case.bha_top_depth >= case.total_length - 1e-9:
+            warnings.append("the string has no BHA below its drill pipe: no lateral critical speeds")
+        else:
+            modes += bha_lateral_modes(case, count, spin)
+        if all_lateral and case.has_drill_pipe:
+            modes += lateral_modes(system, count, spin, "string", orders["lateral"])
+    modes.sort(key=lambda m: (m.frequency_hz, m.type))
+    for i, mode in enumerate(modes):
+        mode.index = i
+    unstable = [m for m in modes if not m.stable]
+    for m in unstable:
+        warnings.append(
+            f"unstable {m.type} mode at {m.frequency_hz:.4g} Hz: growth rate {m.growth_rate_1_s:.3g} 1/s"
+        )
+    return ModalResult(case.name, case.analysis.theory, rpm, state, modes, warnings)

@@ -1,0 +1,216 @@
+"""The static state (MODEL.md §4): effective axial force, neutral point, hook load, buckling."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.linalg as la
+import scipy.sparse as sp
+
+from ..case.loader import load_case
+from ..case.model import Case
+from .system import AxialForce, StringSystem, full_system
+
+WOB_RELATIVE_TOLERANCE = 1e-7  # bisection stops at this relative bracket on the buckling WOB
+
+
+def _banded(matrix: sp.spmatrix) -> np.ndarray:
+    """Lower banded storage of a symmetric sparse matrix for LAPACK."""
+    coo = sp.tril(matrix, format="coo")
+    bandwidth = int(np.max(coo.row - coo.col)) if coo.nnz else 0
+    ab = np.zeros((bandwidth + 1, matrix.shape[0]))
+    ab[coo.row - coo.col, coo.col] = coo.data
+    return ab
+
+
+def is_positive_definite(matrix: sp.spmatrix) -> bool:
+    """True when a symmetric banded sparse matrix admits a Cholesky factorisation."""
+    try:
+        la.cholesky_banded(_banded(matrix), lower=True, check_finite=False)
+    except la.LinAlgError:
+        return False
+    return True
+
+
+def lowest_mode(matrix: sp.spmatrix) -> tuple[float, np.ndarray]:
+    """Lowest eigenvalue and eigenvector of a symmetric banded sparse matrix."""
+    vals, vecs = la.eig_banded(_banded(matrix), lower=True, select="i", select_range=(0, 0))
+    return float(vals[0]), vecs[:, 0]
+
+
+@dataclass
+class BucklingCheck:
+    """Linear buckling of the full string's lateral block (one plane)."""
+
+    buckled: bool
+    buckling_wob: float | None  # N; None when no WOB up to the buoyed weight buckles it
+    span: tuple[float, float] | None  # depths of the supports around the buckle, m
+    mode_depths: np.ndarray | None = None
+    mode_shape: np.ndarray | None = None
+
+
+def buckling_check(system: StringSystem, wob: float) -> BucklingCheck:
+    """Is K + K_G + K_f positive definite at ``wob``; the buckling WOB by bisection on WOB."""
+    cons = system.lateral_constraints(planes=1)
+    base = system.axial_force(0.0)
+    k_zero = cons.reduce(system.plane_block(base)[0])
+    k_unit = cons.reduce(system.geometric_unit())
+
+    def stiffness(w: float) -> sp.csr_matrix:
+        return (k_zero - w * k_unit).tocsr()
+
+    buckled = not is_positive_definite(stiffness(wob))
+    gravity = system.case.analysis.gravity
+    upper = system.buoyed_weight() if gravity else 1e9
+    critical: float | None
+    if not is_positive_definite(k_zero):
+        critical = 0.0
+    elif upper <= 0 or is_positive_definite(stiffness(upper)):
+        critical = None
+    else:
+        lo, hi = 0.0, upper
+        while hi - lo > WOB_RELATIVE_TOLERANCE * hi:
+            mid = 0.5 * (lo + hi)
+            if is_positive_definite(stiffness(mid)):
+                lo = mid
+            else:
+                hi = mid
+        critical = 0.5 * (lo + hi)
+    span = None
+    depths = shape = None
+    if critical is not None or buckled:
+        at = wob if buckled else critical
+        _, vec = lowest_mode(stiffness(at))
+        full = cons.expand(vec[:, None])[:, 0]
+        lateral = full[0::2]
+        depths = system.mesh.x
+        shape = lateral / np.max(np.abs(lateral))
+        peak = int(np.argmax(np.abs(lateral)))
+        supports = system.lateral_support_nodes()
+        above = [n for n in supports if n <= peak]
+        below = [n for n in supports if n >= peak]
+        top_node = max(above) if above else 0
+        bottom_node = min(below) if below else system.mesh.n_nodes - 1
+        span = (float(depths[top_node]), float(depths[bottom_node]))
+    return BucklingCheck(buckled, critical, span, depths, shape)
+
+
+@dataclass
+class StaticsResult:
+    """Static state of a case: effective axial force profile and the quantities drillers use.
+
+    Forces in N (tension positive), depths in m from the top node.
+    """
+
+    case_name: str
+    depth_m: np.ndarray
+    axial_force_n: np.ndarray
+    neutral_point_depth_m: float | None
+    hook_load_n: float
+    true_tension_top_n: float
+    axial_force_top_n: float
+    axial_force_bit_n: float
+    buckled: bool
+    buckled_span: tuple[float, float] | None
+    buckling_wob_n: float | None
+    wob_n: float
+    bha_top_depth_m: float
+    warnings: list[str] = field(default_factory=list)
+    buckling_mode: tuple[np.ndarray, np.ndarray] | None = None
+
+    def to_dict(self, profile: bool = False) -> dict:
+        """The ``statics`` object of the JSON output (``profile`` adds N against depth)."""
+        out = {
+            "neutral_point_depth_m": self.neutral_point_depth_m,
+            "hook_load_n": self.hook_load_n,
+            "true_tension_top_n": self.true_tension_top_n,
+            "axial_force_top_n": self.axial_force_top_n,
+            "axial_force_bit_n": self.axial_force_bit_n,
+            "buckled": self.buckled,
+            "buckled_span": None
+            if self.buckled_span is None
+            else {"top_m": self.buckled_span[0], "bottom_m": self.buckled_span[1]},
+            "buckling_wob_n": self.buckling_wob_n,
+        }
+        if profile:
+            out["profile"] = [
+                {"depth_m": float(d), "axial_force_n": float(n)}
+                for d, n in zip(self.depth_m, self.axial_force_n, strict=True)
+            ]
+        return out
+
+    def to_frame(self):
+        """The axial-force profile as a pandas DataFrame (depth_m, axial_force_n)."""
+        import pandas as pd
+
+        return pd.DataFrame({"depth_m": self.depth_m, "axial_force_n": self.axial_force_n})
+
+    def plot(self, path=None, ax=None):
+        """Effective axial force against depth (and the buckling mode if there is one)."""
+        from .plots import plot_statics
+
+        return plot_statics(self, path=path, ax=ax)
+
+
+def neutral_point(depths: np.ndarray, force: np.ndarray) -> float | None:
+    """Deepest depth where N changes sign from tension above to compression below, m."""
+    if np.all(force >= 0) or np.all(force <= 0):
+        return None  # the whole string in tension (N = 0 at the bit with no WOB) or compression
+    for i in range(len(force) - 2, -1, -1):
+        a, b = force[i], force[i + 1]
+        if a >= 0 > b or a > 0 >= b:
+            return float(depths[i] + (depths[i + 1] - depths[i]) * a / (a - b))
+    return None
+
+
+def static_state(system: StringSystem, force: AxialForce | None = None) -> StaticsResult:
+    """The static state of ``system`` (a full string) at the case's WOB."""
+    case = system.case
+    wob = case.operation.wob
+    force = system.axial_force(wob) if force is None else force
+    depth = system.mesh.x
+    values = force.at_nodes()
+    check = buckling_check(system, wob)
+    np_depth = neutral_point(depth, values)
+    warnings = []
+    bha_top = case.bha_top_depth
+    if np_depth is not None and case.has_drill_pipe and np_depth < bha_top - 1e-6:
+        warnings.append(
+            f"neutral point at {np_depth:.1f} m lies above the BHA (top at {bha_top:.1f} m): "
+            "drill pipe in compression"
+        )
+    if values[0] < 0:
+        warnings.append(
+            f"WOB {wob:.0f} N exceeds the buoyed weight of the string: the top is in compression"
+        )
+    if check.buckled:
+        span = check.span
+        warnings.append(
+            f"buckled: K + K_G is not positive definite at WOB {wob:.0f} N (buckling WOB "
+            f"{check.buckling_wob:.0f} N, span {span[0]:.1f}–{span[1]:.1f} m); until wall contact "
+            "is modelled, the BHA would lie on the wall there"
+        )
+    return StaticsResult(
+        case_name=case.name,
+        depth_m=depth,
+        axial_force_n=values,
+        neutral_point_depth_m=np_depth,
+        hook_load_n=float(values[0]),
+        true_tension_top_n=float(values[0]),  # + P_i(0) A_i(0): zero pressure without flow
+        axial_force_top_n=float(values[0]),
+        axial_force_bit_n=float(force.bottom[-1]),
+        buckled=check.buckled,
+        buckled_span=check.span if check.buckled else None,
+        buckling_wob_n=check.buckling_wob,
+        wob_n=wob,
+        bha_top_depth_m=bha_top,
+        warnings=warnings,
+        buckling_mode=None if check.mode_shape is None else (check.mode_depths, check.mode_shape),
+    )
+
+
+def statics(case: Case | dict | str) -> StaticsResult:
+    """Static state of a case (path, mapping or ``Case``) at its operating WOB."""
+    case = load_case(case)
+    return static_state(full_system(case))

@@ -1,0 +1,218 @@
+"""A meshed string with its boundary conditions and fluid, assembling the blocks to solve."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cached_property
+
+import numpy as np
+import scipy.sparse as sp
+
+from ..case.model import AxialSpring, Case
+from ..fem.assembly import FEModel
+from ..fem.constraints import Constraints, nodal_constraints, plane_constraints
+from ..fem.mesh import Mesh, build_mesh
+from ..fem.sections import GRAVITY
+from ..hydraulics.fluid_loads import FluidLoads, fluid_loads
+
+
+@dataclass
+class AxialForce:
+    """Effective axial force per element, linear from ``top`` to ``bottom`` (N, tension > 0)."""
+
+    top: np.ndarray
+    bottom: np.ndarray
+
+    def shifted(self, delta: float) -> AxialForce:
+        return AxialForce(self.top + delta, self.bottom + delta)
+
+    def at_nodes(self) -> np.ndarray:
+        """N at each node (the value just below a node; the bit's own value last), N."""
+        return np.append(self.top, self.bottom[-1])
+
+
+@dataclass
+class StringSystem:
+    """The string (or its BHA sub-model, ``top > 0``) ready to assemble.
+
+    ``top_pinned`` gives the sub-model's top end: lateral fixed, slope free, axial and torsion
+    free. Depths are from the top of the full string, m.
+    """
+
+    case: Case
+    top: float = 0.0
+    top_pinned: bool = False
+    refine: float = 1.0
+    min_elements_top: int = 1
+    _cache: dict = field(default_factory=dict, repr=False)
+
+    @cached_property
+    def mesh(self) -> Mesh:
+        return build_mesh(
+            self.case, top=self.top, refine=self.refine, min_elements_top=self.min_elements_top
+        )
+
+    @cached_property
+    def fe(self) -> FEModel:
+        a = self.case.analysis
+        return FEModel(self.mesh, theory=a.theory, rotary_inertia=a.rotary_inertia)
+
+    @cached_property
+    def fluid(self) -> FluidLoads:
+        return fluid_loads(self.case, self.mesh)
+
+    # -- static state ---------------------------------------------------------------------------
+    def axial_force(self, wob: float | None = None) -> AxialForce:
+        """Effective axial force N(x) = −WOB + ∫ₓᴸ q ds (MODEL.md §4), per element."""
+        case, mesh, fluid = self.case, self.mesh, self.fluid
+        wob = case.operation.wob if wob is None else wob
+        rho_f = fluid.density
+        a_o = np.pi / 4 * mesh.od**2
+        a_i = np.pi / 4 * mesh.id**2
+        g = GRAVITY if case.analysis.gravity else 0.0
+        q = g * (mesh.rho * mesh.area - rho_f * a_o + rho_f * a_i)
+        q = q - fluid.annular_shear - a_o * fluid.annular_gradient
+        element_load = q * mesh.length
+        node_weight = mesh.point_mass * g
+        if rho_f > 0:
+            rho_node = np.append(mesh.rho, mesh.rho[-1])
+            node_weight = node_weight * (1 - rho_f / rho_node)
+        # load hanging below element e: elements e+1.. and node weights at nodes e+1..
+        below_elements = np.concatenate([np.cumsum(element_load[::-1])[::-1][1:], [0.0]])
+        below_nodes = np.cumsum(node_weight[::-1])[::-1][1:]
+        bottom = -wob + below_elements + below_nodes
+        return AxialForce(bottom + element_load, bottom)
+
+    def buoyed_weight(self) -> float:
+        """Whole string's buoyed weight (with the flow's drag), N: N(0) at zero WOB."""
+        return float(self.axial_force(0.0).top[0])
+
+    # -- boundary conditions --------------------------------------------------------------------
+    @property
+    def top_node(self) -> int:
+        return 0
+
+    @property
+    def bit_node(self) -> int:
+        return self.mesh.n_nodes - 1
+
+    def _top(self) -> dict[str, str]:
+        if self.top_pinned:
+            return {"axial": "free", "lateral": "fixed", "slope": "free", "torsion": "free"}
+        return self.case.boundary.top.model_dump()
+
+    def lateral_support_nodes(self) -> list[int]:
+        """Nodes with lateral displacement fixed (top, stabilizers, bit as configured)."""
+        b = self.case.boundary
+        nodes = []
+        if self._top()["lateral"] == "fixed":
+            nodes.append(self.top_node)
+        if b.stabilizer.lateral == "fixed":
+            nodes += self.mesh.tags.get("stabilizer", [])
+        if b.bit.lateral == "fixed":
+            nodes.append(self.bit_node)
+        return sorted(set(nodes))
+
+    def slope_fixed_nodes(self) -> list[int]:
+        b = self.case.boundary
+        nodes = []
+        if self._top()["slope"] == "fixed":
+            nodes.append(self.top_node)
+        if b.stabilizer.slope == "fixed":
+            nodes += self.mesh.tags.get("stabilizer", [])
+        if b.bit.slope == "fixed":
+            nodes.append(self.bit_node)
+        return sorted(set(nodes))
+
+    def axial_constraints(self) -> Constraints:
+        fixed = []
+        if self._top()["axial"] == "fixed":
+            fixed.append(self.top_node)
+        if self.case.boundary.bit.axial == "fixed":
+            fixed.append(self.bit_node)
+        return nodal_constraints(self.mesh.n_nodes, fixed)
+
+    def torsion_constraints(self) -> Constraints:
+        fixed = []
+        if self._top()["torsion"] == "fixed":
+            fixed.append(self.top_node)
+        if self.case.boundary.bit.torsion == "fixed":
+            fixed.append(self.bit_node)
+        return nodal_constraints(self.mesh.n_nodes, fixed)
+
+    def lateral_constraints(self, planes: int = 1) -> Constraints:
+        return plane_constraints(
+            self.mesh.n_nodes, self.lateral_support_nodes(), self.slope_fixed_nodes(), planes
+        )
+
+    # -- damping --------------------------------------------------------------------------------
+    @property
+    def rayleigh(self) -> tuple[float, float]:
+        return self.case.damping.coefficients()
+
+    # -- blocks (full, unreduced) ---------------------------------------------------------------
+    def axial_block(self) -> tuple[sp.csr_matrix, sp.csr_matrix, sp.csr_matrix]:
+        """Axial K (N/m), M (kg), C (N·s/m) on the nodal u DOFs, with the bit spring."""
+        K, M, C = self.fe.axial()
+        bit = self.case.boundary.bit.axial
+        if isinstance(bit, AxialSpring):
+            e = sp.csr_matrix(([1.0], ([self.bit_node], [self.bit_node])), shape=K.shape)
+            K = K + bit.spring * e
+            C = C + bit.damping * e
+        alpha, beta = self.rayleigh
+        return K.tocsr(), M, (C + alpha * M + beta * K).tocsr()
+
+    def torsion_block(self, force: AxialForce):
+        """Torsional K (N·m/rad), inertia (kg·m²), C (N·m·s/rad) on the nodal θ DOFs."""
+        K, M, C = self.fe.torsion(force.top, force.bottom)
+        alpha, beta = self.rayleigh
+        return K, M, (C + alpha * M + beta * K).tocsr()
+
+    def plane_block(self, force: AxialForce):
+        """One lateral plane: K + K_G + K_f (N/m), M + M_f (kg), C + C_fl (N·s/m)."""
+        fe, fluid = self.fe, self.fluid
+        key = ("plane_static",)
+        if key not in self._cache:
+            self._cache[key] = (
+                fe.plane_stiffness(),
+                fe.plane_mass(fluid.added_mass if fluid.density > 0 else None),
+                fe.plane_translational(fluid.viscous) + fe.plane_coriolis(fluid.coriolis),
+            )
+        K0, M, Cf = self._cache[key]
+        K = K0 + fe.plane_geometric(force.top - self.fluid.softening, force.bottom - fluid.softening)
+        alpha, beta = self.rayleigh
+        return K.tocsr(), M, (Cf + alpha * M + beta * K).tocsr()
+
+    def geometric_unit(self) -> sp.csr_matrix:
+        """K_G of one plane with N ≡ 1 N on every element (N/m per N)."""
+        ones = np.ones(self.mesh.n_elements)
+        return self.fe.plane_geometric(ones, ones)
+
+    def lateral_block(self, force: AxialForce, spin: float):
+        """Both planes: K (N/m), M (kg), C + Ω G (N·s/m) at spin speed ``spin`` (rad/s)."""
+        K, M, C = self.plane_block(force)
+        fe = self.fe
+        D = fe.lateral(C)
+        if spin != 0.0:
+            D = D + spin * fe.lateral_gyroscopic()
+        return fe.lateral(K), fe.lateral(M), D.tocsr()
+
+    def translational_mass_weights(self) -> np.ndarray:
+        """Row sums of the consistent translational mass per node (kg), for the whirl index."""
+        M = self.plane_block(self.axial_force())[1]
+        return np.asarray(M.sum(axis=1)).ravel()[0::2]
+
+
+def full_system(case: Case, refine: float = 1.0) -> StringSystem:
+    return StringSystem(case, refine=refine)
+
+
+def bha_system(case: Case, pipe_length: float | None = None, refine: float = 1.0) -> StringSystem:
+    """The lateral BHA sub-model of MODEL.md §6: BHA plus a drill-pipe stub, top pinned."""
+    stub = case.analysis.bha_model.pipe_length if pipe_length is None else pipe_length
+    if not case.has_drill_pipe:
+        return StringSystem(case, refine=refine)
+    top = case.bha_top_depth - stub
+    if top <= 1e-6:
+        return StringSystem(case, refine=refine)
+    return StringSystem(case, top=top, top_pinned=True, refine=refine, min_elements_top=2)

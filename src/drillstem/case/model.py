@@ -1,0 +1,511 @@
+"""The case-file schema (CASEFILE.md) as pydantic models; every number is SI after validation."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Any, Literal
+
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    PrivateAttr,
+    field_validator,
+    model_validator,
+)
+
+from .units import (
+    Angle,
+    Area,
+    AxialDamping,
+    Density,
+    FlowRate,
+    Force,
+    ForcePerLength,
+    Frequency,
+    Length,
+    Mass,
+    Number,
+    Pressure,
+    RotarySpeed,
+    Stiffness,
+    Time,
+    Torque,
+    TorsionalDamping,
+    TorsionalStiffness,
+    Velocity,
+    Viscosity,
+)
+
+ComponentKind = Literal[
+    "drill_pipe",
+    "heavy_weight_drill_pipe",
+    "drill_collar",
+    "sub",
+    "mwd",
+    "mud_motor",
+    "torsional_vibration_sub",
+    "imbalance_vibration_sub",
+    "shock_sub",
+    "bit",
+]
+Fixity = Literal["fixed", "free"]
+PositiveLength = Annotated[Length, Field(gt=0)]
+NonNegativeLength = Annotated[Length, Field(ge=0)]
+
+#: default element length per component kind, m (documented in docs/casefile.md)
+DEFAULT_ELEMENT_LENGTH = {"drill_pipe": 10.0, "heavy_weight_drill_pipe": 5.0}
+DEFAULT_ELEMENT_LENGTH_OTHER = 2.0
+
+
+class Strict(BaseModel):
+    """Base: unknown keys are an error; assignment is validated."""
+
+    model_config = ConfigDict(extra="forbid", validate_assignment=True, frozen=False)
+
+
+class ExcitationOrders(Strict):
+    lateral: list[Annotated[float, Field(gt=0)]] = [1.0]
+    axial: list[Annotated[float, Field(gt=0)]] | None = None  # None: [1], and 3 with roller-cone
+    torsional: list[Annotated[float, Field(gt=0)]] = [1.0]
+
+
+class BhaModel(Strict):
+    pipe_length: NonNegativeLength = 28.0
+
+
+class Analysis(Strict):
+    theory: Literal["euler-bernoulli", "timoshenko"] = "euler-bernoulli"
+    rotary_inertia: bool = True
+    gravity: bool = True
+    modes_per_type: Annotated[int, Field(ge=1, le=200)] = 10
+    excitation_orders: ExcitationOrders = ExcitationOrders()
+    bha_model: BhaModel = BhaModel()
+
+    @model_validator(mode="after")
+    def _rotary_inertia_only_for_eb(self) -> Analysis:
+        if self.theory == "timoshenko" and not self.rotary_inertia:
+            raise ValueError(
+                "rotary_inertia: false is for euler-bernoulli only (a Timoshenko beam keeps ρI)"
+            )
+        return self
+
+
+ShearCoefficient = Annotated[float, Field(gt=0, le=1.0)] | Literal["cowper"]
+
+
+class Material(Strict):
+    youngs_modulus: Annotated[Pressure, Field(gt=0)] = 2.0e11
+    density: Annotated[Density, Field(gt=0)] = 7833.0
+    poisson_ratio: Annotated[Number, Field(gt=-1.0, lt=0.5)] = 0.29
+    shear_coefficient: ShearCoefficient = 6.0 / 7.0
+
+
+class Component(Strict):
+    """One string component, top to bit; tool fields only on their own kinds."""
+
+    kind: ComponentKind
+    length: PositiveLength
+    od: PositiveLength
+    id: NonNegativeLength = 0.0
+    element_length: PositiveLength | None = None
+    name: str | None = None
+    youngs_modulus: Annotated[Pressure, Field(gt=0)] | None = None
+    density: Annotated[Density, Field(gt=0)] | None = None
+    poisson_ratio: Annotated[Number, Field(gt=-1.0, lt=0.5)] | None = None
+    shear_coefficient: ShearCoefficient | None = None
+    linear_weight: Annotated[ForcePerLength, Field(gt=0)] | None = None
+    eccentricity: NonNegativeLength = 0.0
+    eccentricity_phase: Angle = 0.0
+    # tools (MODEL.md §9)
+    torsional_stiffness: Annotated[TorsionalStiffness, Field(gt=0)] | None = None
+    torsional_damping: Annotated[TorsionalDamping, Field(ge=0)] = 0.0
+    axial_stiffness: Annotated[Stiffness, Field(gt=0)] | None = None
+    axial_damping: Annotated[AxialDamping, Field(ge=0)] = 0.0
+    unbalance_mass: Annotated[Mass, Field(ge=0)] | None = None
+    offset_y: Length = 0.0
+    offset_z: Length = 0.0
+
+    @model_validator(mode="after")
+    def _check(self) -> Component:
+        if self.id >= self.od:
+            raise ValueError(f"id: {self.id:g} m is not smaller than od {self.od:g} m")
+        if self.linear_weight is not None and self.density is not None:
+            raise ValueError("give either density or linear_weight, not both")
+        tool_fields = {
+            "torsional_vibration_sub": ("torsional_stiffness",),
+            "shock_sub": ("axial_stiffness",),
+            "imbalance_vibration_sub": ("unbalance_mass",),
+        }
+        for kind, names in tool_fields.items():
+            for name in names:
+                given = getattr(self, name) is not None
+                if given and self.kind != kind:
+                    raise ValueError(f"{name} belongs to a {kind}, not to a {self.kind}")
+                if self.kind == kind and not given:
+                    raise ValueError(f"a {kind} needs {name}")
+        if self.kind != "torsional_vibration_sub" and self.torsional_damping:
+            raise ValueError("torsional_damping belongs to a torsional_vibration_sub")
+        if self.kind != "shock_sub" and self.axial_damping:
+            raise ValueError("axial_damping belongs to a shock_sub")
+        if self.kind != "imbalance_vibration_sub" and (self.offset_y or self.offset_z):
+            raise ValueError("offset_y and offset_z belong to an imbalance_vibration_sub")
+        return self
+
+    @property
+    def mesh_length(self) -> float:
+        """Element length used to mesh this component, m."""
+        if self.element_length is not None:
+            return self.element_length
+        return DEFAULT_ELEMENT_LENGTH.get(self.kind, DEFAULT_ELEMENT_LENGTH_OTHER)
+
+
+class Stabilizer(Strict):
+    depth: NonNegativeLength | None = None
+    distance_from_bit: NonNegativeLength | None = None
+    name: str | None = None
+
+    @model_validator(mode="after")
+    def _one_position(self) -> Stabilizer:
+        if (self.depth is None) == (self.distance_from_bit is None):
+            raise ValueError("give exactly one of depth or distance_from_bit")
+        return self
+
+
+class Bit(Strict):
+    diameter: PositiveLength | None = None
+    type: Literal["pdc", "roller-cone"] = "pdc"
+    blades: Annotated[int, Field(ge=1)] | None = None
+
+
+class Casing(Strict):
+    shoe_depth: PositiveLength
+    id: PositiveLength
+
+
+class Wellbore(Strict):
+    diameter: PositiveLength | None = None
+    casing: list[Casing] = []
+
+
+class HerschelBulkley(Strict):
+    model: Literal["herschel-bulkley"]
+    yield_stress: Annotated[Pressure, Field(ge=0)]
+    consistency: Annotated[Number, Field(gt=0)]
+    flow_index: Annotated[Number, Field(gt=0, le=2)]
+
+
+class PowerLaw(Strict):
+    model: Literal["power-law"]
+    consistency: Annotated[Number, Field(gt=0)]
+    flow_index: Annotated[Number, Field(gt=0, le=2)]
+
+
+class Bingham(Strict):
+    model: Literal["bingham"]
+    plastic_viscosity: Annotated[Viscosity, Field(gt=0)]
+    yield_point: Annotated[Pressure, Field(ge=0)]
+
+
+class Newtonian(Strict):
+    model: Literal["newtonian"]
+    viscosity: Annotated[Viscosity, Field(gt=0)]
+
+
+Rheology = Annotated[HerschelBulkley | PowerLaw | Bingham | Newtonian, Field(discriminator="model")]
+FluidModel = Literal["none", "added-mass", "reference", "dynamic-power-law", "dynamic-herschel-bulkley"]
+
+
+class Fluid(Strict):
+    model: FluidModel | None = None  # None: added-mass when a density is given, else none
+    density: Annotated[Density, Field(ge=0)] = 0.0
+    flow_rate: Annotated[FlowRate, Field(ge=0)] | None = None
+    annular_velocity: Annotated[Velocity, Field(ge=0)] | None = None
+    pipe_velocity: Annotated[Velocity, Field(ge=0)] | None = None
+    viscometer: dict[float, Annotated[float, Field(ge=0)]] | None = None
+    rheology: Rheology | None = None
+    friction_coefficient: Annotated[Number, Field(ge=0)] = 0.0125
+    bit_nozzles: list[Annotated[float, Field(gt=0)]] | None = None
+    total_flow_area: Annotated[Area, Field(gt=0)] | None = None
+    discharge_coefficient: Annotated[Number, Field(gt=0, le=1)] = 0.95
+    bit_pressure_load: Literal["effective-tension", "dissertation"] = "effective-tension"
+    yield_stress_method: Literal["dissertation", "api", "least-squares"] = "dissertation"
+    surface_pressure_loss: Annotated[Pressure, Field(ge=0)] = 0.0
+
+    @field_validator("viscometer", mode="before")
+    @classmethod
+    def _keys_as_numbers(cls, value: Any) -> Any:
+        if isinstance(value, dict):
+            out = {}
+            for key, reading in value.items():
+                try:
+                    out[float(key)] = reading
+                except (TypeError, ValueError):
+                    raise ValueError(f"viscometer speed {key!r} is not a number (rpm)") from None
+            return out
+        return value
+
+    @model_validator(mode="after")
+    def _check(self) -> Fluid:
+        if self.annular_velocity is not None and self.flow_rate is not None:
+            raise ValueError("give either flow_rate or annular_velocity, not both")
+        if self.pipe_velocity is not None and self.annular_velocity is None:
+            raise ValueError("pipe_velocity goes with annular_velocity only")
+        if self.annular_velocity is not None and self.resolved_model != "reference":
+            raise ValueError(
+                f"annular_velocity is for the reference model only, not {self.resolved_model}"
+            )
+        if self.bit_nozzles is not None and self.total_flow_area is not None:
+            raise ValueError("give either bit_nozzles or total_flow_area, not both")
+        if self.resolved_model != "none" and self.density <= 0:
+            raise ValueError(f"fluid model {self.resolved_model} needs a density > 0")
+        return self
+
+    @property
+    def resolved_model(self) -> str:
+        """The fluid model in force (the default depends on whether a density is given)."""
+        if self.model is not None:
+            return self.model
+        return "added-mass" if self.density > 0 else "none"
+
+    @property
+    def effective_density(self) -> float:
+        """Fluid density acting on the string, kg/m³ (0 for a dry string)."""
+        return 0.0 if self.resolved_model == "none" else self.density
+
+
+class Operation(Strict):
+    wob: Annotated[Force, Field(ge=0)] = 0.0
+    rpm: Annotated[RotarySpeed, Field(ge=0)] = 0.0
+
+
+class AxialSpring(Strict):
+    spring: Annotated[Stiffness, Field(gt=0)]
+    damping: Annotated[AxialDamping, Field(ge=0)] = 0.0
+
+
+class TopBoundary(Strict):
+    axial: Fixity = "fixed"
+    lateral: Fixity = "fixed"
+    slope: Fixity = "fixed"
+    torsion: Fixity = "fixed"
+
+
+class BitBoundary(Strict):
+    axial: Fixity | AxialSpring = "fixed"
+    lateral: Fixity = "fixed"
+    slope: Fixity = "free"
+    torsion: Fixity = "free"
+
+
+class StabilizerBoundary(Strict):
+    lateral: Fixity = "fixed"
+    slope: Fixity = "free"
+
+
+class Boundary(Strict):
+    top: TopBoundary = TopBoundary()
+    bit: BitBoundary = BitBoundary()
+    stabilizer: StabilizerBoundary = StabilizerBoundary()
+
+
+class Rayleigh(Strict):
+    alpha: Annotated[float, Field(ge=0)] = 0.0
+    beta: Annotated[float, Field(ge=0)] = 0.0
+
+
+class ModalDamping(Strict):
+    ratio: Annotated[float, Field(ge=0, lt=1)]
+    frequencies_hz: Annotated[list[Annotated[Frequency, Field(gt=0)]], Field(min_length=2, max_length=2)]
+
+    @model_validator(mode="after")
+    def _distinct(self) -> ModalDamping:
+        if self.frequencies_hz[0] == self.frequencies_hz[1]:
+            raise ValueError("frequencies_hz must be two different frequencies")
+        return self
+
+
+class Damping(Strict):
+    rayleigh: Rayleigh | None = None
+    modal: ModalDamping | None = None
+
+    @model_validator(mode="after")
+    def _one(self) -> Damping:
+        if self.rayleigh is not None and self.modal is not None:
+            raise ValueError("give either rayleigh or modal damping, not both")
+        return self
+
+    def coefficients(self) -> tuple[float, float]:
+        """Rayleigh (α in 1/s, β in s) of ``C = α M + β K``."""
+        if self.modal is not None:
+            w1, w2 = (2 * 3.141592653589793 * f for f in self.modal.frequencies_hz)
+            z = self.modal.ratio
+            return 2 * z * w1 * w2 / (w1 + w2), 2 * z / (w1 + w2)
+        if self.rayleigh is not None:
+            return self.rayleigh.alpha, self.rayleigh.beta
+        return 0.0, 0.0
+
+
+class BitExcitation(Strict):
+    amplitude: Length
+    order: Annotated[float, Field(gt=0)] = 3
+
+
+class BitTorqueExcitation(Strict):
+    amplitude: Torque
+    order: Annotated[float, Field(gt=0)] = 1
+
+
+class TorqueOnBit(Strict):
+    model: Literal["constant", "velocity-weakening", "series"]
+    value: Torque | None = None
+    static_friction: Annotated[Number, Field(ge=0)] = 0.8
+    dynamic_friction: Annotated[Number, Field(ge=0)] = 0.5
+    decay_rpm: Annotated[RotarySpeed, Field(gt=0)] = 10.0
+    regularization_rpm: Annotated[RotarySpeed, Field(gt=0)] = 0.1
+    bit_radius: PositiveLength | None = None
+    file: str | None = None
+
+
+class Simulation(Strict):
+    duration: Annotated[Time, Field(gt=0)] = 10.0
+    dt: Annotated[Time, Field(gt=0)] | Literal["auto"] = "auto"
+    method: Literal["central-difference", "newmark", "runge-kutta"] = "newmark"
+    output_interval: Annotated[Time, Field(gt=0)] = 0.01
+    probes: list[NonNegativeLength] = []
+    spin_up: Annotated[Time, Field(ge=0)] = 0.0
+    summary_start: Annotated[Time, Field(ge=0)] | None = None
+    bit_excitation: BitExcitation | None = None
+    bit_torque_excitation: BitTorqueExcitation | None = None
+    torque_on_bit: TorqueOnBit | None = None
+
+
+class Range(Strict):
+    start: float
+    stop: float
+    step: Annotated[float, Field(gt=0)]
+
+
+class DepthRange(Strict):
+    start: PositiveLength
+    stop: PositiveLength
+    step: PositiveLength
+
+
+class TableSchedule(Strict):
+    table: list[tuple[float, float]]
+
+
+class LogSchedule(Strict):
+    log: str
+    curve: str
+
+
+class Sweep(Strict):
+    depths: DepthRange | list[PositiveLength]
+    wob: Force | TableSchedule | LogSchedule | None = None
+    rpm: RotarySpeed | TableSchedule | LogSchedule | None = None
+    margin: Annotated[float, Field(gt=0, lt=1)] = 0.1
+    mode_types: list[Literal["axial", "torsional", "lateral"]] = ["axial", "torsional", "lateral"]
+
+
+class Zone(Strict):
+    top: NonNegativeLength
+    bottom: PositiveLength
+
+
+class Window(Strict):
+    zone: Zone | None = None
+    log: str | None = None
+    wob: Range | None = None
+    rpm: Range | None = None
+    margin: Annotated[float, Field(gt=0, lt=1)] = 0.1
+    rop_model: Literal["warren", "bourgoyne-young"] = "warren"
+    rop_constants: dict[str, Any] | None = None
+    ucs: dict[str, Any] | None = None
+    mse_efficiency: Annotated[float, Field(gt=0, le=1)] = 0.35
+    bit_wear: Annotated[float, Field(ge=0)] = 0.0
+    f_hyd: Annotated[float, Field(gt=0)] = 1.0
+    bit_friction: Annotated[float, Field(gt=0)] = 0.5
+    max_torque: Torque | None = None
+    founder_wob: Force | None = None
+
+
+class Case(Strict):
+    """A whole case: string, hole, fluid, operating point and what to compute (SI)."""
+
+    name: str = "unnamed case"
+    description: str = ""
+    analysis: Analysis = Analysis()
+    material: Material = Material()
+    string: Annotated[list[Component], Field(min_length=1)]
+    stabilizers: list[Stabilizer] = []
+    bit: Bit = Bit()
+    wellbore: Wellbore = Wellbore()
+    fluid: Fluid = Fluid()
+    operation: Operation = Operation()
+    boundary: Boundary = Boundary()
+    damping: Damping = Damping()
+    simulation: Simulation | None = None
+    sweep: Sweep | None = None
+    window: Window | None = None
+
+    _source_dir: Path | None = PrivateAttr(default=None)
+
+    @property
+    def total_length(self) -> float:
+        """Length of the string from the top node to the bit, m."""
+        return float(sum(c.length for c in self.string))
+
+    @property
+    def bha_top_depth(self) -> float:
+        """Depth of the top of the BHA (below the lowest drill pipe), m; 0 with no drill pipe."""
+        depth = 0.0
+        top = 0.0
+        for component in self.string:
+            depth += component.length
+            if component.kind == "drill_pipe":
+                top = depth
+        return top
+
+    @property
+    def has_drill_pipe(self) -> bool:
+        return any(c.kind == "drill_pipe" for c in self.string)
+
+    def stabilizer_depths(self) -> list[float]:
+        """Depths of the stabilizers from the top node, m, in the order given."""
+        total = self.total_length
+        return [s.depth if s.depth is not None else total - s.distance_from_bit for s in self.stabilizers]
+
+    def excitation_orders(self) -> dict[str, list[float]]:
+        """Excitation orders per mode type (roller-cone bits add axial order 3)."""
+        orders = self.analysis.excitation_orders
+        axial = orders.axial
+        if axial is None:
+            axial = [1.0, 3.0] if self.bit.type == "roller-cone" else [1.0]
+        return {"lateral": list(orders.lateral), "axial": list(axial), "torsional": list(orders.torsional)}
+
+    @property
+    def source_dir(self) -> Path | None:
+        """Folder of the case file (relative paths in the case are read from here)."""
+        return self._source_dir
+
+    @model_validator(mode="after")
+    def _check_positions(self) -> Case:
+        total = self.total_length
+        for i, stab in enumerate(self.stabilizers):
+            key = "depth" if stab.depth is not None else "distance_from_bit"
+            value = stab.depth if stab.depth is not None else stab.distance_from_bit
+            if value > total + 1e-9:
+                raise ValueError(
+                    f"stabilizers[{i}].{key}: {value:g} m lies outside the string "
+                    f"(expected 0 to {total:g} m)"
+                )
+        if self.simulation is not None:
+            for i, probe in enumerate(self.simulation.probes):
+                if probe > total + 1e-9:
+                    raise ValueError(
+                        f"simulation.probes[{i}]: {probe:g} m lies outside the string "
+                        f"(expected 0 to {total:g} m)"
+                    )
+        return self

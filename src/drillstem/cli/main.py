@@ -1,0 +1,213 @@
+"""The ``drillstem`` command line (typer + rich)."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+from typing import Annotated
+
+import numpy as np
+import typer
+from rich.console import Console
+
+from ..case.errors import CaseError
+from ..case.loader import load_case
+
+app = typer.Typer(
+    help="Drill-string vibration analysis: statics, modes, critical speeds.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+examples_app = typer.Typer(help="The bundled example cases.", no_args_is_help=True)
+app.add_typer(examples_app, name="examples")
+
+out = Console(width=None if sys.stdout.isatty() else 160)
+err = Console(stderr=True, width=None if sys.stderr.isatty() else 160)
+
+CaseArg = Annotated[Path, typer.Argument(help="Case file (YAML, TOML or JSON).")]
+JsonOpt = Annotated[bool, typer.Option("--json", help="Print one JSON object on stdout.")]
+PlotOpt = Annotated[Path | None, typer.Option("--plot", help="Write a figure to this file.")]
+
+
+def fail(message: str, code: int = 2) -> None:
+    err.print(f"[red]error:[/] {message}", highlight=False)
+    raise typer.Exit(code)
+
+
+def warn(lines: list[str]) -> None:
+    for line in lines:
+        err.print(f"[yellow]warning:[/] {line}", highlight=False)
+
+
+def parse_range(text: str, name: str) -> np.ndarray:
+    """``START:STOP:STEP`` (stop included) → array; a single number → one value."""
+    try:
+        parts = [float(p) for p in text.split(":")]
+    except ValueError:
+        fail(f"{name}: {text!r} — expected START:STOP:STEP, e.g. 0:300:10")
+    if len(parts) == 1:
+        return np.array(parts)
+    if len(parts) != 3 or parts[2] <= 0 or parts[1] < parts[0]:
+        fail(f"{name}: {text!r} — expected START:STOP:STEP with STEP > 0 and STOP ≥ START")
+    start, stop, step = parts
+    n = int(np.floor((stop - start) / step + 1e-9)) + 1
+    return start + step * np.arange(n)
+
+
+def _load(path: Path):
+    try:
+        return load_case(path)
+    except CaseError as exc:
+        lines = "\n  ".join(exc.messages)
+        fail(f"{path}:\n  {lines}")
+
+
+def _run(action):
+    """Run ``action`` and turn input errors into a message and exit code 2 (no traceback)."""
+    try:
+        return action()
+    except CaseError as exc:
+        fail("; ".join(exc.messages))
+    except (ValueError, KeyError) as exc:
+        fail(str(exc).strip("'\""))
+
+
+def _emit_json(obj) -> None:
+    sys.stdout.write(json.dumps(obj, allow_nan=False) + "\n")
+
+
+@app.command()
+def check(case_file: CaseArg) -> None:
+    """Validate a case and print its string: components, weights, BHA, stabilizers."""
+    from ..report.tables import stabilizer_table, string_table
+
+    case = _load(case_file)
+    out.print(string_table(case))
+    bha = case.total_length - case.bha_top_depth
+    out.print(f"BHA length: {bha:.2f} m (top of BHA at {case.bha_top_depth:.2f} m)")
+    if case.stabilizers:
+        out.print(stabilizer_table(case))
+    out.print(f"[green]{case_file}: valid[/]")
+
+
+@app.command("statics")
+def statics_command(case_file: CaseArg, json_out: JsonOpt = False, plot: PlotOpt = None) -> None:
+    """Static state: effective axial force, neutral point, hook load, buckling."""
+    from ..analysis.statics import statics
+    from ..report.tables import statics_table
+
+    case = _load(case_file)
+    result = _run(lambda: statics(case))
+    warn(result.warnings)
+    if plot is not None:
+        result.plot(plot)
+    if json_out:
+        _emit_json(result.to_dict(profile=True))
+    else:
+        out.print(statics_table(result))
+
+
+@app.command("modal")
+def modal_command(
+    case_file: CaseArg,
+    json_out: JsonOpt = False,
+    theory: Annotated[str | None, typer.Option(help="euler-bernoulli or timoshenko.")] = None,
+    rpm: Annotated[float | None, typer.Option(help="Rotary speed, rpm (default: the case's).")] = None,
+    all_lateral: Annotated[
+        bool, typer.Option("--all-lateral", help="Add the full string's lateral modes.")
+    ] = False,
+    plot: PlotOpt = None,
+) -> None:
+    """Modes: axial, torsional (full string) and lateral (BHA sub-model) with critical speeds."""
+    from ..analysis.modal import modal
+    from ..report.tables import modes_table, statics_table
+
+    if theory is not None and theory not in ("euler-bernoulli", "timoshenko"):
+        fail(f"--theory: {theory!r} — expected euler-bernoulli or timoshenko")
+    case = _load(case_file)
+    result = _run(lambda: modal(case, rpm=rpm, all_lateral=all_lateral, theory=theory))
+    warn(result.warnings)
+    if plot is not None:
+        result.plot(plot)
+    if json_out:
+        _emit_json(result.to_dict())
+        return
+    out.print(statics_table(result.statics))
+    out.print(modes_table(result))
+    if plot is not None:
+        out.print(f"mode shapes written to {plot}")
+
+
+@app.command("campbell")
+def campbell_command(
+    case_file: CaseArg,
+    rpm: Annotated[str, typer.Option(help="Rotary speeds START:STOP:STEP, rpm.")] = "0:300:10",
+    json_out: JsonOpt = False,
+    plot: PlotOpt = None,
+) -> None:
+    """Campbell diagram over a rotary-speed range, with order lines and crossings."""
+    from ..analysis.campbell import campbell
+    from ..report.tables import crossings_table
+
+    speeds = parse_range(rpm, "--rpm")
+    case = _load(case_file)
+    diagram = _run(lambda: campbell(case, speeds))
+    warn(diagram.warnings)
+    if plot is not None:
+        diagram.plot(plot)
+    if json_out:
+        _emit_json(diagram.to_dict())
+        return
+    out.print(crossings_table(diagram))
+    if plot is not None:
+        out.print(f"Campbell diagram written to {plot}")
+
+
+@app.command()
+def verify() -> None:
+    """Run the verification suite: FE against exact solutions; exit 1 if any is off."""
+    from ..report.tables import verification_table
+    from ..study.verification import run_verification
+
+    rows = run_verification()
+    out.print(verification_table(rows))
+    bad = [r for r in rows if not r.ok]
+    if bad:
+        err.print(f"[red]{len(bad)} of {len(rows)} checks outside their tolerance[/]")
+        raise typer.Exit(1)
+    out.print(f"[green]all {len(rows)} checks within their tolerances[/]")
+
+
+@examples_app.command("list")
+def examples_list() -> None:
+    """List the bundled example cases."""
+    from rich.table import Table
+
+    from ..examples import EXAMPLES, example_path
+
+    table = Table(title="bundled examples")
+    table.add_column("name")
+    table.add_column("file")
+    table.add_column("case")
+    for name, file in EXAMPLES.items():
+        case = load_case(example_path(name))
+        table.add_row(name, file, case.name)
+    out.print(table)
+
+
+@examples_app.command("copy")
+def examples_copy(
+    name: Annotated[str, typer.Argument(help="Example name, e.g. C2.")],
+    folder: Annotated[Path, typer.Argument(help="Folder to copy it into.")],
+) -> None:
+    """Copy a bundled example case into a folder."""
+    from ..examples import copy_example
+
+    target = _run(lambda: copy_example(name, folder))
+    out.print(f"copied {name} to {target}")
+
+
+def main() -> None:  # pragma: no cover - entry point
+    app()

@@ -1,0 +1,206 @@
+"""Meshing the string: forced nodes, equal elements per segment, per-element properties."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..case.errors import CaseError
+from ..case.model import Case
+from .sections import case_sections
+
+_TOL = 1e-6  # m: points closer than this are one node
+
+SINGLE_ELEMENT_TOOLS = ("torsional_vibration_sub", "shock_sub")
+
+
+@dataclass
+class Mesh:
+    """A chain of elements; element ``e`` joins nodes ``e`` and ``e + 1``.
+
+    Depths are measured from the top node of the full string (m). Per-element arrays hold the
+    section properties in SI.
+    """
+
+    x: np.ndarray  # node depths, m
+    component: np.ndarray  # component index per element
+    E: np.ndarray
+    G: np.ndarray
+    rho: np.ndarray
+    ks: np.ndarray
+    od: np.ndarray
+    id: np.ndarray
+    bha: np.ndarray  # element lies in the BHA (below the lowest drill pipe)
+    stub: np.ndarray  # element is the drill-pipe stub of a BHA sub-model
+    series_axial: np.ndarray  # series spring stiffness of a shock sub, N/m (inf: none)
+    series_torsion: np.ndarray  # series spring stiffness of a TVS, N·m/rad (inf: none)
+    dashpot_axial: np.ndarray  # N·s/m across the element
+    dashpot_torsion: np.ndarray  # N·m·s/rad across the element
+    point_mass: np.ndarray  # per node, kg (IVS)
+    point_polar: np.ndarray  # per node, kg·m² (IVS m e²)
+    string_length: float = 0.0  # full string length, m
+    tags: dict[str, list[int]] = field(default_factory=dict)  # named node sets
+
+    @property
+    def n_nodes(self) -> int:
+        return len(self.x)
+
+    @property
+    def n_elements(self) -> int:
+        return len(self.x) - 1
+
+    @property
+    def length(self) -> np.ndarray:
+        """Element lengths, m."""
+        return np.diff(self.x)
+
+    @property
+    def area(self) -> np.ndarray:
+        return np.pi / 4 * (self.od**2 - self.id**2)
+
+    @property
+    def inertia(self) -> np.ndarray:
+        """Second moment I per element, m⁴."""
+        return np.pi / 64 * (self.od**4 - self.id**4)
+
+    @property
+    def polar(self) -> np.ndarray:
+        """Polar moment J = 2I per element, m⁴."""
+        return 2 * self.inertia
+
+    def node_at(self, depth: float) -> int:
+        """Index of the node at ``depth`` (m); raises if there is none."""
+        i = int(np.argmin(np.abs(self.x - depth)))
+        if abs(self.x[i] - depth) > 1e-3:
+            raise ValueError(f"no node at depth {depth:g} m")
+        return i
+
+    @property
+    def element_midpoints(self) -> np.ndarray:
+        return 0.5 * (self.x[:-1] + self.x[1:])
+
+
+def forced_points(case: Case, extra: tuple[float, ...] = ()) -> list[float]:
+    """Depths that must be nodes: stabilizers, probes, casing shoes and extra points, m."""
+    points = list(case.stabilizer_depths())
+    if case.simulation is not None:
+        points += list(case.simulation.probes)
+    points += [c.shoe_depth for c in case.wellbore.casing]
+    points += list(extra)
+    return points
+
+
+def build_mesh(
+    case: Case,
+    *,
+    top: float = 0.0,
+    refine: float = 1.0,
+    extra_points: tuple[float, ...] = (),
+    min_elements_top: int = 1,
+) -> Mesh:
+    """Mesh the string from depth ``top`` (a node) down to the bit.
+
+    Each segment between forced nodes is cut into equal elements no longer than the component's
+    element length divided by ``refine``. The segment that starts at ``top`` gets at least
+    ``min_elements_top`` elements (the BHA sub-model's drill-pipe stub uses 2). A TVS or shock sub
+    is one element, an IVS two.
+    """
+    sections = case_sections(case)
+    total = case.total_length
+    bha_top = case.bha_top_depth
+    points = [p for p in forced_points(case, extra_points) if top + _TOL < p < total - _TOL]
+    xs: list[float] = [top]
+    comp: list[int] = []
+    start = 0.0
+    for index, component in enumerate(case.string):
+        end = start + component.length
+        if end <= top + _TOL:
+            start = end
+            continue
+        a = max(start, top)
+        inside = sorted(p for p in points if a + _TOL < p < end - _TOL)
+        if component.kind in SINGLE_ELEMENT_TOOLS:
+            if inside:
+                raise CaseError(
+                    f"string[{index}]: a {component.kind} is one element; a stabilizer, probe or "
+                    f"casing shoe at {inside[0]:g} m cannot lie inside it"
+                )
+            cuts = [end]
+        elif component.kind == "imbalance_vibration_sub":
+            if inside:
+                raise CaseError(
+                    f"string[{index}]: an imbalance_vibration_sub is two elements; a stabilizer, "
+                    f"probe or casing shoe at {inside[0]:g} m cannot lie inside it"
+                )
+            cuts = [0.5 * (a + end), end]
+        else:
+            bounds = [a, *inside, end]
+            cuts = []
+            h = component.mesh_length / refine
+            for s0, s1 in zip(bounds[:-1], bounds[1:], strict=True):
+                n = max(1, math.ceil((s1 - s0) / h - 1e-9))
+                if abs(s0 - top) < _TOL and top > 0:
+                    n = max(n, min_elements_top)
+                cuts += list(np.linspace(s0, s1, n + 1)[1:])
+        for c in cuts:
+            xs.append(float(c))
+            comp.append(index)
+        start = end
+    x = np.array(xs)
+    comp_arr = np.array(comp, dtype=int)
+    ne = len(comp_arr)
+    prop = {
+        "E": np.array([sections[i].youngs_modulus for i in comp_arr]),
+        "G": np.array([sections[i].shear_modulus for i in comp_arr]),
+        "rho": np.array([sections[i].density for i in comp_arr]),
+        "ks": np.array([sections[i].shear_coefficient for i in comp_arr]),
+        "od": np.array([sections[i].od for i in comp_arr]),
+        "id": np.array([sections[i].id for i in comp_arr]),
+    }
+    mid = 0.5 * (x[:-1] + x[1:])
+    bha = mid > bha_top
+    stub = (mid < bha_top) & (top > 0)
+    series_axial = np.full(ne, np.inf)
+    series_torsion = np.full(ne, np.inf)
+    dash_axial = np.zeros(ne)
+    dash_torsion = np.zeros(ne)
+    point_mass = np.zeros(ne + 1)
+    point_polar = np.zeros(ne + 1)
+    for e, i in enumerate(comp_arr):
+        c = case.string[i]
+        if c.kind == "torsional_vibration_sub":
+            series_torsion[e] = c.torsional_stiffness
+            dash_torsion[e] = c.torsional_damping
+        elif c.kind == "shock_sub":
+            series_axial[e] = c.axial_stiffness
+            dash_axial[e] = c.axial_damping
+    for i, c in enumerate(case.string):
+        if c.kind == "imbalance_vibration_sub":
+            elems = np.flatnonzero(comp_arr == i)
+            if len(elems) == 2:
+                node = elems[1]
+                e2 = c.offset_y**2 + c.offset_z**2
+                point_mass[node] += c.unbalance_mass
+                point_polar[node] += c.unbalance_mass * e2
+    mesh = Mesh(
+        x=x,
+        component=comp_arr,
+        bha=bha,
+        stub=stub,
+        series_axial=series_axial,
+        series_torsion=series_torsion,
+        dashpot_axial=dash_axial,
+        dashpot_torsion=dash_torsion,
+        point_mass=point_mass,
+        point_polar=point_polar,
+        string_length=total,
+        **prop,
+    )
+    stab = []
+    for depth in case.stabilizer_depths():
+        if depth >= top - _TOL:
+            stab.append(mesh.node_at(depth))
+    mesh.tags["stabilizer"] = sorted(set(stab))
+    return mesh

@@ -1,0 +1,1 @@
+"""Terminal tables and written reports of results."""

@@ -1,0 +1,1 @@
+"""Studies built on the analyses: verification suite (sweeps and windows to come)."""
