@@ -2,32 +2,69 @@
 
 from __future__ import annotations
 
-import pytest
+import os
+
+# one BLAS thread: on a loaded 2-core machine OpenBLAS threads spin and slow dense solves
+# by orders of magnitude; results do not depend on it
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+import pytest  # noqa: E402
 
 
 def component(kind, length, od, id_, element_length, **extra):
-    return {"kind": kind, "length": length, "od": od, "id": id_, "element_length": element_length,
-            **extra}
+    return {
+        "kind": kind,
+        "length": length,
+        "od": od,
+        "id": id_,
+        "element_length": element_length,
+        **extra,
+    }
 
 
-def uniform_beam_case(length=2.0, od=0.2, id_=0.1, element_length=0.05, theory="euler-bernoulli",
-                      rotary_inertia=True, rpm=0.0, ends="pinned"):
+def uniform_beam_case(
+    length=2.0,
+    od=0.2,
+    id_=0.1,
+    element_length=0.05,
+    theory="euler-bernoulli",
+    rotary_inertia=True,
+    rpm=0.0,
+    ends="pinned",
+):
     """A single simply supported (or clamped) tube, weightless: the textbook beam."""
     slope = "free" if ends == "pinned" else "fixed"
     return {
-        "analysis": {"theory": theory, "rotary_inertia": rotary_inertia, "gravity": False,
-                     "modes_per_type": 5},
-        "material": {"youngs_modulus": 2.0e11, "density": 7850.0, "poisson_ratio": 0.3,
-                     "shear_coefficient": 0.857142857142857},
+        "analysis": {
+            "theory": theory,
+            "rotary_inertia": rotary_inertia,
+            "gravity": False,
+            "modes_per_type": 5,
+        },
+        "material": {
+            "youngs_modulus": 2.0e11,
+            "density": 7850.0,
+            "poisson_ratio": 0.3,
+            "shear_coefficient": 0.857142857142857,
+        },
         "string": [component("drill_collar", length, od, id_, element_length)],
-        "boundary": {"top": {"lateral": "fixed", "slope": slope},
-                     "bit": {"lateral": "fixed", "slope": slope}},
+        "boundary": {
+            "top": {"lateral": "fixed", "slope": slope},
+            "bit": {"lateral": "fixed", "slope": slope},
+        },
         "operation": {"wob": 0.0, "rpm": rpm},
     }
 
 
-def buoyancy_case(components, stabilizers, fluid_density, youngs_modulus=2.1e11, density=7850.0,
-                  hole=0.31, casing=()):
+def buoyancy_case(
+    components,
+    stabilizers,
+    fluid_density,
+    youngs_modulus=2.1e11,
+    density=7850.0,
+    hole=0.31,
+    casing=(),
+):
     """A string of the CASES.md status table with buoyancy only (added mass, zero flow)."""
     return {
         "material": {"youngs_modulus": youngs_modulus, "density": density},

@@ -2,9 +2,9 @@
 
 import numpy as np
 import pytest
-from conftest import uniform_beam_case
 
 import drillstem as ds
+from conftest import uniform_beam_case
 from drillstem.analytical import (
     BeamSection,
     RodSection,
@@ -38,8 +38,12 @@ def _c1_sections():
 
 def test_c1_axial_within_half_percent(c1_modal):
     result, _ = c1_modal
-    exact = rod_frequencies([RodSection(l, STEEL_E * a, STEEL_RHO * a) for l, a, _, _ in
-                             _c1_sections()], top="fixed", bottom="fixed", count=10)
+    exact = rod_frequencies(
+        [RodSection(l, STEEL_E * a, STEEL_RHO * a) for l, a, _, _ in _c1_sections()],
+        top="fixed",
+        bottom="fixed",
+        count=10,
+    )
     fe = result.frequencies("axial")[:10]
     assert np.all(np.abs(fe / exact - 1) < 0.005)  # CASES.md C1: 10 m drill-pipe elements
 
@@ -47,16 +51,22 @@ def test_c1_axial_within_half_percent(c1_modal):
 def test_c1_torsional_within_half_percent(c1_modal):
     result, _ = c1_modal
     G = STEEL_E / (2 * (1 + NU))
-    exact = rod_frequencies([RodSection(l, G * j, STEEL_RHO * j) for l, _, _, j in _c1_sections()],
-                            top="fixed", bottom="free", count=10)
+    exact = rod_frequencies(
+        [RodSection(l, G * j, STEEL_RHO * j) for l, _, _, j in _c1_sections()],
+        top="fixed",
+        bottom="free",
+        count=10,
+    )
     fe = result.frequencies("torsional")[:10]
     assert np.all(np.abs(fe / exact - 1) < 0.005)
 
 
 def test_c1_lateral_string_modes_within_one_percent(c1_modal):
     result, _ = c1_modal
-    sections = [BeamSection(l, STEEL_E * i, STEEL_RHO * a, rotary_inertia=STEEL_RHO * i)
-                for l, a, i, _ in _c1_sections()]
+    sections = [
+        BeamSection(l, STEEL_E * i, STEEL_RHO * a, rotary_inertia=STEEL_RHO * i)
+        for l, a, i, _ in _c1_sections()
+    ]
     exact = beam_frequencies(sections, supports=[1600.0], top="clamped", bottom="clamped", count=5)
     fe = result.frequencies("lateral", scope="string")[:5]
     assert np.all(np.abs(fe / exact - 1) < 0.01)  # CASES.md C1
@@ -65,11 +75,25 @@ def test_c1_lateral_string_modes_within_one_percent(c1_modal):
 
 def test_published_c1_axial_values_from_the_maple_sheet():
     """diss. Appendix F (E = 2.1e11, collar OD 0.22886): the analytical route reproduces them."""
-    published = [1.58455, 3.15749, 4.68477, 5.99101, 6.93948, 8.24571, 9.77299, 11.34594,
-                 12.93049, 14.51504]
+    published = [
+        1.58455,
+        3.15749,
+        4.68477,
+        5.99101,
+        6.93948,
+        8.24571,
+        9.77299,
+        11.34594,
+        12.93049,
+        14.51504,
+    ]
     secs = [(1600.0, *_tube(0.127, 0.095)), (200.0, *_tube(0.22886, 0.0762))]
-    exact = rod_frequencies([RodSection(l, 2.1e11 * a, STEEL_RHO * a) for l, a, _, _ in secs],
-                            top="fixed", bottom="fixed", count=10)
+    exact = rod_frequencies(
+        [RodSection(l, 2.1e11 * a, STEEL_RHO * a) for l, a, _, _ in secs],
+        top="fixed",
+        bottom="fixed",
+        count=10,
+    )
     assert np.allclose(exact, published, rtol=2e-5)  # the sheet prints 6 significant digits
 
 

@@ -5,9 +5,9 @@ import pytest
 import scipy.linalg as la
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
-from conftest import buoyancy_case, component
 
 import drillstem as ds
+from conftest import buoyancy_case, component
 from drillstem.analysis.statics import buckling_check
 from drillstem.analysis.system import full_system
 from drillstem.case import load_case
@@ -17,8 +17,10 @@ from drillstem.fem.sections import GRAVITY
 def _simple(wob=50e3, fluid=None):
     data = {
         "material": {"youngs_modulus": 2.1e11, "density": 7850},
-        "string": [component("drill_pipe", 1000, 0.127, 0.108, 10),
-                   component("drill_collar", 150, 0.2, 0.07, 2)],
+        "string": [
+            component("drill_pipe", 1000, 0.127, 0.108, 10),
+            component("drill_collar", 150, 0.2, 0.07, 2),
+        ],
         "stabilizers": [{"distance_from_bit": 30}],
         "wellbore": {"diameter": 0.3},
         "operation": {"wob": wob},
@@ -94,8 +96,11 @@ def test_buckled_string_reported_with_span_and_no_nan():
     result = ds.statics(data)
     assert result.buckled
     assert result.buckling_wob_n < 300e3
-    top, bottom = result.buckled_span
-    assert 1000 <= top < bottom <= 1150
+    # the buckle peaks in the collar above the stabilizer (1120 m); the next support up is the
+    # top of the string: MODEL.md §4 reports the span between those two supports
+    depths, shape = result.buckling_mode
+    assert 1000 < depths[np.argmax(np.abs(shape))] < 1120
+    assert result.buckled_span == (0.0, 1120.0)
     modal = ds.modal(data)
     assert modal.statics.buckled
     assert {m.type for m in modal.modes} == {"axial", "torsional"}
@@ -106,34 +111,102 @@ def test_buckled_string_reported_with_span_and_no_nan():
 # CASES.md status table: buckling WOB with buoyancy only, ±3 %.
 DP = "drill_pipe"
 DC = "drill_collar"
-C8_BHA = list(zip([200, 10, 10, 85, 20, 15, 14, 3],
-                  [0.216, 0.17145, 0.1651, 0.17145, 0.17145, 0.17145, 0.17145, 0.17145],
-                  [0.054, 0.07137, 0.06985, 0.07137, 0.07137, 0.07137, 0.12, 0.07137],
-                  [7850, 3618, 7695, 7618, 7850, 8466, 1500, 2931], strict=True))
+C8_BHA = list(
+    zip(
+        [200, 10, 10, 85, 20, 15, 14, 3],
+        [0.216, 0.17145, 0.1651, 0.17145, 0.17145, 0.17145, 0.17145, 0.17145],
+        [0.054, 0.07137, 0.06985, 0.07137, 0.07137, 0.07137, 0.12, 0.07137],
+        [7850, 3618, 7695, 7618, 7850, 8466, 1500, 2931],
+        strict=True,
+    )
+)
 STATUS = {
-    "C3": (buoyancy_case([(DP, 1600, .127, .095, 20), (DC, 200, .229, .076, 2)],
-                         [{"distance_from_bit": 20}, {"distance_from_bit": 2}], 1200,
-                         youngs_modulus=2.0e11, density=7833, hole=0.3), 180e3, 100e3),
-    "C4": (buoyancy_case([(DP, 1080, .127, .108, 10), (DC, 200, .216, .054, 2)],
-                         [{"distance_from_bit": 100}], 1298), 106e3, 150e3),
-    "C5 Well A": (buoyancy_case([(DP, 1080, .127, .108, 45), (DC, 215, .216, .054, 5)],
-                                [{"distance_from_bit": 35}], 1298), 168e3, 39.5e3),
-    "C5 Well B": (buoyancy_case([(DP, 1350, .127, .108, 45), (DC, 280, .203, .0605, 5)],
-                                [{"distance_from_bit": 10}, {"distance_from_bit": 20}], 1298),
-                  143e3, 44e3),
-    "C5 Well C": (buoyancy_case([(DP, 1890, .127, .108, 45), (DC, 145, .171, .058, 5)],
-                                [{"distance_from_bit": 0}], 1298), 31e3, 117.5e3),
-    "C6": (buoyancy_case([(DP, 1500, .127, .109, 50), (DC, 200, .216, .054, 10)],
-                         [{"depth": 1650}], 1298, hole=0.3,
-                         casing=[{"shoe_depth": 900, "id": 0.445}]), 151e3, 100e3),
-    "C7": (buoyancy_case([(DP, 3044, .127, .109, 50), ("heavy_weight_drill_pipe", 140, .127, .0762,
-                                                         10), (DC, 176, .2032, .07145, 4)],
-                         [{"distance_from_bit": 20}, {"distance_from_bit": 60}], 1650, hole=0.3,
-                         casing=[{"shoe_depth": 1800, "id": 0.315}]), 172e3, 60e3),
-    "C8": (buoyancy_case([(DP, 1500, .127, .1087, 50)]
-                         + [(DC, ln, od, i, 5, {"density": d}) for ln, od, i, d in C8_BHA],
-                         [{"depth": 1650}], 1297.6, hole=0.3,
-                         casing=[{"shoe_depth": 800, "id": 0.445}]), 31e3, 150e3),
+    "C3": (
+        buoyancy_case(
+            [(DP, 1600, 0.127, 0.095, 20), (DC, 200, 0.229, 0.076, 2)],
+            [{"distance_from_bit": 20}, {"distance_from_bit": 2}],
+            1200,
+            youngs_modulus=2.0e11,
+            density=7833,
+            hole=0.3,
+        ),
+        180e3,
+        100e3,
+    ),
+    "C4": (
+        buoyancy_case(
+            [(DP, 1080, 0.127, 0.108, 10), (DC, 200, 0.216, 0.054, 2)],
+            [{"distance_from_bit": 100}],
+            1298,
+        ),
+        106e3,
+        150e3,
+    ),
+    "C5 Well A": (
+        buoyancy_case(
+            [(DP, 1080, 0.127, 0.108, 45), (DC, 215, 0.216, 0.054, 5)],
+            [{"distance_from_bit": 35}],
+            1298,
+        ),
+        168e3,
+        39.5e3,
+    ),
+    "C5 Well B": (
+        buoyancy_case(
+            [(DP, 1350, 0.127, 0.108, 45), (DC, 280, 0.203, 0.0605, 5)],
+            [{"distance_from_bit": 10}, {"distance_from_bit": 20}],
+            1298,
+        ),
+        143e3,
+        44e3,
+    ),
+    "C5 Well C": (
+        buoyancy_case(
+            [(DP, 1890, 0.127, 0.108, 45), (DC, 145, 0.171, 0.058, 5)],
+            [{"distance_from_bit": 0}],
+            1298,
+        ),
+        31e3,
+        117.5e3,
+    ),
+    "C6": (
+        buoyancy_case(
+            [(DP, 1500, 0.127, 0.109, 50), (DC, 200, 0.216, 0.054, 10)],
+            [{"depth": 1650}],
+            1298,
+            hole=0.3,
+            casing=[{"shoe_depth": 900, "id": 0.445}],
+        ),
+        151e3,
+        100e3,
+    ),
+    "C7": (
+        buoyancy_case(
+            [
+                (DP, 3044, 0.127, 0.109, 50),
+                ("heavy_weight_drill_pipe", 140, 0.127, 0.0762, 10),
+                (DC, 176, 0.2032, 0.07145, 4),
+            ],
+            [{"distance_from_bit": 20}, {"distance_from_bit": 60}],
+            1650,
+            hole=0.3,
+            casing=[{"shoe_depth": 1800, "id": 0.315}],
+        ),
+        172e3,
+        60e3,
+    ),
+    "C8": (
+        buoyancy_case(
+            [(DP, 1500, 0.127, 0.1087, 50)]
+            + [(DC, ln, od, i, 5, {"density": d}) for ln, od, i, d in C8_BHA],
+            [{"depth": 1650}],
+            1297.6,
+            hole=0.3,
+            casing=[{"shoe_depth": 800, "id": 0.445}],
+        ),
+        31e3,
+        150e3,
+    ),
 }
 
 
@@ -161,7 +234,8 @@ def test_positive_definiteness_test_agrees_with_dense_eigenvalues():
     rng = np.random.default_rng(3)
     for _ in range(20):
         n = 30
-        a = sp.diags([rng.normal(size=n - 1), rng.normal(size=n) + 1.2, rng.normal(size=n - 1)],
-                     [-1, 0, 1])
+        a = sp.diags(
+            [rng.normal(size=n - 1), rng.normal(size=n) + 1.2, rng.normal(size=n - 1)], [-1, 0, 1]
+        )
         a = (a + a.T) / 2
         assert is_positive_definite(a) == (la.eigvalsh(a.toarray()).min() > 0)

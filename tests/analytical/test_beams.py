@@ -50,7 +50,8 @@ def fe_beam_frequencies(sections, supports, top, bottom, count, elements=160):
     elem_sec = []
     for x0, x1 in zip(cuts[:-1], cuts[1:], strict=True):
         sec = sections[min(int(np.searchsorted(ends, 0.5 * (x0 + x1))), len(sections) - 1)]
-        ne = max(6, math.ceil(elements * (x1 - x0) / total))
+        # near-uniform element size: short elements would inflate lambda_max and round-off
+        ne = max(1, round(elements * (x1 - x0) / total))
         for j in range(1, ne + 1):
             nodes.append(x0 + (x1 - x0) * j / ne)
             elem_sec.append(sec)

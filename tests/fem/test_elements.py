@@ -11,24 +11,61 @@ TIGHT = 1e-10  # relative: quadrature of polynomials is exact, only round-off re
 
 
 def hermite_stiffness(EI, l):
-    return EI / l**3 * np.array([[12, 6 * l, -12, 6 * l], [6 * l, 4 * l**2, -6 * l, 2 * l**2],
-                                 [-12, -6 * l, 12, -6 * l], [6 * l, 2 * l**2, -6 * l, 4 * l**2]])
+    return (
+        EI
+        / l**3
+        * np.array(
+            [
+                [12, 6 * l, -12, 6 * l],
+                [6 * l, 4 * l**2, -6 * l, 2 * l**2],
+                [-12, -6 * l, 12, -6 * l],
+                [6 * l, 2 * l**2, -6 * l, 4 * l**2],
+            ]
+        )
+    )
 
 
 def hermite_mass(m, l):
-    return m * l / 420 * np.array([[156, 22 * l, 54, -13 * l], [22 * l, 4 * l**2, 13 * l, -3 * l**2],
-                                   [54, 13 * l, 156, -22 * l], [-13 * l, -3 * l**2, -22 * l, 4 * l**2]])
+    return (
+        m
+        * l
+        / 420
+        * np.array(
+            [
+                [156, 22 * l, 54, -13 * l],
+                [22 * l, 4 * l**2, 13 * l, -3 * l**2],
+                [54, 13 * l, 156, -22 * l],
+                [-13 * l, -3 * l**2, -22 * l, 4 * l**2],
+            ]
+        )
+    )
 
 
 def geometric_constant(N, l):
-    return N / (30 * l) * np.array([[36, 3 * l, -36, 3 * l], [3 * l, 4 * l**2, -3 * l, -l**2],
-                                    [-36, -3 * l, 36, -3 * l], [3 * l, -l**2, -3 * l, 4 * l**2]])
+    return (
+        N
+        / (30 * l)
+        * np.array(
+            [
+                [36, 3 * l, -36, 3 * l],
+                [3 * l, 4 * l**2, -3 * l, -(l**2)],
+                [-36, -3 * l, 36, -3 * l],
+                [3 * l, -(l**2), -3 * l, 4 * l**2],
+            ]
+        )
+    )
 
 
 def _one(l, EI=3.0e7, rhoA=120.0, rhoI=0.0, rhoJ=0.0, kGA=None):
     arr = np.array
-    return bending_matrices(arr([l]), arr([EI]), arr([rhoA]), arr([rhoI]), arr([rhoJ]),
-                            None if kGA is None else arr([kGA]))
+    return bending_matrices(
+        arr([l]),
+        arr([EI]),
+        arr([rhoA]),
+        arr([rhoI]),
+        arr([rhoJ]),
+        None if kGA is None else arr([kGA]),
+    )
 
 
 @given(st.floats(0.1, 60.0))
@@ -78,7 +115,9 @@ def test_linear_axial_force_splits_into_top_and_bottom_parts(l):
     xi = np.linspace(0, 1, 20001)
     sf = shape_functions(np.array([l]), np.zeros(1), xi=xi)
     n = 3 * (1 - xi) + 7 * xi
-    brute = np.trapezoid(n[:, None, None] * sf.dNw[0][:, :, None] * sf.dNw[0][:, None, :], xi,
-                         axis=0) * l
+    brute = (
+        np.trapezoid(n[:, None, None] * sf.dNw[0][:, :, None] * sf.dNw[0][:, None, :], xi, axis=0)
+        * l
+    )
     kg = 3 * b.geometric_top[0] + 7 * b.geometric_bottom[0]
     assert np.allclose(kg, brute, rtol=1e-6, atol=1e-8 * np.abs(kg).max())  # trapezoid error

@@ -11,11 +11,23 @@ def _case(**over):
     data = {
         "string": [
             {"kind": "drill_pipe", "length": 95.0, "od": 0.127, "id": 0.108, "element_length": 10},
-            {"kind": "torsional_vibration_sub", "length": 3.0, "od": 0.216, "id": 0.054,
-             "torsional_stiffness": 5e3},
+            {
+                "kind": "torsional_vibration_sub",
+                "length": 3.0,
+                "od": 0.216,
+                "id": 0.054,
+                "torsional_stiffness": 5e3,
+            },
             {"kind": "drill_collar", "length": 20.0, "od": 0.2, "id": 0.07, "element_length": 3},
-            {"kind": "imbalance_vibration_sub", "length": 3.0, "od": 0.203, "id": 0.06,
-             "unbalance_mass": 1500, "offset_y": 0.03, "offset_z": 0.01},
+            {
+                "kind": "imbalance_vibration_sub",
+                "length": 3.0,
+                "od": 0.203,
+                "id": 0.06,
+                "unbalance_mass": 1500,
+                "offset_y": 0.03,
+                "offset_z": 0.01,
+            },
             {"kind": "drill_collar", "length": 9.0, "od": 0.2, "id": 0.07, "element_length": 3},
         ],
         "stabilizers": [{"depth": 47.3}, {"distance_from_bit": 4.0}],

@@ -2,7 +2,7 @@
 
 from .assembled import AssembledSystem, assemble
 from .campbell import CampbellDiagram, campbell
-from .modal import Mode, ModalResult, modal
+from .modal import ModalResult, Mode, modal
 from .statics import StaticsResult, statics
 from .system import StringSystem, bha_system, full_system
 

@@ -59,11 +59,13 @@ def assemble(case: Case | dict | str, rpm: float | None = None) -> AssembledSyst
     stiff = _place(ka, iu, size) + _place(kt, it, size) + _place(kl, il, size)
     damp = _place(ca, iu, size) + _place(ct, it, size) + _place(cl, il, size)
     gyro = _place(gl, il, size)
-    fixed = np.concatenate([
-        iu[system.axial_constraints().fixed],
-        it[system.torsion_constraints().fixed],
-        il[system.lateral_constraints(planes=2).fixed],
-    ])
+    fixed = np.concatenate(
+        [
+            iu[system.axial_constraints().fixed],
+            it[system.torsion_constraints().fixed],
+            il[system.lateral_constraints(planes=2).fixed],
+        ]
+    )
     mask = np.ones(size, bool)
     mask[fixed] = False
     free = np.flatnonzero(mask)

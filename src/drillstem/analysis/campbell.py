@@ -40,7 +40,11 @@ class CampbellDiagram:
             "case": self.case_name,
             "rpm": [float(r) for r in self.rpm],
             "branches": [
-                {"type": b.type, "whirl": b.whirl, "frequency_hz": [float(f) for f in b.frequency_hz]}
+                {
+                    "type": b.type,
+                    "whirl": b.whirl,
+                    "frequency_hz": [float(f) for f in b.frequency_hz],
+                }
                 for b in self.branches
             ],
             "crossings": self.crossings,
@@ -50,7 +54,9 @@ class CampbellDiagram:
         """Crossings as a DataFrame (type, whirl, order, rpm, frequency_hz)."""
         import pandas as pd
 
-        return pd.DataFrame(self.crossings, columns=["type", "whirl", "order", "rpm", "frequency_hz"])
+        return pd.DataFrame(
+            self.crossings, columns=["type", "whirl", "order", "rpm", "frequency_hz"]
+        )
 
     def plot(self, path=None):
         from .plots import plot_campbell
@@ -101,8 +107,15 @@ def campbell(
             for n in orders[kind]:
                 crit = 60 * mode.frequency_hz / n
                 if rpm[0] <= crit <= rpm[-1]:
-                    crossings.append({"type": kind, "whirl": None, "order": n, "rpm": crit,
-                                      "frequency_hz": mode.frequency_hz})
+                    crossings.append(
+                        {
+                            "type": kind,
+                            "whirl": None,
+                            "order": n,
+                            "rpm": crit,
+                            "frequency_hz": mode.frequency_hz,
+                        }
+                    )
     if state.buckled:
         warnings.append("the string is buckled: no lateral branches")
         return CampbellDiagram(case.name, rpm, branches, _all_orders(orders), crossings, warnings)
@@ -117,8 +130,9 @@ def campbell(
         tracks = [[m] for m in current]
         for sample in samples[1:]:
             candidates = sample[whirl]
-            cost = np.array([[-_mac(t[-1].shape[:, 1:5], c.shape[:, 1:5]) for c in candidates]
-                             for t in tracks])
+            cost = np.array(
+                [[-_mac(t[-1].shape[:, 1:5], c.shape[:, 1:5]) for c in candidates] for t in tracks]
+            )
             rows, cols = linear_sum_assignment(cost)
             for r, c in zip(rows, cols, strict=True):
                 tracks[r].append(candidates[c])
@@ -149,6 +163,13 @@ def _crossings(system, count, rpm, branch: Branch, order: float) -> list[dict]:
             return best.frequency_hz - order * r / 60
 
         root = brentq(residual, rpm[i], rpm[i + 1], xtol=1e-3, maxiter=30)
-        out.append({"type": "lateral", "whirl": branch.whirl, "order": order, "rpm": float(root),
-                    "frequency_hz": float(order * root / 60)})
+        out.append(
+            {
+                "type": "lateral",
+                "whirl": branch.whirl,
+                "order": order,
+                "rpm": float(root),
+                "frequency_hz": float(order * root / 60),
+            }
+        )
     return out

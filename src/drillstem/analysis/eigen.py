@@ -53,9 +53,7 @@ def first_order_modes(
         vals, vecs = la.eig(A.toarray(), B.toarray())
     else:
         lu = spla.splu((A - SHIFT * B).tocsc())
-        op = spla.LinearOperator(
-            (2 * n, 2 * n), matvec=lambda x: lu.solve(B @ x), dtype=float
-        )
+        op = spla.LinearOperator((2 * n, 2 * n), matvec=lambda x: lu.solve(B @ x), dtype=float)
         mu, vecs = spla.eigs(op, k=wanted, which="LM", v0=_start_vector(2 * n))
         vals = SHIFT + 1.0 / mu
     finite = np.isfinite(vals)

@@ -218,8 +218,9 @@ def lateral_modes(
     K1, M1, C1 = system.plane_block(force)
     gyro = system.fe.lateral_gyroscopic()
     rotating = spin != 0.0 and not _is_zero(gyro)
-    element_mass = system.fe.bending.mass + system.fe.bending.translational_mass * (
-        system.fluid.added_mass[:, None, None]
+    element_mass = (
+        system.fe.bending.mass
+        + system.fe.bending.translational_mass * (system.fluid.added_mass[:, None, None])
     )
     modes: list[Mode] = []
     if not rotating:
@@ -247,7 +248,9 @@ def lateral_modes(
         shape[:, 1:5] = full
         shape = _normalise(shape, (1, 3))
         v, w = shape[:, 1], shape[:, 3]
-        s = np.sum(weights * np.imag(v * np.conj(w))) / np.sum(weights * (abs(v) ** 2 + abs(w) ** 2))
+        s = np.sum(weights * np.imag(v * np.conj(w))) / np.sum(
+            weights * (abs(v) ** 2 + abs(w) ** 2)
+        )
         whirl = "forward" if s > WHIRL_EPSILON else "backward" if s < -WHIRL_EPSILON else "planar"
         multiplicity = 1
         if j + 1 < len(lam) and abs(lam[j + 1].imag - lam[j].imag) < EQUAL_FREQUENCY * lam[j].imag:
@@ -255,7 +258,9 @@ def lateral_modes(
         energy = _element_energy(np.ravel(shape[:, 1:3]), element_mass, 2) + _element_energy(
             np.ravel(shape[:, 3:5]), element_mass, 2
         )
-        modes.append(_lateral_mode(system, lam[j], shape, energy, multiplicity, whirl, scope, orders))
+        modes.append(
+            _lateral_mode(system, lam[j], shape, energy, multiplicity, whirl, scope, orders)
+        )
         j += multiplicity
     return modes
 
@@ -354,7 +359,9 @@ def modal(
         warnings.append("no lateral modes or lateral critical speeds: the string is buckled")
     else:
         if case.bha_top_depth >= case.total_length - 1e-9:
-            warnings.append("the string has no BHA below its drill pipe: no lateral critical speeds")
+            warnings.append(
+                "the string has no BHA below its drill pipe: no lateral critical speeds"
+            )
         else:
             modes += bha_lateral_modes(case, count, spin)
         if all_lateral and case.has_drill_pipe:
@@ -365,6 +372,7 @@ def modal(
     unstable = [m for m in modes if not m.stable]
     for m in unstable:
         warnings.append(
-            f"unstable {m.type} mode at {m.frequency_hz:.4g} Hz: growth rate {m.growth_rate_1_s:.3g} 1/s"
+            f"unstable {m.type} mode at {m.frequency_hz:.4g} Hz: "
+            f"growth rate {m.growth_rate_1_s:.3g} 1/s"
         )
     return ModalResult(case.name, case.analysis.theory, rpm, state, modes, warnings)

@@ -38,8 +38,13 @@ def plot_statics(result, path=None, ax=None):
     ax.plot(result.axial_force_n / 1e3, result.depth_m, color="C0", label="effective axial force N")
     ax.axvline(0.0, color="0.5", lw=0.8)
     if result.neutral_point_depth_m is not None:
-        ax.axhline(result.neutral_point_depth_m, color="C1", ls="--", lw=1,
-                   label=f"neutral point {result.neutral_point_depth_m:.0f} m")
+        ax.axhline(
+            result.neutral_point_depth_m,
+            color="C1",
+            ls="--",
+            lw=1,
+            label=f"neutral point {result.neutral_point_depth_m:.0f} m",
+        )
     if result.bha_top_depth_m > 0:
         ax.axhline(result.bha_top_depth_m, color="C2", ls=":", lw=1, label="top of BHA")
     ax.invert_yaxis()
@@ -91,9 +96,14 @@ def plot_campbell(diagram, path=None):
     rpm = diagram.rpm
     styles = {"forward": "-", "backward": "--", "planar": "-.", None: "-"}
     for branch in diagram.branches:
-        ax.plot(rpm, branch.frequency_hz, styles.get(branch.whirl, "-"), lw=1.2,
-                color={"lateral": "C0", "axial": "C2", "torsional": "C3"}[branch.type],
-                label=f"{branch.type} {branch.whirl or ''}".strip())
+        ax.plot(
+            rpm,
+            branch.frequency_hz,
+            styles.get(branch.whirl, "-"),
+            lw=1.2,
+            color={"lateral": "C0", "axial": "C2", "torsional": "C3"}[branch.type],
+            label=f"{branch.type} {branch.whirl or ''}".strip(),
+        )
     top = max((np.nanmax(b.frequency_hz) for b in diagram.branches), default=1.0) * 1.1
     for order in diagram.orders:
         ax.plot(rpm, order * rpm / 60, color="0.4", lw=0.8, ls=":")

@@ -33,10 +33,27 @@ def is_positive_definite(matrix: sp.spmatrix) -> bool:
     return True
 
 
-def lowest_mode(matrix: sp.spmatrix) -> tuple[float, np.ndarray]:
-    """Lowest eigenvalue and eigenvector of a symmetric banded sparse matrix."""
-    vals, vecs = la.eig_banded(_banded(matrix), lower=True, select="i", select_range=(0, 0))
-    return float(vals[0]), vecs[:, 0]
+def lowest_mode(matrix: sp.spmatrix) -> np.ndarray:
+    """Eigenvector of the lowest eigenvalue of a symmetric banded sparse matrix.
+
+    Inverse iteration with a banded Cholesky factor when the matrix is positive definite (it is
+    nearly singular just below the buckling load, so a few steps converge); LAPACK's banded
+    eigen solver otherwise.
+    """
+    ab = _banded(matrix)
+    try:
+        factor = la.cholesky_banded(ab, lower=True, check_finite=False)
+    except la.LinAlgError:
+        _, vecs = la.eig_banded(ab, lower=True, select="i", select_range=(0, 0))
+        return vecs[:, 0]
+    x = np.random.default_rng(7).standard_normal(matrix.shape[0])
+    for _ in range(30):
+        y = la.cho_solve_banded((factor, True), x, check_finite=False)
+        y /= np.linalg.norm(y)
+        if np.linalg.norm(np.abs(y) - np.abs(x)) < 1e-10:
+            return y
+        x = y
+    return x
 
 
 @dataclass
@@ -80,8 +97,8 @@ def buckling_check(system: StringSystem, wob: float) -> BucklingCheck:
     span = None
     depths = shape = None
     if critical is not None or buckled:
-        at = wob if buckled else critical
-        _, vec = lowest_mode(stiffness(at))
+        # the buckling mode: just below the critical WOB (at the applied WOB without one)
+        vec = lowest_mode(stiffness((1 - 1e-6) * critical if critical else wob))
         full = cons.expand(vec[:, None])[:, 0]
         lateral = full[0::2]
         depths = system.mesh.x

@@ -179,7 +179,9 @@ class StringSystem:
                 fe.plane_translational(fluid.viscous) + fe.plane_coriolis(fluid.coriolis),
             )
         K0, M, Cf = self._cache[key]
-        K = K0 + fe.plane_geometric(force.top - self.fluid.softening, force.bottom - fluid.softening)
+        K = K0 + fe.plane_geometric(
+            force.top - self.fluid.softening, force.bottom - fluid.softening
+        )
         alpha, beta = self.rayleigh
         return K.tocsr(), M, (Cf + alpha * M + beta * K).tocsr()
 

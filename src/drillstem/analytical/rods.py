@@ -81,9 +81,7 @@ def _bracketed_root(logdet: LogDet, a: float, b: float, la: float, lb: float) ->
     return float(brentq(f, a, b, xtol=1e-15 * b, rtol=1e-13, maxiter=400))
 
 
-def _pair_search(
-    logdet: LogDet, a: float, b: float, sign: float, ref: float
-) -> list[float]:
+def _pair_search(logdet: LogDet, a: float, b: float, sign: float, ref: float) -> list[float]:
     """Look for two close roots in [a, b] where the determinant dips without a sign change.
 
     Minimises ``sign * det`` on [a, b]; if the minimum has the opposite sign, the determinant

@@ -19,8 +19,10 @@ from .model import Case
 def read_mapping(path: str | Path) -> dict[str, Any]:
     """Parse a YAML, TOML or JSON file into a plain mapping (YAML 1.2: ``100e3`` is a number)."""
     file = Path(path)
-    if not file.is_file():
+    if not file.exists():
         raise CaseError(f"case file {str(file)!r} does not exist")
+    if not file.is_file():
+        raise CaseError(f"case file {str(file)!r} is not a file")
     text = file.read_text(encoding="utf-8")
     suffix = file.suffix.lower()
     try:
@@ -35,7 +37,10 @@ def read_mapping(path: str | Path) -> dict[str, Any]:
     except (YAMLError, tomllib.TOMLDecodeError, json.JSONDecodeError) as exc:
         raise CaseError(f"could not parse ({exc})", source=str(file)) from None
     if not isinstance(data, dict):
-        raise CaseError("a case file holds a mapping of sections at its top", source=str(file))
+        found = "an empty file" if data is None else f"a {type(data).__name__}"
+        raise CaseError(
+            f"a case file holds a mapping of sections at its top, found {found}", source=str(file)
+        )
     return data
 
 

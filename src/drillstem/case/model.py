@@ -141,7 +141,9 @@ class Component(Strict):
             for name in names:
                 given = getattr(self, name) is not None
                 if given and self.kind != kind:
-                    raise ValueError(f"{name} belongs to a {kind}, not to a {self.kind}")
+                    raise ValueError(
+                        f"{name}: {getattr(self, name):g} belongs to a {kind}, not to a {self.kind}"
+                    )
                 if self.kind == kind and not given:
                     raise ValueError(f"a {kind} needs {name}")
         if self.kind != "torsional_vibration_sub" and self.torsional_damping:
@@ -168,7 +170,10 @@ class Stabilizer(Strict):
     @model_validator(mode="after")
     def _one_position(self) -> Stabilizer:
         if (self.depth is None) == (self.distance_from_bit is None):
-            raise ValueError("give exactly one of depth or distance_from_bit")
+            raise ValueError(
+                f"give exactly one of depth or distance_from_bit (got depth={self.depth}, "
+                f"distance_from_bit={self.distance_from_bit})"
+            )
         return self
 
 
@@ -213,7 +218,9 @@ class Newtonian(Strict):
 
 
 Rheology = Annotated[HerschelBulkley | PowerLaw | Bingham | Newtonian, Field(discriminator="model")]
-FluidModel = Literal["none", "added-mass", "reference", "dynamic-power-law", "dynamic-herschel-bulkley"]
+FluidModel = Literal[
+    "none", "added-mass", "reference", "dynamic-power-law", "dynamic-herschel-bulkley"
+]
 
 
 class Fluid(Strict):
@@ -316,7 +323,9 @@ class Rayleigh(Strict):
 
 class ModalDamping(Strict):
     ratio: Annotated[float, Field(ge=0, lt=1)]
-    frequencies_hz: Annotated[list[Annotated[Frequency, Field(gt=0)]], Field(min_length=2, max_length=2)]
+    frequencies_hz: Annotated[
+        list[Annotated[Frequency, Field(gt=0)]], Field(min_length=2, max_length=2)
+    ]
 
     @model_validator(mode="after")
     def _distinct(self) -> ModalDamping:
@@ -475,7 +484,10 @@ class Case(Strict):
     def stabilizer_depths(self) -> list[float]:
         """Depths of the stabilizers from the top node, m, in the order given."""
         total = self.total_length
-        return [s.depth if s.depth is not None else total - s.distance_from_bit for s in self.stabilizers]
+        return [
+            s.depth if s.depth is not None else total - s.distance_from_bit
+            for s in self.stabilizers
+        ]
 
     def excitation_orders(self) -> dict[str, list[float]]:
         """Excitation orders per mode type (roller-cone bits add axial order 3)."""
@@ -483,7 +495,11 @@ class Case(Strict):
         axial = orders.axial
         if axial is None:
             axial = [1.0, 3.0] if self.bit.type == "roller-cone" else [1.0]
-        return {"lateral": list(orders.lateral), "axial": list(axial), "torsional": list(orders.torsional)}
+        return {
+            "lateral": list(orders.lateral),
+            "axial": list(axial),
+            "torsional": list(orders.torsional),
+        }
 
     @property
     def source_dir(self) -> Path | None:

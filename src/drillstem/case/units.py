@@ -31,7 +31,11 @@ DIMENSIONS: dict[str, tuple[str, str, str]] = {
     "stiffness": ("[force] / [length]", "N/m", "an axial stiffness (e.g. 4.2e6 N/m)"),
     "axial_damping": ("[force] * [time] / [length]", "N*s/m", "an axial damping (N·s/m)"),
     "torsional_stiffness": ("[force] * [length]", "N*m", "a torsional stiffness (N·m/rad)"),
-    "torsional_damping": ("[force] * [length] * [time]", "N*m*s", "a torsional damping (N·m·s/rad)"),
+    "torsional_damping": (
+        "[force] * [length] * [time]",
+        "N*m*s",
+        "a torsional damping (N·m·s/rad)",
+    ),
     "torque": ("[force] * [length]", "N*m", "a torque (e.g. 5000 or '3.7 kft*lbf')"),
     "viscosity": ("[pressure] * [time]", "Pa*s", "a viscosity (e.g. 0.034 or '34 cP')"),
     "angle": ("", "rad", "an angle (rad, or e.g. '30 deg')"),
@@ -48,23 +52,40 @@ def to_si(value: Any, dimension: str) -> float:
     if isinstance(value, bool):
         raise ValueError(f"{value!r} is not a number; expected {expected}")
     if isinstance(value, int | float):
-        return float(value)
+        return _finite(float(value), value, expected)
     if not isinstance(value, str):
         raise ValueError(f"{value!r} is not a number; expected {expected}")
     text = value.strip()
     try:
-        return float(text)
-    except ValueError:
-        pass
+        return _finite(float(text), value, expected)
+    except ValueError as exc:
+        if "not finite" in str(exc):
+            raise
     ureg = registry()
     try:
         quantity = ureg.Quantity(text)
     except Exception as exc:  # pint raises several types for unparsable text
-        raise ValueError(f"{value!r} could not be read as a quantity ({exc}); expected {expected}")
+        raise ValueError(
+            f"{value!r} could not be read as a quantity ({exc}); expected {expected}"
+        ) from None
+    if dimension == "frequency" and _is_rotational(quantity):
+        return _finite(float(quantity.to("revolution / second").magnitude), value, expected)
     target = ureg.Quantity(1, si_unit) if si_unit else ureg.Quantity(1)
     if quantity.dimensionality != target.dimensionality:
         raise ValueError(f"{value!r} has units of {quantity.dimensionality}; expected {expected}")
-    return float(quantity.to(target.units).magnitude)
+    return _finite(float(quantity.to(target.units).magnitude), value, expected)
+
+
+def _finite(number: float, value: Any, expected: str) -> float:
+    if number != number or number in (float("inf"), float("-inf")):
+        raise ValueError(f"{value!r} is not finite; expected {expected}")
+    return number
+
+
+def _is_rotational(quantity: pint.Quantity) -> bool:
+    """True when the unit names an angle (rad, deg, revolution, rpm); pint counts those as 1."""
+    names = str(quantity.units)
+    return any(word in names for word in ("radian", "degree", "revolution", "turn", "rpm"))
 
 
 def rpm_value(value: Any) -> float:
@@ -82,7 +103,10 @@ def rpm_value(value: Any) -> float:
         ureg = registry()
         try:
             quantity = ureg.Quantity(text)
-            return float(quantity.to("rpm").magnitude)
+            if _is_rotational(quantity):
+                return float(quantity.to("rpm").magnitude)
+            # a plain frequency (Hz, 1/min) counts revolutions
+            return float(quantity.to("1 / minute").magnitude)
         except Exception:
             pass
     raise ValueError(f"{value!r} is not a rotary speed; expected rpm (e.g. 120 or '10 rad/s')")

@@ -114,7 +114,9 @@ def modal_command(
     case_file: CaseArg,
     json_out: JsonOpt = False,
     theory: Annotated[str | None, typer.Option(help="euler-bernoulli or timoshenko.")] = None,
-    rpm: Annotated[float | None, typer.Option(help="Rotary speed, rpm (default: the case's).")] = None,
+    rpm: Annotated[
+        float | None, typer.Option(help="Rotary speed, rpm (default: the case's).")
+    ] = None,
     all_lateral: Annotated[
         bool, typer.Option("--all-lateral", help="Add the full string's lateral modes.")
     ] = False,

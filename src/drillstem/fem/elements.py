@@ -39,42 +39,54 @@ def shape_functions(length: np.ndarray, phi: np.ndarray, xi: np.ndarray = XI) ->
     p = phi[:, None]
     x = xi[None, :]
     d = 1.0 + p
-    Nw = np.stack(
-        [
-            2 * x**3 - 3 * x**2 - p * x + 1 + p,
-            l * (x**3 - (2 + p / 2) * x**2 + (1 + p / 2) * x),
-            -(2 * x**3 - 3 * x**2 - p * x),
-            l * (x**3 - (1 - p / 2) * x**2 - (p / 2) * x),
-        ],
-        axis=-1,
-    ) / d[..., None]
-    dNw = np.stack(
-        [
-            (6 * x**2 - 6 * x - p) / l,
-            3 * x**2 - (4 + p) * x + (1 + p / 2),
-            -(6 * x**2 - 6 * x - p) / l,
-            3 * x**2 - (2 - p) * x - p / 2,
-        ],
-        axis=-1,
-    ) / d[..., None]
-    Nphi = np.stack(
-        [
-            6 * (x**2 - x) / l,
-            3 * x**2 - (4 + p) * x + 1 + p,
-            -6 * (x**2 - x) / l,
-            3 * x**2 - (2 - p) * x,
-        ],
-        axis=-1,
-    ) / d[..., None]
-    dNphi = np.stack(
-        [
-            6 * (2 * x - 1) / l**2 * np.ones_like(p),
-            (6 * x - (4 + p)) / l,
-            -6 * (2 * x - 1) / l**2 * np.ones_like(p),
-            (6 * x - (2 - p)) / l,
-        ],
-        axis=-1,
-    ) / d[..., None]
+    Nw = (
+        np.stack(
+            [
+                2 * x**3 - 3 * x**2 - p * x + 1 + p,
+                l * (x**3 - (2 + p / 2) * x**2 + (1 + p / 2) * x),
+                -(2 * x**3 - 3 * x**2 - p * x),
+                l * (x**3 - (1 - p / 2) * x**2 - (p / 2) * x),
+            ],
+            axis=-1,
+        )
+        / d[..., None]
+    )
+    dNw = (
+        np.stack(
+            [
+                (6 * x**2 - 6 * x - p) / l,
+                3 * x**2 - (4 + p) * x + (1 + p / 2),
+                -(6 * x**2 - 6 * x - p) / l,
+                3 * x**2 - (2 - p) * x - p / 2,
+            ],
+            axis=-1,
+        )
+        / d[..., None]
+    )
+    Nphi = (
+        np.stack(
+            [
+                6 * (x**2 - x) / l,
+                3 * x**2 - (4 + p) * x + 1 + p,
+                -6 * (x**2 - x) / l,
+                3 * x**2 - (2 - p) * x,
+            ],
+            axis=-1,
+        )
+        / d[..., None]
+    )
+    dNphi = (
+        np.stack(
+            [
+                6 * (2 * x - 1) / l**2 * np.ones_like(p),
+                (6 * x - (4 + p)) / l,
+                -6 * (2 * x - 1) / l**2 * np.ones_like(p),
+                (6 * x - (2 - p)) / l,
+            ],
+            axis=-1,
+        )
+        / d[..., None]
+    )
     return ShapeFunctions(Nw, dNw, Nphi, dNphi)
 
 

@@ -151,31 +151,30 @@ def build_mesh(
     x = np.array(xs)
     comp_arr = np.array(comp, dtype=int)
     ne = len(comp_arr)
+    def per_element(values) -> np.ndarray:
+        return np.asarray(values, dtype=float)[comp_arr]
+
     prop = {
-        "E": np.array([sections[i].youngs_modulus for i in comp_arr]),
-        "G": np.array([sections[i].shear_modulus for i in comp_arr]),
-        "rho": np.array([sections[i].density for i in comp_arr]),
-        "ks": np.array([sections[i].shear_coefficient for i in comp_arr]),
-        "od": np.array([sections[i].od for i in comp_arr]),
-        "id": np.array([sections[i].id for i in comp_arr]),
+        "E": per_element([s.youngs_modulus for s in sections]),
+        "G": per_element([s.shear_modulus for s in sections]),
+        "rho": per_element([s.density for s in sections]),
+        "ks": per_element([s.shear_coefficient for s in sections]),
+        "od": per_element([s.od for s in sections]),
+        "id": per_element([s.id for s in sections]),
     }
     mid = 0.5 * (x[:-1] + x[1:])
     bha = mid > bha_top
     stub = (mid < bha_top) & (top > 0)
-    series_axial = np.full(ne, np.inf)
-    series_torsion = np.full(ne, np.inf)
-    dash_axial = np.zeros(ne)
-    dash_torsion = np.zeros(ne)
+    inf = float("inf")
+    tools = case.string
+    series_axial = per_element([c.axial_stiffness if c.kind == "shock_sub" else inf for c in tools])
+    series_torsion = per_element(
+        [c.torsional_stiffness if c.kind == "torsional_vibration_sub" else inf for c in tools]
+    )
+    dash_axial = per_element([c.axial_damping for c in tools])
+    dash_torsion = per_element([c.torsional_damping for c in tools])
     point_mass = np.zeros(ne + 1)
     point_polar = np.zeros(ne + 1)
-    for e, i in enumerate(comp_arr):
-        c = case.string[i]
-        if c.kind == "torsional_vibration_sub":
-            series_torsion[e] = c.torsional_stiffness
-            dash_torsion[e] = c.torsional_damping
-        elif c.kind == "shock_sub":
-            series_axial[e] = c.axial_stiffness
-            dash_axial[e] = c.axial_damping
     for i, c in enumerate(case.string):
         if c.kind == "imbalance_vibration_sub":
             elems = np.flatnonzero(comp_arr == i)

@@ -55,8 +55,10 @@ def fluid_loads(case: Case, mesh: Mesh) -> FluidLoads:
     if model == "none":
         return FluidLoads(0.0, zeros, zeros, zeros, zeros, zeros, zeros, np.ones(ne))
     if model not in IMPLEMENTED_MODELS:
-        raise CaseError(f"fluid.model: {model!r} is not available in this version (expected one of "
-                        f"{', '.join(IMPLEMENTED_MODELS)})")
+        raise CaseError(
+            f"fluid.model: {model!r} is not available in this version (expected one of "
+            f"{', '.join(IMPLEMENTED_MODELS)})"
+        )
     if fluid.bit_pressure_load != "effective-tension":
         raise CaseError("fluid.bit_pressure_load: 'dissertation' is not available in this version")
     rho = fluid.density
@@ -88,7 +90,9 @@ def fluid_loads(case: Case, mesh: Mesh) -> FluidLoads:
     else:
         q = fluid.flow_rate or 0.0
         if q > 0 and not confined:
-            raise CaseError("wellbore.diameter: a flow rate needs the hole diameter (or bit.diameter)")
+            raise CaseError(
+                "wellbore.diameter: a flow rate needs the hole diameter (or bit.diameter)"
+            )
         a_ann = np.pi / 4 * (dh**2 - od**2) if confined else np.ones(ne)
         u_o = q / a_ann
         u_i = np.where(a_i > 0, q / np.where(a_i > 0, a_i, 1.0), 0.0)

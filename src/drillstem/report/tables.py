@@ -18,34 +18,61 @@ def string_rows(case: Case) -> list[dict]:
         if component.unbalance_mass:
             air += component.unbalance_mass * GRAVITY
         buoyed = air * (1 - rho_f / section.density)
-        rows.append({
-            "kind": component.kind,
-            "length_m": component.length,
-            "od_m": component.od,
-            "id_m": component.id,
-            "top_m": top,
-            "bottom_m": top + component.length,
-            "weight_air_n": air,
-            "weight_buoyed_n": buoyed,
-        })
+        rows.append(
+            {
+                "kind": component.kind,
+                "length_m": component.length,
+                "od_m": component.od,
+                "id_m": component.id,
+                "top_m": top,
+                "bottom_m": top + component.length,
+                "weight_air_n": air,
+                "weight_buoyed_n": buoyed,
+            }
+        )
         top += component.length
     return rows
 
 
 def string_table(case: Case) -> Table:
     table = Table(title=f"{case.name}: string, top to bit")
-    for col in ("#", "component", "length m", "OD in", "ID in", "top m", "bottom m",
-                "air kN", "buoyed kN"):
+    for col in (
+        "#",
+        "component",
+        "length m",
+        "OD in",
+        "ID in",
+        "top m",
+        "bottom m",
+        "air kN",
+        "buoyed kN",
+    ):
         table.add_column(col, justify="right" if col not in ("component",) else "left")
     rows = string_rows(case)
     for i, r in enumerate(rows):
-        table.add_row(str(i), r["kind"], f"{r['length_m']:.2f}", f"{r['od_m'] / 0.0254:.3f}",
-                      f"{r['id_m'] / 0.0254:.3f}", f"{r['top_m']:.2f}", f"{r['bottom_m']:.2f}",
-                      f"{r['weight_air_n'] / 1e3:.1f}", f"{r['weight_buoyed_n'] / 1e3:.1f}")
+        table.add_row(
+            str(i),
+            r["kind"],
+            f"{r['length_m']:.2f}",
+            f"{r['od_m'] / 0.0254:.3f}",
+            f"{r['id_m'] / 0.0254:.3f}",
+            f"{r['top_m']:.2f}",
+            f"{r['bottom_m']:.2f}",
+            f"{r['weight_air_n'] / 1e3:.1f}",
+            f"{r['weight_buoyed_n'] / 1e3:.1f}",
+        )
     table.add_section()
-    table.add_row("", "total", f"{case.total_length:.2f}", "", "", "", "",
-                  f"{sum(r['weight_air_n'] for r in rows) / 1e3:.1f}",
-                  f"{sum(r['weight_buoyed_n'] for r in rows) / 1e3:.1f}")
+    table.add_row(
+        "",
+        "total",
+        f"{case.total_length:.2f}",
+        "",
+        "",
+        "",
+        "",
+        f"{sum(r['weight_air_n'] for r in rows) / 1e3:.1f}",
+        f"{sum(r['weight_buoyed_n'] for r in rows) / 1e3:.1f}",
+    )
     return table
 
 
@@ -74,8 +101,12 @@ def statics_table(result) -> Table:
         ("neutral point", "none" if npd is None else f"{npd:.1f} m"),
         ("buckled", "YES" if result.buckled else "no"),
         ("buckled span", "—" if span is None else f"{span[0]:.1f}–{span[1]:.1f} m"),
-        ("buckling WOB", "none up to the buoyed weight" if result.buckling_wob_n is None
-         else f"{result.buckling_wob_n / 1e3:.1f} kN"),
+        (
+            "buckling WOB",
+            "none up to the buoyed weight"
+            if result.buckling_wob_n is None
+            else f"{result.buckling_wob_n / 1e3:.1f} kN",
+        ),
     ]
     for k, v in rows:
         table.add_row(k, v)
@@ -84,15 +115,34 @@ def statics_table(result) -> Table:
 
 def modes_table(result) -> Table:
     table = Table(title=f"{result.case_name}: modes ({result.theory}, {result.rpm:g} rpm)")
-    for col in ("#", "type", "scope", "f Hz", "critical rpm", "ζ", "mult", "whirl", "stable",
-                "BHA share", "peak depth m", "boundary"):
+    for col in (
+        "#",
+        "type",
+        "scope",
+        "f Hz",
+        "critical rpm",
+        "ζ",
+        "mult",
+        "whirl",
+        "stable",
+        "BHA share",
+        "peak depth m",
+        "boundary",
+    ):
         table.add_column(col, justify="left" if col in ("type", "scope", "whirl") else "right")
     for m in result.modes:
         table.add_row(
-            str(m.index), m.type, m.scope, f"{m.frequency_hz:.4f}",
+            str(m.index),
+            m.type,
+            m.scope,
+            f"{m.frequency_hz:.4f}",
             ", ".join(f"{r:.1f}" for r in m.critical_rpm) or "—",
-            f"{m.damping_ratio:.4f}", str(m.multiplicity), m.whirl or "—",
-            "yes" if m.stable else "NO", f"{m.bha_energy_share:.2f}", f"{m.peak_depth_m:.1f}",
+            f"{m.damping_ratio:.4f}",
+            str(m.multiplicity),
+            m.whirl or "—",
+            "yes" if m.stable else "NO",
+            f"{m.bha_energy_share:.2f}",
+            f"{m.peak_depth_m:.1f}",
             "sensitive" if m.boundary_sensitive else "",
         )
     return table
@@ -103,8 +153,13 @@ def crossings_table(diagram) -> Table:
     for col in ("type", "whirl", "order", "rpm", "f Hz"):
         table.add_column(col, justify="right" if col in ("order", "rpm", "f Hz") else "left")
     for c in diagram.crossings:
-        table.add_row(c["type"], c["whirl"] or "—", f"{c['order']:g}", f"{c['rpm']:.2f}",
-                      f"{c['frequency_hz']:.4f}")
+        table.add_row(
+            c["type"],
+            c["whirl"] or "—",
+            f"{c['order']:g}",
+            f"{c['rpm']:.2f}",
+            f"{c['frequency_hz']:.4f}",
+        )
     return table
 
 
@@ -113,7 +168,13 @@ def verification_table(rows) -> Table:
     for col in ("check", "mode", "FE", "reference", "error %", "tolerance %", "ok"):
         table.add_column(col, justify="left" if col == "check" else "right")
     for r in rows:
-        table.add_row(r.check, str(r.mode), f"{r.computed:.6g}", f"{r.reference:.6g}",
-                      f"{r.error_percent:+.4f}", f"{r.tolerance_percent:g}",
-                      "[green]yes[/]" if r.ok else "[red]NO[/]")
+        table.add_row(
+            r.check,
+            str(r.mode),
+            f"{r.computed:.6g}",
+            f"{r.reference:.6g}",
+            f"{r.error_percent:+.4f}",
+            f"{r.tolerance_percent:g}",
+            "[green]yes[/]" if r.ok else "[red]NO[/]",
+        )
     return table
