@@ -206,3 +206,27 @@ def test_c3_string_modes_agree_between_theories(c3_case):
     tim = ds.modal(c3_case, all_lateral=True, rpm=0, theory="timoshenko")
     ft = tim.frequencies("lateral", "string")[:5]
     assert np.all(np.abs(ft / eb - 1) < 0.001)  # CASES.md C3: within 0.1 %
+
+
+def _first(data, kind, scope=None):
+    return ds.modal(data, all_lateral=True, rpm=0).frequencies(kind, scope)[0]
+
+
+def test_c3_longer_drill_pipe_lowers_lateral_torsional_axial(c3_case):
+    """CASES.md C3: 500 → 2700 m, ours about −44 / −61 / −80 % (diss. −46.5 / −60 / −78 %)."""
+    short, long_ = dict(c3_case), dict(c3_case)
+    short["string"] = [dict(c3_case["string"][0], length=500), c3_case["string"][1]]
+    long_["string"] = [dict(c3_case["string"][0], length=2700), c3_case["string"][1]]
+    expected = {("lateral", "string"): -0.444, ("torsional", None): -0.612, ("axial", None): -0.797}
+    for (kind, scope), change in expected.items():
+        ratio = _first(long_, kind, scope) / _first(short, kind, scope) - 1
+        assert ratio == pytest.approx(change, abs=0.01), kind  # our numbers, docs/validation.md
+
+
+def test_c3_heavier_fluid_lowers_lateral_frequencies(c3_case):
+    light = dict(c3_case, fluid=dict(c3_case["fluid"], density=850))
+    heavy = dict(c3_case, fluid=dict(c3_case["fluid"], density=1700))
+    change = _first(heavy, "lateral", "string") / _first(light, "lateral", "string") - 1
+    assert change == pytest.approx(-0.227, abs=0.01)  # CASES.md: about −22 %
+    for kind in ("axial", "torsional"):
+        assert abs(_first(heavy, kind) / _first(light, kind) - 1) < 0.01

@@ -34,6 +34,24 @@ class AssembledSystem:
     depth_m: np.ndarray
     rpm: float
 
+    def to_frame(self):
+        """The DOF map: one row per free DOF (node, dof name, node depth in m)."""
+        import pandas as pd
+
+        return pd.DataFrame(
+            {"node": self.dof_node, "dof": self.dof_name, "depth_m": self.depth_m[self.dof_node]}
+        )
+
+    def to_dict(self) -> dict:
+        """Sizes and the DOF map (matrices stay sparse objects)."""
+        return {
+            "free_dofs": int(len(self.free)),
+            "nodes": int(len(self.depth_m)),
+            "rpm": self.rpm,
+            "dofs": [{"node": int(n), "dof": str(d)} for n, d in zip(self.dof_node,
+                                                                     self.dof_name, strict=True)],
+        }
+
 
 def _place(block: sp.spmatrix, index: np.ndarray, size: int) -> sp.csr_matrix:
     coo = sp.coo_matrix(block)
