@@ -70,9 +70,12 @@ def plot_mode_shapes(result, path=None, kinds=("axial", "torsional", "lateral"),
         modes = result.of_type(kind)
         if kind == "lateral":
             modes = [m for m in modes if m.scope == "bha"] or modes
+            modes = [m for m in modes if m.whirl != "backward"] or modes  # one of each pair
         for mode in modes[:count]:
             if kind == "lateral":
-                amp = mode.shape[:, 1].real
+                # the plane holding the normalising entry (a whirling mode's other plane is ±i)
+                v, w = mode.shape[:, 1], mode.shape[:, 3]
+                amp = (v if np.abs(v).max() >= np.abs(w).max() else w).real
             else:
                 amp = mode.shape[:, column[kind]].real
             label = f"{mode.frequency_hz:.3g} Hz"
@@ -86,7 +89,7 @@ def plot_mode_shapes(result, path=None, kinds=("axial", "torsional", "lateral"),
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8, loc="best")
     axes[0].set_ylabel("depth, m")
-    fig.suptitle(f"{result.case_name} — {result.theory}, {result.rpm:g} rpm")
+    fig.suptitle(f"{result.case_name} — {result.theory}, {result.rpm:.1f} rpm")
     return save_figure(fig, path)
 
 
