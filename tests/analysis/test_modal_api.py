@@ -3,16 +3,18 @@
 import numpy as np
 import pytest
 import scipy.linalg as la
-from conftest import component
 
 import drillstem as ds
+from conftest import component
 
 
 def _small(**over):
     data = {
         "material": {"youngs_modulus": 2.1e11, "density": 7850},
-        "string": [component("drill_pipe", 300, 0.127, 0.108, 10),
-                   component("drill_collar", 60, 0.2, 0.07, 2)],
+        "string": [
+            component("drill_pipe", 300, 0.127, 0.108, 10),
+            component("drill_collar", 60, 0.2, 0.07, 2),
+        ],
         "stabilizers": [{"distance_from_bit": 15}],
         "wellbore": {"diameter": 0.3},
         "fluid": {"density": 1200},
@@ -33,8 +35,9 @@ def test_rayleigh_damping_ratio_matches_proportional_damping_formula():
             w = 2 * np.pi * plain.frequency_hz
             zeta = alpha / (2 * w) + beta * w / 2
             assert damped.damping_ratio == pytest.approx(zeta, rel=1e-6)  # solver round-off
-            assert damped.frequency_hz == pytest.approx(plain.frequency_hz * np.sqrt(1 - zeta**2),
-                                                        rel=1e-6)
+            assert damped.frequency_hz == pytest.approx(
+                plain.frequency_hz * np.sqrt(1 - zeta**2), rel=1e-6
+            )
             assert damped.stable
 
 
@@ -96,12 +99,16 @@ def test_bha_modes_say_where_they_live_and_critical_rpm_uses_orders():
 
 
 def test_string_without_drill_pipe_is_its_own_bha_and_string_of_only_pipe_has_none():
-    collar_only = _small(string=[component("drill_collar", 60, 0.2, 0.07, 2)],
-                         stabilizers=[{"depth": 30}])
+    collar_only = _small(
+        string=[component("drill_collar", 60, 0.2, 0.07, 2)], stabilizers=[{"depth": 30}]
+    )
     result = ds.modal(collar_only, all_lateral=True)
     assert result.of_type("lateral", "bha") and not result.of_type("lateral", "string")
-    pipe_only = _small(string=[component("drill_pipe", 300, 0.127, 0.108, 10)], stabilizers=[],
-                       operation={"wob": 0.0})
+    pipe_only = _small(
+        string=[component("drill_pipe", 300, 0.127, 0.108, 10)],
+        stabilizers=[],
+        operation={"wob": 0.0},
+    )
     result = ds.modal(pipe_only)
     assert not result.of_type("lateral")
     assert any("no BHA" in w for w in result.warnings)

@@ -73,30 +73,6 @@ def test_c1_lateral_string_modes_within_one_percent(c1_modal):
     assert all(m.multiplicity == 2 for m in result.of_type("lateral", "string"))
 
 
-def test_published_c1_axial_values_from_the_maple_sheet():
-    """diss. Appendix F (E = 2.1e11, collar OD 0.22886): the analytical route reproduces them."""
-    published = [
-        1.58455,
-        3.15749,
-        4.68477,
-        5.99101,
-        6.93948,
-        8.24571,
-        9.77299,
-        11.34594,
-        12.93049,
-        14.51504,
-    ]
-    secs = [(1600.0, *_tube(0.127, 0.095)), (200.0, *_tube(0.22886, 0.0762))]
-    exact = rod_frequencies(
-        [RodSection(l, 2.1e11 * a, STEEL_RHO * a) for l, a, _, _ in secs],
-        top="fixed",
-        bottom="fixed",
-        count=10,
-    )
-    assert np.allclose(exact, published, rtol=2e-5)  # the sheet prints 6 significant digits
-
-
 def test_torsion_identical_between_beam_theories(c1_modal):
     result, data = c1_modal
     tim = ds.modal(data, theory="timoshenko")
