@@ -60,17 +60,38 @@ def fe_beam_frequencies(sections, supports, top, bottom, count, elements=160):
     rows, cols, kval, mval = [], [], [], []
     for e, sec in enumerate(elem_sec):
         h = nodes[e + 1] - nodes[e]
-        k = sec.bending_stiffness / h**3 * np.array(
-            [[12, 6 * h, -12, 6 * h], [6 * h, 4 * h * h, -6 * h, 2 * h * h],
-             [-12, -6 * h, 12, -6 * h], [6 * h, 2 * h * h, -6 * h, 4 * h * h]]
+        k = (
+            sec.bending_stiffness
+            / h**3
+            * np.array(
+                [
+                    [12, 6 * h, -12, 6 * h],
+                    [6 * h, 4 * h * h, -6 * h, 2 * h * h],
+                    [-12, -6 * h, 12, -6 * h],
+                    [6 * h, 2 * h * h, -6 * h, 4 * h * h],
+                ]
+            )
         )
-        m = sec.mass_per_length * h / 420.0 * np.array(
-            [[156, 22 * h, 54, -13 * h], [22 * h, 4 * h * h, 13 * h, -3 * h * h],
-             [54, 13 * h, 156, -22 * h], [-13 * h, -3 * h * h, -22 * h, 4 * h * h]]
+        m = (
+            sec.mass_per_length
+            * h
+            / 420.0
+            * np.array(
+                [
+                    [156, 22 * h, 54, -13 * h],
+                    [22 * h, 4 * h * h, 13 * h, -3 * h * h],
+                    [54, 13 * h, 156, -22 * h],
+                    [-13 * h, -3 * h * h, -22 * h, 4 * h * h],
+                ]
+            )
         )
         m = m + sec.rotary_inertia / (30.0 * h) * np.array(
-            [[36, 3 * h, -36, 3 * h], [3 * h, 4 * h * h, -3 * h, -h * h],
-             [-36, -3 * h, 36, -3 * h], [3 * h, -h * h, -3 * h, 4 * h * h]]
+            [
+                [36, 3 * h, -36, 3 * h],
+                [3 * h, 4 * h * h, -3 * h, -h * h],
+                [-36, -3 * h, 36, -3 * h],
+                [3 * h, -h * h, -3 * h, 4 * h * h],
+            ]
         )
         idx = np.arange(2 * e, 2 * e + 4)
         rows.append(np.repeat(idx, 4))
@@ -95,9 +116,76 @@ def fe_beam_frequencies(sections, supports, top, bottom, count, elements=160):
     shift = min(s.bending_stiffness for s in sections) / (
         max(s.mass_per_length for s in sections) * total**4
     )
-    lam = scipy.sparse.linalg.eigsh(K, k=count, M=M, sigma=-shift, which="LM",
-                                    return_eigenvectors=False)
+    lam = scipy.sparse.linalg.eigsh(
+        K, k=count, M=M, sigma=-shift, which="LM", return_eigenvectors=False
+    )
     return np.sort(np.sqrt(np.abs(lam))) / (2.0 * math.pi)
+
+
+def fe_timoshenko_frequencies(sections, supports, top, bottom, count, elements):
+    """Lowest ``count`` frequencies (Hz) of a Timoshenko FE model, Richardson-extrapolated.
+
+    Two-node elements, linear w and phi, one-point (reduced) shear integration, consistent mass;
+    the error is O(h^2), so the meshes with ``elements`` and ``2 * elements`` are combined.
+    """
+
+    def solve(n_total):
+        ends = np.cumsum([s.length for s in sections])
+        total = float(ends[-1])
+        cuts = sorted(set([0.0, *ends.tolist(), *supports]))
+        nodes = [0.0]
+        elem_sec = []
+        for x0, x1 in zip(cuts[:-1], cuts[1:], strict=True):
+            sec = sections[min(int(np.searchsorted(ends, 0.5 * (x0 + x1))), len(sections) - 1)]
+            ne = max(1, round(elements * (x1 - x0) / total)) * (n_total // elements)
+            for j in range(1, ne + 1):
+                nodes.append(x0 + (x1 - x0) * j / ne)
+                elem_sec.append(sec)
+        nodes = np.array(nodes)
+        ndof = 2 * len(nodes)
+        rows, cols, kval, mval = [], [], [], []
+        lumped = np.array([[2.0, 1.0], [1.0, 2.0]]) / 6.0
+        for e, sec in enumerate(elem_sec):
+            h = nodes[e + 1] - nodes[e]
+            k = (
+                sec.bending_stiffness
+                / h
+                * np.array([[0, 0, 0, 0], [0, 1, 0, -1], [0, 0, 0, 0], [0, -1, 0, 1.0]])
+            )
+            b_shear = np.array([-1.0 / h, -0.5, 1.0 / h, -0.5])
+            k = k + sec.shear_stiffness * h * np.outer(b_shear, b_shear)
+            m = np.zeros((4, 4))
+            m[np.ix_([0, 2], [0, 2])] = sec.mass_per_length * h * lumped
+            m[np.ix_([1, 3], [1, 3])] = sec.rotary_inertia * h * lumped
+            idx = np.arange(2 * e, 2 * e + 4)
+            rows.append(np.repeat(idx, 4))
+            cols.append(np.tile(idx, 4))
+            kval.append(k.ravel())
+            mval.append(m.ravel())
+        rows, cols = np.concatenate(rows), np.concatenate(cols)
+        K = scipy.sparse.csc_matrix((np.concatenate(kval), (rows, cols)), shape=(ndof, ndof))
+        M = scipy.sparse.csc_matrix((np.concatenate(mval), (rows, cols)), shape=(ndof, ndof))
+        fixed = set()
+        for end, node in ((top, 0), (bottom, len(nodes) - 1)):
+            if end in ("clamped", "pinned"):
+                fixed.add(2 * node)
+            if end == "clamped":
+                fixed.add(2 * node + 1)
+        for s in supports:
+            fixed.add(2 * int(np.argmin(np.abs(nodes - s))))
+        keep = np.array([i for i in range(ndof) if i not in fixed])
+        K = K[keep][:, keep]
+        M = M[keep][:, keep]
+        shift = min(s.bending_stiffness for s in sections) / (
+            max(s.mass_per_length for s in sections) * total**4
+        )
+        lam = scipy.sparse.linalg.eigsh(
+            K, k=count, M=M, sigma=-shift, which="LM", return_eigenvectors=False
+        )
+        return np.sort(np.sqrt(np.abs(lam))) / (2.0 * math.pi)
+
+    coarse, fine = solve(elements), solve(2 * elements)
+    return fine + (fine - coarse) / 3.0
 
 
 # --------------------------------------------------------------------------------------------
@@ -200,7 +288,9 @@ def test_identical_sections_equal_uniform_beam(theory: str, top: str, bottom: st
     )
     parts = beam_frequencies(
         [BeamSection(0.3 * L, EI, RHO_A, rot, shear), BeamSection(0.7 * L, EI, RHO_A, rot, shear)],
-        top=top, bottom=bottom, count=6,
+        top=top,
+        bottom=bottom,
+        count=6,
     )
     np.testing.assert_allclose(parts, whole, rtol=1e-9)
 
@@ -212,9 +302,56 @@ def test_support_at_joint_same_as_inside_section() -> None:
     one = beam_frequencies([sec], supports=[1.2], top="clamped", bottom="free", count=5)
     two = beam_frequencies(
         [BeamSection(1.2, EI, RHO_A), BeamSection(1.8, EI, RHO_A)],
-        supports=[1.2], top="clamped", bottom="free", count=5,
+        supports=[1.2],
+        top="clamped",
+        bottom="free",
+        count=5,
     )
     np.testing.assert_allclose(two, one, rtol=1e-9)
+
+
+def test_joint_between_timoshenko_and_rayleigh_sections() -> None:
+    # Sign conventions of phi, M, V must agree between theories at a joint: a Timoshenko section
+    # with kGA -> inf joined to a Rayleigh section equals the all-Rayleigh beam (1e-7 relative:
+    # the shear correction ~EI k^2 / kGA is ~1e-9 with kGA * 1e8)
+    ray = [BeamSection(1.3, EI, RHO_A, RHO_I), BeamSection(2.1, 0.3 * EI, 0.6 * RHO_A, 0.3 * RHO_I)]
+    mixed = [BeamSection(1.3, EI, RHO_A, RHO_I, KGA * 1e8), ray[1]]
+    for top, bottom in (("clamped", "free"), ("free", "pinned"), ("pinned", "clamped")):
+        f_ray = beam_frequencies(ray, supports=[2.0], top=top, bottom=bottom, count=6)
+        f_mix = beam_frequencies(mixed, supports=[2.0], top=top, bottom=bottom, count=6)
+        np.testing.assert_allclose(f_mix, f_ray, rtol=1e-7)
+
+
+def timo_tube(length: float, od: float, idia: float, e: float = E) -> BeamSection:
+    area = math.pi / 4.0 * (od**2 - idia**2)
+    inertia = math.pi / 64.0 * (od**4 - idia**4)
+    return BeamSection(length, e * inertia, RHO * area, RHO * inertia, 0.6 * G * area * e / E)
+
+
+@pytest.mark.parametrize(
+    ("sections", "supports", "top", "bottom"),
+    [
+        # stocky collar sections of different size and modulus, support at the joint
+        ([timo_tube(0.6, 0.3, 0.1), timo_tube(1.0, 0.2, 0.0, 0.5 * E)], [0.6], "clamped", "free"),
+        # three sections, support inside a section, free top
+        (
+            [timo_tube(0.4, 0.25, 0.05), timo_tube(0.8, 0.35, 0.2), timo_tube(0.5, 0.2, 0.1)],
+            [1.0],
+            "free",
+            "pinned",
+        ),
+    ],
+)
+def test_timoshenko_multi_section_against_finite_elements(sections, supports, top, bottom):
+    # Timoshenko joints and supports between different sections, with modes past the cut-off
+    # frequency. Extrapolated FE (1000/2000 elements) error is ~1e-7 here; 1e-6 relative.
+    f = beam_frequencies(sections, supports=supports, top=top, bottom=bottom, count=12)
+    fe = fe_timoshenko_frequencies(sections, supports, top, bottom, 12, 1000)
+    cutoff = min(math.sqrt(s.shear_stiffness / s.rotary_inertia) for s in sections) / (2 * math.pi)
+    assert f[-1] > cutoff
+    rigid = fe < 1e-4 * fe[-1]
+    assert np.array_equal(f == 0.0, rigid)
+    np.testing.assert_allclose(f[~rigid], fe[~rigid], rtol=1e-6)
 
 
 # --------------------------------------------------------------------------------------------
@@ -275,22 +412,29 @@ def beams(draw):
     return secs, supports, top, bottom
 
 
-@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(
+    max_examples=40,
+    deadline=None,
+    derandomize=True,
+    database=None,
+    suppress_health_check=[HealthCheck.too_slow],
+)
 @given(beams())
 def test_no_root_missed_against_finite_elements(case) -> None:
     secs, supports, top, bottom = case
     count = 6
     f = beam_frequencies(secs, supports=supports, top=top, bottom=bottom, count=count)
-    fe = fe_beam_frequencies(secs, supports, top, bottom, count, elements=240)
+    fe = fe_beam_frequencies(secs, supports, top, bottom, count, elements=120)
     assert f.shape == (count,)
-    # Rigid-body modes: exactly 0 from beam_frequencies; from FE round-off leaves
-    # omega^2 ~ eps * lambda_max, i.e. f ~ 1e-5 of the 6th frequency, so FE modes below 1e-3 of
-    # it count as rigid (elastic modes of these beams are far above). Elastic modes: 1e-5
-    # relative; the FE (h^4) error for mode 6 on 240 elements is below ~1e-7, so a larger
-    # deviation means a missed or spurious root.
-    rigid = fe < 1e-3 * fe[-1]
+    # Rigid-body modes: exactly 0 from beam_frequencies; FE round-off leaves them at ~1e-6 of
+    # the 6th frequency, elastic modes of these beams are far above 1e-4 of it.
+    rigid = fe < 1e-4 * fe[-1]
     assert np.array_equal(f == 0.0, rigid)
-    np.testing.assert_allclose(f[~rigid], fe[~rigid], rtol=1e-5)
+    # Elastic modes: 2e-5 relative. Two FE errors limit this: discretisation (h^4, ~1e-6 at
+    # mode 6 on 120 elements) and round-off ~eps * lambda_max / lambda (largest for a low first
+    # mode; finer meshes make it worse). Observed worst 7e-6 over ~400 random cases; a missed or
+    # spurious root shifts the sorted lists by a whole mode, far beyond this tolerance.
+    np.testing.assert_allclose(f[~rigid], fe[~rigid], rtol=2e-5)
 
 
 def test_invalid_supports_and_ends() -> None:

@@ -36,7 +36,9 @@ def test_rayleigh_tends_to_euler_bernoulli() -> None:
     eb = simply_supported_euler_bernoulli(L, EI, RHO_A, count=8)
     ray = simply_supported_rayleigh(L, EI, RHO_A, RHO_I * 1e-9, count=8)
     np.testing.assert_allclose(ray, eb, rtol=1e-10)
-    np.testing.assert_allclose(simply_supported_rayleigh(L, EI, RHO_A, 0.0, count=8), eb, rtol=1e-14)
+    np.testing.assert_allclose(
+        simply_supported_rayleigh(L, EI, RHO_A, 0.0, count=8), eb, rtol=1e-14
+    )
     # with real rotary inertia the Rayleigh frequencies are lower
     assert np.all(simply_supported_rayleigh(L, EI, RHO_A, RHO_I, count=8) < eb)
 

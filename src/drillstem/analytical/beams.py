@@ -209,7 +209,11 @@ def _beam_matrix(
 def _split(
     sections: Sequence[BeamSection], supports: Sequence[float]
 ) -> tuple[list[_Segment], list[bool], float, list[float]]:
-    """Split sections at supports; returns segments, support flags of interior points, L, supports."""
+    """Split sections at supports.
+
+    Returns the segments, a support flag per interior point, the total length (m) and the sorted
+    support positions (m).
+    """
     lengths = np.array([sec.length for sec in sections])
     ends = np.cumsum(lengths)
     total = float(ends[-1])
@@ -275,9 +279,11 @@ def beam_frequencies(
     Rigid-body modes (e.g. free-free, or pinned-free with no support) are returned as 0 Hz
     entries first. Elastic frequencies are zeros of the exact frequency determinant, found by a
     sign-change scan (step keeping the sum over segments of the larger of the changes of
-    ``sqrt|p1| l`` and ``sqrt|p2| l`` at most 0.05 rad), brentq refinement and a local search for close root pairs.
-    The scan starts where that summed phase is 1e-3 rad; elastic modes below are not found.
-    See ``tests/analytical/test_beams.py`` (comparison of counts with a finite-element model).
+    ``sqrt|p1| l`` and ``sqrt|p2| l`` at most 0.05 rad), brentq refinement and a local search
+    for close root pairs (pairs closer than round-off resolves come back as a double root). The
+    scan starts where ``sum((sqrt|p1| + sqrt|p2|) l)`` is 1e-3 rad; elastic modes below that
+    are not found. ``tests/analytical/test_beams.py`` checks counts and values against an
+    independent finite-element model.
     """
     secs = list(sections)
     if not secs:

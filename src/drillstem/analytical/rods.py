@@ -81,11 +81,18 @@ def _bracketed_root(logdet: LogDet, a: float, b: float, la: float, lb: float) ->
     return float(brentq(f, a, b, xtol=1e-15 * b, rtol=1e-13, maxiter=400))
 
 
+#: |det| at a dip, relative to the sample next to it, below which two roots are assumed
+_DOUBLE_ROOT_DIP = 1e-10
+
+
 def _pair_search(logdet: LogDet, a: float, b: float, sign: float, ref: float) -> list[float]:
     """Look for two close roots in [a, b] where the determinant dips without a sign change.
 
-    Minimises ``sign * det`` on [a, b]; if the minimum has the opposite sign, the determinant
-    crosses zero twice and both crossings are returned (rad/s).
+    Minimises ``sign * det`` on [a, b] (``ref`` is log|det| of the sample inside). If the minimum
+    has the opposite sign, the determinant crosses zero twice and both crossings are returned
+    (rad/s). If it keeps its sign but |det| has dropped below ``_DOUBLE_ROOT_DIP`` times the
+    sample value, the pair is closer than round-off can resolve (relative split below ~1e-7) and
+    the minimiser is returned twice as a double root.
     """
     f = _scaled_det(logdet, ref)
 
@@ -94,8 +101,11 @@ def _pair_search(logdet: LogDet, a: float, b: float, sign: float, ref: float) ->
 
     res = minimize_scalar(g, bounds=(a, b), method="bounded", options={"xatol": 1e-14 * b})
     mid = float(res.x)
-    if not (a < mid < b) or g(mid) >= 0.0:
+    if not (a < mid < b):
         return []
+    g_mid = g(mid)
+    if g_mid >= 0.0:
+        return [mid, mid] if g_mid < _DOUBLE_ROOT_DIP else []
     return [
         float(brentq(f, a, mid, xtol=1e-15 * b, rtol=1e-13, maxiter=400)),
         float(brentq(f, mid, b, xtol=1e-15 * b, rtol=1e-13, maxiter=400)),
@@ -110,7 +120,7 @@ def _scan_roots(
     count: int,
     *,
     max_phase_step: float = MAX_PHASE_STEP,
-    max_samples: int = 2_000_000,
+    max_samples: int | None = None,
 ) -> np.ndarray:
     """Lowest ``count`` zeros (rad/s) above ``omega_start`` of a determinant given as logdet.
 
@@ -118,11 +128,13 @@ def _scan_roots(
     omega with no poles and changes sign only at its zeros. ``phase(omega)`` returns an array of
     shape (segments, wavenumbers) of wave phases (rad); the scan marches upward with a step
     adapted so that the sum over segments of the largest absolute phase change between two
-    samples is at most ``max_phase_step``. Each sign
-    change is refined with brentq. Where |det| has a local minimum at a sample without a sign
-    change in the two neighbouring intervals, a bounded minimisation looks for a pair of close
-    roots that the grid could not resolve.
+    samples is at most ``max_phase_step``. Each sign change is refined with brentq. Where |det|
+    has a local minimum at a sample without a sign change in the two neighbouring intervals, a
+    bounded minimisation looks for a pair of close roots that the grid could not resolve (see
+    :func:`_pair_search`).
     """
+    if max_samples is None:
+        max_samples = 100_000 + 5_000 * count
     roots: list[float] = []
     step = float(step0)
     w1 = float(omega_start)
@@ -134,7 +146,8 @@ def _scan_roots(
         samples += 1
         if samples > max_samples:
             raise RuntimeError(
-                f"root scan gave up after {max_samples} samples with {len(roots)} roots found"
+                f"root scan gave up after {max_samples} samples with {len(roots)} of {count} "
+                "roots found (unresolvable near-degenerate roots?)"
             )
         w2 = w1 + step
         ph2 = np.asarray(phase(w2), dtype=float)
@@ -235,8 +248,8 @@ def rod_frequencies(
     free, the first returned frequency is the 0 Hz rigid-body mode.
 
     Frequencies are zeros of an exact frequency determinant located by a sign-change scan whose
-    step keeps the change of the summed phase ``sum(k_i * l_i)`` at most 0.05 rad, with a local search for
-    close root pairs (see ``tests/analytical/test_rods.py`` which checks counts).
+    step keeps the change of the summed phase ``sum(k_i * l_i)`` at most 0.05 rad, with a local
+    search for close root pairs (``tests/analytical/test_rods.py`` checks counts against FE).
     """
     secs = list(sections)
     if not secs:
