@@ -2,31 +2,10 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 
-from .._atomic import write_atomically
-
-
-def _figure(ncols: int = 1, width: float = 6.0, height: float = 6.0):
-    import matplotlib
-
-    matplotlib.use("Agg", force=False)
-    import matplotlib.pyplot as plt
-
-    fig, axes = plt.subplots(1, ncols, figsize=(width, height), squeeze=False)
-    return fig, axes[0]
-
-
-def save_figure(fig, path: str | Path | None):
-    """Save ``fig`` to ``path`` (format from the suffix) atomically, then close it."""
-    import matplotlib.pyplot as plt
-
-    if path is not None:
-        write_atomically(path, lambda p: fig.savefig(p, dpi=120, bbox_inches="tight"))
-        plt.close(fig)
-    return fig
+from .._plotting import new_figure as _figure
+from .._plotting import save_figure
 
 
 def plot_statics(result, path=None, ax=None):
@@ -121,4 +100,25 @@ def plot_campbell(diagram, path=None):
     ax.set_ylabel("frequency, Hz")
     ax.set_title(f"Campbell diagram — {diagram.case_name}")
     ax.grid(True, alpha=0.3)
+    return save_figure(fig, path)
+
+
+def plot_response(result, path=None):
+    """Bode-type plot: amplitude against rotary speed at each probe, one panel per type."""
+    kinds = [("lateral_m", "lateral orbit, m"), ("axial_m", "axial, m"),
+             ("torsional_rad", "twist, rad")]
+    present = [(k, label) for k, label in kinds
+               if any(np.any(getattr(p, k) > 0) for p in result.probes)] or kinds[:1]
+    fig, axes = _figure(len(present), 5.0 * len(present), 4.5)
+    for ax, (key, label) in zip(axes, present, strict=False):
+        for probe in result.probes:
+            values = getattr(probe, key)
+            if np.any(values > 0):
+                ax.semilogy(result.rpm, np.where(values > 0, values, np.nan),
+                            label=f"{probe.depth_m:.0f} m")
+        ax.set_xlabel("rotary speed, rpm")
+        ax.set_ylabel(label)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle(f"Forced response — {result.case_name}")
     return save_figure(fig, path)

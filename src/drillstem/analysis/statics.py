@@ -8,6 +8,7 @@ import numpy as np
 import scipy.linalg as la
 import scipy.sparse as sp
 
+from ..case.errors import CaseError
 from ..case.loader import load_case
 from ..case.model import Case
 from .system import AxialForce, StringSystem, full_system
@@ -135,6 +136,7 @@ class StaticsResult:
     bha_top_depth_m: float
     warnings: list[str] = field(default_factory=list)
     buckling_mode: tuple[np.ndarray, np.ndarray] | None = None
+    effective_tension_n: np.ndarray | None = None  # N when axial_force_n is N_diss
 
     def to_dict(self, profile: bool = False) -> dict:
         """The ``statics`` object of the JSON output (``profile`` adds N against depth)."""
@@ -155,13 +157,19 @@ class StaticsResult:
                 {"depth_m": float(d), "axial_force_n": float(n)}
                 for d, n in zip(self.depth_m, self.axial_force_n, strict=True)
             ]
+            if self.effective_tension_n is not None:
+                for row, n in zip(out["profile"], self.effective_tension_n, strict=True):
+                    row["effective_tension_n"] = float(n)
         return out
 
     def to_frame(self):
         """The axial-force profile as a pandas DataFrame (depth_m, axial_force_n)."""
         import pandas as pd
 
-        return pd.DataFrame({"depth_m": self.depth_m, "axial_force_n": self.axial_force_n})
+        frame = pd.DataFrame({"depth_m": self.depth_m, "axial_force_n": self.axial_force_n})
+        if self.effective_tension_n is not None:
+            frame["effective_tension_n"] = self.effective_tension_n
+        return frame
 
     def plot(self, path=None, ax=None):
         """Effective axial force against depth (and the buckling mode if there is one)."""
@@ -197,9 +205,18 @@ def static_state(system: StringSystem, force: AxialForce | None = None) -> Stati
             f"neutral point at {np_depth:.1f} m lies above the BHA (top at {bha_top:.1f} m): "
             "drill pipe in compression"
         )
-    if values[0] < 0:
+    if system.effective_tension(wob).top[0] < 0:
         warnings.append(
             f"WOB {wob:.0f} N exceeds the buoyed weight of the string: the top is in compression"
+        )
+    tension = system.effective_tension(wob).at_nodes()
+    dissertation = system.fluid.dissertation_load
+    hook = float(tension[0])
+    bore_pressure = _bore_pressure_at_top(system, warnings)
+    if dissertation:
+        warnings.append(
+            "bit_pressure_load: dissertation — the flow's dynamic pressures act as end loads "
+            f"(N_diss); effective tension at the top {hook:.0f} N, N_diss {values[0]:.0f} N"
         )
     if check.buckled:
         span = check.span
@@ -213,8 +230,8 @@ def static_state(system: StringSystem, force: AxialForce | None = None) -> Stati
         depth_m=depth,
         axial_force_n=values,
         neutral_point_depth_m=np_depth,
-        hook_load_n=float(values[0]),
-        true_tension_top_n=float(values[0]),  # + P_i(0) A_i(0): zero pressure without flow
+        hook_load_n=hook,
+        true_tension_top_n=hook + bore_pressure * np.pi / 4 * system.mesh.id[0] ** 2,
         axial_force_top_n=float(values[0]),
         axial_force_bit_n=float(force.bottom[-1]),
         buckled=check.buckled,
@@ -224,7 +241,23 @@ def static_state(system: StringSystem, force: AxialForce | None = None) -> Stati
         bha_top_depth_m=bha_top,
         warnings=warnings,
         buckling_mode=None if check.mode_shape is None else (check.mode_depths, check.mode_shape),
+        effective_tension_n=tension if dissertation else None,
     )
+
+
+def _bore_pressure_at_top(system: StringSystem, warnings: list[str]) -> float:
+    """P_i(0), the pressure in the bore at the top joint (Pa): 0 without flow."""
+    fluid = system.case.fluid
+    if not fluid.flow_rate or fluid.resolved_model in ("none", "added-mass"):
+        return 0.0
+    from ..hydraulics.profile import hydraulics
+
+    try:
+        result = hydraulics(system.case)
+    except CaseError as exc:
+        warnings.append(f"true tension of the top joint without the bore pressure: {exc}")
+        return 0.0
+    return float(result.inside_pressure(0.0))
 
 
 def statics(case: Case | dict | str) -> StaticsResult:

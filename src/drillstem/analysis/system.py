@@ -63,6 +63,18 @@ class StringSystem:
 
     # -- static state ---------------------------------------------------------------------------
     def axial_force(self, wob: float | None = None) -> AxialForce:
+        """The axial force of the geometric stiffness, per element (N).
+
+        The effective tension N; with ``fluid.bit_pressure_load: dissertation`` it is N_diss, N
+        less the non-hydrostatic pressures applied as end loads (MODEL.md §7).
+        """
+        force = self.effective_tension(wob)
+        if not self.fluid.dissertation_load:
+            return force
+        load_top, load_bottom = self.fluid.pressure_end_load(self.mesh)
+        return AxialForce(force.top - load_top, force.bottom - load_bottom)
+
+    def effective_tension(self, wob: float | None = None) -> AxialForce:
         """Effective axial force N(x) = −WOB + ∫ₓᴸ q ds (MODEL.md §4), per element."""
         case, mesh, fluid = self.case, self.mesh, self.fluid
         wob = case.operation.wob if wob is None else wob
@@ -85,7 +97,7 @@ class StringSystem:
 
     def buoyed_weight(self) -> float:
         """Whole string's buoyed weight (with the flow's drag), N: N(0) at zero WOB."""
-        return float(self.axial_force(0.0).top[0])
+        return float(self.effective_tension(0.0).top[0])
 
     # -- boundary conditions --------------------------------------------------------------------
     @property

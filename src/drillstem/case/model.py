@@ -358,6 +358,9 @@ class Damping(Strict):
 class BitExcitation(Strict):
     amplitude: Length
     order: Annotated[float, Field(gt=0)] = 3
+    # displacement: a sin(order ψ) imposed on a fixed bit; force: WOB a sin(order ψ) on a spring
+    # bit. None: chosen by boundary.bit.axial. A force on a fixed bit DOF is refused.
+    type: Literal["displacement", "force"] | None = None
 
 
 class BitTorqueExcitation(Strict):

@@ -167,6 +167,26 @@ def campbell_command(
         out.print(f"Campbell diagram written to {plot}")
 
 
+@app.command("hydraulics")
+def hydraulics_command(case_file: CaseArg, json_out: JsonOpt = False, plot: PlotOpt = None) -> None:
+    """Hydraulics: losses per section, bit, pump pressure, ECD; pressures against depth."""
+    from ..hydraulics.profile import hydraulics
+    from ..report.tables import hydraulics_tables
+
+    case = _load(case_file)
+    result = _run(lambda: hydraulics(case))
+    warn(result.notes)
+    if plot is not None:
+        result.plot(plot)
+    if json_out:
+        _emit_json(result.to_dict())
+        return
+    for table in hydraulics_tables(result):
+        out.print(table)
+    if plot is not None:
+        out.print(f"pressure profiles written to {plot}")
+
+
 @app.command()
 def verify() -> None:
     """Run the verification suite: FE against exact solutions; exit 1 if any is off."""

@@ -11,6 +11,7 @@ EXAMPLES = {
     "C1": "c1_analytical.yaml",
     "C2": "c2_payne.yaml",
     "C3": "c3_parametric.yaml",
+    "C6": "c6_hydraulics.yaml",
 }
 
 

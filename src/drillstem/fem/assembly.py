@@ -123,6 +123,17 @@ class FEModel:
         """∫ c NwᵀNw' ds (non-symmetric) for a per-element coefficient ``c``."""
         return self.plane(self.bending.coriolis * per_length[:, None, None])
 
+    @cached_property
+    def plane_load_pattern(self) -> np.ndarray:
+        """∫ Nw ds per element, shape (ne, 4): the consistent load of a unit distributed force."""
+        from .elements import WEIGHTS, shape_functions, shear_parameter
+
+        m = self.mesh
+        phi = (shear_parameter(m.E * m.inertia, m.ks * m.G * m.area, m.length)
+               if self.theory == "timoshenko" else np.zeros(m.n_elements))
+        sf = shape_functions(m.length, phi)
+        return np.einsum("g,egi->ei", WEIGHTS, sf.Nw) * m.length[:, None]
+
     def plane_gyroscopic_pattern(self) -> sp.csr_matrix:
         """∫ ρJ NφᵀNφ ds on one plane (kg·m²): the gyroscopic matrix per unit spin."""
         return self.plane(self.bending.polar_mass)

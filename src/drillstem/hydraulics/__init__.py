@@ -1,5 +1,35 @@
-"""Drilling hydraulics and the fluid coefficients of the fluid–structure models."""
+"""Drilling hydraulics (rheology, losses, bit, profiles) and the fluid–structure coefficients."""
 
+from .bit import BitHydraulics, bit_hydraulics, nozzle_area
 from .fluid_loads import FluidLoads, fluid_loads, hole_diameter
+from .losses import FlowSection, annulus_flow, pipe_flow
+from .profile import HydraulicsResult, case_rheology, hydraulics
+from .rheology import (
+    Rheology,
+    bingham_fit,
+    herschel_bulkley_fit,
+    power_law_fit,
+    rheology_from_parameters,
+    rheology_from_readings,
+)
 
-__all__ = ["FluidLoads", "fluid_loads", "hole_diameter"]
+__all__ = [
+    "BitHydraulics",
+    "FlowSection",
+    "FluidLoads",
+    "HydraulicsResult",
+    "Rheology",
+    "annulus_flow",
+    "bingham_fit",
+    "bit_hydraulics",
+    "case_rheology",
+    "fluid_loads",
+    "herschel_bulkley_fit",
+    "hole_diameter",
+    "hydraulics",
+    "nozzle_area",
+    "pipe_flow",
+    "power_law_fit",
+    "rheology_from_parameters",
+    "rheology_from_readings",
+]

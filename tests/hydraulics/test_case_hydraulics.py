@@ -1,0 +1,132 @@
+"""Hydraulics of a whole case: sections, profiles, totals, CLI, bad input."""
+
+import copy
+import json
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+import drillstem as ds
+from drillstem.case import read_mapping
+from drillstem.cli.main import app
+from drillstem.examples import example_path
+from drillstem.fem.sections import GRAVITY
+from drillstem.hydraulics import hydraulics
+
+SECTION_KEYS = {"where", "top_m", "bottom_m", "velocity_m_s", "reynolds", "critical_reynolds",
+                "regime", "friction_factor", "gradient_pa_m", "pressure_loss_pa"}
+
+
+@pytest.fixture
+def c6():
+    return read_mapping(example_path("C6"))
+
+
+def test_c6_sections_profiles_and_totals(c6):
+    result = hydraulics(ds.load_case(c6))
+    assert result.bit.pressure_drop_pa == pytest.approx(49.74e5, abs=0.01e5)  # CASES.md C6
+    string = [(s.top_m, s.bottom_m) for s in result.string]
+    annulus = [(s.top_m, s.bottom_m) for s in result.annulus]
+    assert string == [(0, 1500), (1500, 1700)]
+    assert annulus == [(0, 900), (900, 1500), (1500, 1700)]  # casing shoe, collar top
+    pump = result.pump_pressure_pa
+    assert pump == pytest.approx(result.string_loss_pa + result.annulus_loss_pa
+                                 + result.bit.pressure_drop_pa, rel=1e-12)
+    # at the bit the pressures differ by the bit drop; at surface P_o = 0, P_i = pump pressure
+    assert result.inside_pressure(1700.0) - result.outside_pressure(1700.0) == pytest.approx(
+        result.bit.pressure_drop_pa, rel=1e-9)
+    assert result.outside_pressure(0.0) == 0.0
+    assert result.inside_pressure(0.0) == pytest.approx(pump)
+    ecd = result.ecd(1700.0)
+    assert ecd == pytest.approx(1298 + result.annulus_loss_pa / (GRAVITY * 1700), rel=1e-12)
+    # the annulus loss is the integral of the section gradients (second route)
+    x = np.linspace(0, 1700, 17001)
+    grad = np.array([next(s.flow.gradient_pa_m for s in result.annulus
+                          if s.top_m <= xi <= s.bottom_m) for xi in x])
+    assert np.trapezoid(grad, x) == pytest.approx(result.annulus_loss_pa, rel=1e-3)
+
+
+def test_zero_flow_gives_hydrostatic_profiles(c6):
+    c6["fluid"]["flow_rate"] = 0.0
+    result = hydraulics(ds.load_case(c6))
+    assert result.pump_pressure_pa == 0.0
+    assert result.inside_pressure(1000.0) == pytest.approx(1298 * GRAVITY * 1000)
+    assert all(s.flow.gradient_pa_m == 0.0 for s in result.string + result.annulus)
+
+
+def test_power_law_model_uses_pipe_and_annulus_parameters(c6):
+    c6["fluid"]["model"] = "dynamic-power-law"
+    result = hydraulics(ds.load_case(c6))
+    assert result.law == "power-law"
+    assert result.rheology.pipe.n != result.rheology.annulus.n
+
+
+def test_rheology_given_directly(c6):
+    c6["fluid"].pop("viscometer")
+    c6["fluid"]["rheology"] = {"model": "bingham", "plastic_viscosity": "34 cP",
+                               "yield_point": 12.27}
+    result = hydraulics(ds.load_case(c6))
+    assert result.rheology.plastic_viscosity_pa_s == pytest.approx(0.034)
+    c6["fluid"]["rheology"] = {"model": "newtonian", "viscosity": 0.001}
+    c6["fluid"]["model"] = "dynamic-power-law"
+    assert hydraulics(ds.load_case(c6)).law == "power-law"
+
+
+@pytest.mark.parametrize(
+    "change, field",
+    [
+        (lambda c: c["fluid"].update(flow_rate=-0.01), "fluid.flow_rate"),
+        (lambda c: c["fluid"].update(bit_nozzles=[]), "nozzle"),
+        (lambda c: c["fluid"].update(bit_nozzles=[18, 0, 18]), "fluid.bit_nozzles"),
+        (lambda c: c["fluid"].update(viscometer={3: 8, 6: 7, 100: 32, 200: 46, 300: 58, 600: 92}),
+         "fluid.viscometer"),
+        (lambda c: c["wellbore"].update(diameter=0.2), "wellbore"),
+        (lambda c: (c["wellbore"].pop("diameter"), c["bit"].pop("diameter")), "wellbore"),
+    ],
+)
+def test_bad_hydraulic_input_names_the_field(c6, change, field):
+    change(c6)
+    with pytest.raises(ds.CaseError) as info:
+        hydraulics(ds.load_case(c6))
+    assert field in str(info.value)
+
+
+def test_hole_missing_below_the_casing_is_named(c6):
+    data = copy.deepcopy(c6)
+    data["wellbore"].pop("diameter")
+    data["bit"].pop("diameter")
+    with pytest.raises(ds.CaseError, match="between 900 and 1700 m"):
+        hydraulics(ds.load_case(data))
+
+
+def test_cli_hydraulics_json_and_plot(tmp_path):
+    runner = CliRunner()
+    plot = tmp_path / "p.png"
+    result = runner.invoke(app, ["hydraulics", str(example_path("C6")), "--json", "--plot",
+                                 str(plot)])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert set(data) == {"rheology", "sections", "bit", "pump_pressure_pa", "ecd_at_bit_kg_m3"}
+    assert set(data["rheology"]) == {"model", "yield_stress_pa", "consistency_pa_sn",
+                                     "flow_index", "plastic_viscosity_pa_s", "yield_point_pa",
+                                     "power_law"}
+    assert set(data["bit"]) == {"pressure_drop_pa", "total_flow_area_m2", "nozzle_velocity_m_s",
+                                "hydraulic_power_w", "impact_force_n"}
+    for s in data["sections"]:
+        assert set(s) == SECTION_KEYS
+    assert plot.exists()
+    table = runner.invoke(app, ["hydraulics", str(example_path("C6"))])
+    assert table.exit_code == 0 and "psi" in table.output and "gal/min" in table.output
+
+
+def test_modal_runs_unchanged_with_every_fluid_model(c6, tmp_path):
+    runner = CliRunner()
+    for model in ("none", "added-mass", "reference", "dynamic-power-law",
+                  "dynamic-herschel-bulkley"):
+        c6["fluid"]["model"] = model
+        case = tmp_path / f"{model}.json"
+        case.write_text(json.dumps(c6))
+        result = runner.invoke(app, ["modal", str(case), "--json"])
+        assert result.exit_code == 0, (model, result.output)
+        assert json.loads(result.stdout)["modes"]
