@@ -74,13 +74,15 @@ def test_default_effective_tension_flow_changes_lateral_by_about_one_percent(c6)
 @pytest.mark.parametrize("model", ["dynamic-herschel-bulkley", "dynamic-power-law"])
 def test_dissertation_bit_pressure_load(c6, model):
     """CASES.md C6: −18 ± 3 % at 0.04 m³/s; stable at 0.057, buckled at 0.07 m³/s."""
-    still = mean_lateral(modes(variant(c6, model=model, flow_rate=0.0,
-                                       bit_pressure_load="dissertation")))
+    still = mean_lateral(
+        modes(variant(c6, model=model, flow_rate=0.0, bit_pressure_load="dissertation"))
+    )
     loaded = modes(variant(c6, model=model, flow_rate=0.04, bit_pressure_load="dissertation"))
     assert not loaded.statics.buckled
     assert mean_lateral(loaded) / still - 1 == pytest.approx(-0.18, abs=0.03)
-    assert not ds.statics(variant(c6, model=model, flow_rate=0.057,
-                                  bit_pressure_load="dissertation")).buckled
+    assert not ds.statics(
+        variant(c6, model=model, flow_rate=0.057, bit_pressure_load="dissertation")
+    ).buckled
     buckled = modes(variant(c6, model=model, flow_rate=0.07, bit_pressure_load="dissertation"))
     assert buckled.statics.buckled
     assert not buckled.of_type("lateral")

@@ -87,3 +87,10 @@ def test_series_spring_of_tvs_in_torsional_stiffness():
     expected = 1 / (1 / 5e3 + 1 / body)
     # the element's own contribution is the off-diagonal entry
     assert np.isclose(-K[e, e + 1], expected, rtol=1e-12)
+
+
+def test_coinciding_forced_points_make_one_node():
+    case = _case(stabilizers=[{"depth": 47.3}, {"depth": 47.3 + 1e-9}],
+                 simulation={"probes": [47.3, 126.0]})
+    mesh = build_mesh(case)
+    assert np.all(mesh.length > 1e-3)

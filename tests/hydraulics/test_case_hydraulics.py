@@ -14,8 +14,18 @@ from drillstem.examples import example_path
 from drillstem.fem.sections import GRAVITY
 from drillstem.hydraulics import hydraulics
 
-SECTION_KEYS = {"where", "top_m", "bottom_m", "velocity_m_s", "reynolds", "critical_reynolds",
-                "regime", "friction_factor", "gradient_pa_m", "pressure_loss_pa"}
+SECTION_KEYS = {
+    "where",
+    "top_m",
+    "bottom_m",
+    "velocity_m_s",
+    "reynolds",
+    "critical_reynolds",
+    "regime",
+    "friction_factor",
+    "gradient_pa_m",
+    "pressure_loss_pa",
+}
 
 
 @pytest.fixture
@@ -31,19 +41,25 @@ def test_c6_sections_profiles_and_totals(c6):
     assert string == [(0, 1500), (1500, 1700)]
     assert annulus == [(0, 900), (900, 1500), (1500, 1700)]  # casing shoe, collar top
     pump = result.pump_pressure_pa
-    assert pump == pytest.approx(result.string_loss_pa + result.annulus_loss_pa
-                                 + result.bit.pressure_drop_pa, rel=1e-12)
+    assert pump == pytest.approx(
+        result.string_loss_pa + result.annulus_loss_pa + result.bit.pressure_drop_pa, rel=1e-12
+    )
     # at the bit the pressures differ by the bit drop; at surface P_o = 0, P_i = pump pressure
     assert result.inside_pressure(1700.0) - result.outside_pressure(1700.0) == pytest.approx(
-        result.bit.pressure_drop_pa, rel=1e-9)
+        result.bit.pressure_drop_pa, rel=1e-9
+    )
     assert result.outside_pressure(0.0) == 0.0
     assert result.inside_pressure(0.0) == pytest.approx(pump)
     ecd = result.ecd(1700.0)
     assert ecd == pytest.approx(1298 + result.annulus_loss_pa / (GRAVITY * 1700), rel=1e-12)
     # the annulus loss is the integral of the section gradients (second route)
     x = np.linspace(0, 1700, 17001)
-    grad = np.array([next(s.flow.gradient_pa_m for s in result.annulus
-                          if s.top_m <= xi <= s.bottom_m) for xi in x])
+    grad = np.array(
+        [
+            next(s.flow.gradient_pa_m for s in result.annulus if s.top_m <= xi <= s.bottom_m)
+            for xi in x
+        ]
+    )
     assert np.trapezoid(grad, x) == pytest.approx(result.annulus_loss_pa, rel=1e-3)
 
 
@@ -64,8 +80,11 @@ def test_power_law_model_uses_pipe_and_annulus_parameters(c6):
 
 def test_rheology_given_directly(c6):
     c6["fluid"].pop("viscometer")
-    c6["fluid"]["rheology"] = {"model": "bingham", "plastic_viscosity": "34 cP",
-                               "yield_point": 12.27}
+    c6["fluid"]["rheology"] = {
+        "model": "bingham",
+        "plastic_viscosity": "34 cP",
+        "yield_point": 12.27,
+    }
     result = hydraulics(ds.load_case(c6))
     assert result.rheology.plastic_viscosity_pa_s == pytest.approx(0.034)
     c6["fluid"]["rheology"] = {"model": "newtonian", "viscosity": 0.001}
@@ -79,8 +98,12 @@ def test_rheology_given_directly(c6):
         (lambda c: c["fluid"].update(flow_rate=-0.01), "fluid.flow_rate"),
         (lambda c: c["fluid"].update(bit_nozzles=[]), "nozzle"),
         (lambda c: c["fluid"].update(bit_nozzles=[18, 0, 18]), "fluid.bit_nozzles"),
-        (lambda c: c["fluid"].update(viscometer={3: 8, 6: 7, 100: 32, 200: 46, 300: 58, 600: 92}),
-         "fluid.viscometer"),
+        (
+            lambda c: c["fluid"].update(
+                viscometer={3: 8, 6: 7, 100: 32, 200: 46, 300: 58, 600: 92}
+            ),
+            "fluid.viscometer",
+        ),
         (lambda c: c["wellbore"].update(diameter=0.2), "wellbore"),
         (lambda c: (c["wellbore"].pop("diameter"), c["bit"].pop("diameter")), "wellbore"),
     ],
@@ -103,16 +126,28 @@ def test_hole_missing_below_the_casing_is_named(c6):
 def test_cli_hydraulics_json_and_plot(tmp_path):
     runner = CliRunner()
     plot = tmp_path / "p.png"
-    result = runner.invoke(app, ["hydraulics", str(example_path("C6")), "--json", "--plot",
-                                 str(plot)])
+    result = runner.invoke(
+        app, ["hydraulics", str(example_path("C6")), "--json", "--plot", str(plot)]
+    )
     assert result.exit_code == 0, result.output
     data = json.loads(result.stdout)
     assert set(data) == {"rheology", "sections", "bit", "pump_pressure_pa", "ecd_at_bit_kg_m3"}
-    assert set(data["rheology"]) == {"model", "yield_stress_pa", "consistency_pa_sn",
-                                     "flow_index", "plastic_viscosity_pa_s", "yield_point_pa",
-                                     "power_law"}
-    assert set(data["bit"]) == {"pressure_drop_pa", "total_flow_area_m2", "nozzle_velocity_m_s",
-                                "hydraulic_power_w", "impact_force_n"}
+    assert set(data["rheology"]) == {
+        "model",
+        "yield_stress_pa",
+        "consistency_pa_sn",
+        "flow_index",
+        "plastic_viscosity_pa_s",
+        "yield_point_pa",
+        "power_law",
+    }
+    assert set(data["bit"]) == {
+        "pressure_drop_pa",
+        "total_flow_area_m2",
+        "nozzle_velocity_m_s",
+        "hydraulic_power_w",
+        "impact_force_n",
+    }
     for s in data["sections"]:
         assert set(s) == SECTION_KEYS
     assert plot.exists()
@@ -122,8 +157,13 @@ def test_cli_hydraulics_json_and_plot(tmp_path):
 
 def test_modal_runs_unchanged_with_every_fluid_model(c6, tmp_path):
     runner = CliRunner()
-    for model in ("none", "added-mass", "reference", "dynamic-power-law",
-                  "dynamic-herschel-bulkley"):
+    for model in (
+        "none",
+        "added-mass",
+        "reference",
+        "dynamic-power-law",
+        "dynamic-herschel-bulkley",
+    ):
         c6["fluid"]["model"] = model
         case = tmp_path / f"{model}.json"
         case.write_text(json.dumps(c6))

@@ -103,7 +103,7 @@ def projected_least_squares(readings: dict) -> tuple[float, float, float]:
 
 
 def test_fann_constants():
-    # one constant derived from the other: exact product; 0.51127 Pa is the spec's rounding (5 digits)
+    # one constant derived from the other (exact product); 0.51127 Pa is the spec's 5-digit value
     assert FANN_STRESS_PA == pytest.approx(1.0678 * 0.4788026, rel=1e-15)
     assert FANN_STRESS_PA == pytest.approx(0.51127, rel=1e-5)
     assert FANN_SHEAR_RATE == 1.7034
@@ -175,6 +175,7 @@ LS_CASES = {
     **CASES,
     "convex": {3: 1, 6: 2, 100: 40, 200: 90, 300: 145, 600: 330},
     "bound": {3: 20, 6: 40, 100: 60, 200: 62, 300: 64, 600: 66},
+    "zero-at-3-rpm": {3: 0, 6: 1, 100: 20, 200: 33, 300: 45, 600: 80},
 }
 
 

@@ -48,8 +48,10 @@ class AssembledSystem:
             "free_dofs": int(len(self.free)),
             "nodes": int(len(self.depth_m)),
             "rpm": self.rpm,
-            "dofs": [{"node": int(n), "dof": str(d)} for n, d in zip(self.dof_node,
-                                                                     self.dof_name, strict=True)],
+            "dofs": [
+                {"node": int(n), "dof": str(d)}
+                for n, d in zip(self.dof_node, self.dof_name, strict=True)
+            ],
         }
 
 

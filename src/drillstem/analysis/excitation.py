@@ -64,15 +64,21 @@ def bit_excitation_kind(system: StringSystem) -> str | None:
     bit = system.case.boundary.bit.axial
     requested = sim.bit_excitation.type
     if bit == "free":
-        raise CaseError("simulation.bit_excitation: the bit is axially free (boundary.bit.axial); "
-                        "an excitation needs the bit on bottom: fixed or a rock spring")
+        raise CaseError(
+            "simulation.bit_excitation: the bit is axially free (boundary.bit.axial); "
+            "an excitation needs the bit on bottom: fixed or a rock spring"
+        )
     if bit == "fixed":
         if requested == "force":
-            raise CaseError("simulation.bit_excitation.type: 'force' on a fixed bit axial DOF does "
-                            "nothing; use a displacement, or boundary.bit.axial: {spring: k}")
+            raise CaseError(
+                "simulation.bit_excitation.type: 'force' on a fixed bit axial DOF does "
+                "nothing; use a displacement, or boundary.bit.axial: {spring: k}"
+            )
         return "displacement"
     assert isinstance(bit, AxialSpring)
     if requested == "displacement":
-        raise CaseError("simulation.bit_excitation.type: 'displacement' needs a fixed bit axial "
-                        "DOF; with a rock spring the excitation is the force WOB·a·sin(n ψ)")
+        raise CaseError(
+            "simulation.bit_excitation.type: 'displacement' needs a fixed bit axial "
+            "DOF; with a rock spring the excitation is the force WOB·a·sin(n ψ)"
+        )
     return "force"

@@ -105,17 +105,22 @@ def plot_campbell(diagram, path=None):
 
 def plot_response(result, path=None):
     """Bode-type plot: amplitude against rotary speed at each probe, one panel per type."""
-    kinds = [("lateral_m", "lateral orbit, m"), ("axial_m", "axial, m"),
-             ("torsional_rad", "twist, rad")]
-    present = [(k, label) for k, label in kinds
-               if any(np.any(getattr(p, k) > 0) for p in result.probes)] or kinds[:1]
+    kinds = [
+        ("lateral_m", "lateral orbit, m"),
+        ("axial_m", "axial, m"),
+        ("torsional_rad", "twist, rad"),
+    ]
+    present = [
+        (k, label) for k, label in kinds if any(np.any(getattr(p, k) > 0) for p in result.probes)
+    ] or kinds[:1]
     fig, axes = _figure(len(present), 5.0 * len(present), 4.5)
     for ax, (key, label) in zip(axes, present, strict=False):
         for probe in result.probes:
             values = getattr(probe, key)
             if np.any(values > 0):
-                ax.semilogy(result.rpm, np.where(values > 0, values, np.nan),
-                            label=f"{probe.depth_m:.0f} m")
+                ax.semilogy(
+                    result.rpm, np.where(values > 0, values, np.nan), label=f"{probe.depth_m:.0f} m"
+                )
         ax.set_xlabel("rotary speed, rpm")
         ax.set_ylabel(label)
         ax.grid(True, which="both", alpha=0.3)

@@ -13,7 +13,7 @@ from ..case.model import Case
 from .excitation import bit_excitation_kind, has_unbalance, unbalance_amplitude
 from .modal import RPM_TO_RAD_S
 from .statics import static_state
-from .system import StringSystem, bha_system, full_system
+from .system import bha_system, full_system
 
 
 @dataclass
@@ -38,8 +38,11 @@ class ResponseResult:
         """Local maxima of each response curve: depth, rpm and response type."""
         out = []
         for probe in self.probes:
-            for kind, curve in (("lateral", probe.lateral_m), ("axial", probe.axial_m),
-                                ("torsional", probe.torsional_rad)):
+            for kind, curve in (
+                ("lateral", probe.lateral_m),
+                ("axial", probe.axial_m),
+                ("torsional", probe.torsional_rad),
+            ):
                 if not np.any(curve > 0):
                     continue
                 inner = np.flatnonzero((curve[1:-1] > curve[:-2]) & (curve[1:-1] >= curve[2:])) + 1
@@ -51,9 +54,12 @@ class ResponseResult:
         return {
             "rpm": [float(r) for r in self.rpm],
             "probes": [
-                {"depth_m": p.depth_m, "lateral_m": [float(v) for v in p.lateral_m],
-                 "axial_m": [float(v) for v in p.axial_m],
-                 "torsional_rad": [float(v) for v in p.torsional_rad]}
+                {
+                    "depth_m": p.depth_m,
+                    "lateral_m": [float(v) for v in p.lateral_m],
+                    "axial_m": [float(v) for v in p.axial_m],
+                    "torsional_rad": [float(v) for v in p.torsional_rad],
+                }
                 for p in self.probes
             ],
             "peaks": self.peaks(),
@@ -65,8 +71,15 @@ class ResponseResult:
         rows = []
         for p in self.probes:
             for i, r in enumerate(self.rpm):
-                rows.append({"depth_m": p.depth_m, "rpm": r, "lateral_m": p.lateral_m[i],
-                             "axial_m": p.axial_m[i], "torsional_rad": p.torsional_rad[i]})
+                rows.append(
+                    {
+                        "depth_m": p.depth_m,
+                        "rpm": r,
+                        "lateral_m": p.lateral_m[i],
+                        "axial_m": p.axial_m[i],
+                        "torsional_rad": p.torsional_rad[i],
+                    }
+                )
         return pd.DataFrame(rows)
 
     def plot(self, path=None):
@@ -76,7 +89,9 @@ class ResponseResult:
 
 
 def _interpolate(depths: np.ndarray, values: np.ndarray, depth: float) -> complex:
-    return complex(np.interp(depth, depths, values.real) + 1j * np.interp(depth, depths, values.imag))
+    return complex(
+        np.interp(depth, depths, values.real) + 1j * np.interp(depth, depths, values.imag)
+    )
 
 
 def _solve(K, M, D, force, nu) -> np.ndarray:
@@ -114,8 +129,9 @@ def harmonic_response(case: Case | dict | str, rpm, probes=None) -> ResponseResu
         depths.append(case.total_length)  # the bit is always a probe
     for d in depths:
         if not 0 <= d <= case.total_length:
-            raise ValueError(f"--probe: {d:g} m lies outside the string (0 to "
-                             f"{case.total_length:g} m)")
+            raise ValueError(
+                f"--probe: {d:g} m lies outside the string (0 to {case.total_length:g} m)"
+            )
     sources, warnings = [], []
     n = len(rpm)
     lateral = {d: np.zeros(n) for d in depths}
@@ -126,8 +142,10 @@ def harmonic_response(case: Case | dict | str, rpm, probes=None) -> ResponseResu
     sub = bha_system(case)
     if has_unbalance(full):
         sources.append("unbalance")
-        for system, chosen in ((sub, [d for d in depths if d >= sub.mesh.x[0] - 1e-9]),
-                               (full, [d for d in depths if d < sub.mesh.x[0] - 1e-9])):
+        for system, chosen in (
+            (sub, [d for d in depths if d >= sub.mesh.x[0] - 1e-9]),
+            (full, [d for d in depths if d < sub.mesh.x[0] - 1e-9]),
+        ):
             if not chosen:
                 continue
             cons = system.lateral_constraints(planes=2)
@@ -142,8 +160,9 @@ def harmonic_response(case: Case | dict | str, rpm, probes=None) -> ResponseResu
                 x = cons.expand(_solve(Kr, Mr, Cr + spin * Gr, f, spin)[:, None])[:, 0]
                 v, w = x[0::4], x[2::4]
                 for d in chosen:
-                    lateral[d][i] = _orbit(_interpolate(system.mesh.x, v, d),
-                                           _interpolate(system.mesh.x, w, d))
+                    lateral[d][i] = _orbit(
+                        _interpolate(system.mesh.x, v, d), _interpolate(system.mesh.x, w, d)
+                    )
     kind = bit_excitation_kind(full)
     if kind is not None:
         sources.append(f"bit axial {kind}")
@@ -185,8 +204,10 @@ def harmonic_response(case: Case | dict | str, rpm, probes=None) -> ResponseResu
             for d in depths:
                 torsion[d][i] = abs(_interpolate(full.mesh.x, x, d))
     if not sources:
-        warnings.append("no excitation: give an eccentricity, an IVS, simulation.bit_excitation "
-                        "or simulation.bit_torque_excitation (a linear model has no response "
-                        "without one)")
+        warnings.append(
+            "no excitation: give an eccentricity, an IVS, simulation.bit_excitation "
+            "or simulation.bit_torque_excitation (a linear model has no response "
+            "without one)"
+        )
     probes_out = [ProbeResponse(float(d), lateral[d], axial[d], torsion[d]) for d in depths]
     return ResponseResult(case.name, rpm, probes_out, sources, warnings + state.warnings)

@@ -129,8 +129,11 @@ class FEModel:
         from .elements import WEIGHTS, shape_functions, shear_parameter
 
         m = self.mesh
-        phi = (shear_parameter(m.E * m.inertia, m.ks * m.G * m.area, m.length)
-               if self.theory == "timoshenko" else np.zeros(m.n_elements))
+        phi = (
+            shear_parameter(m.E * m.inertia, m.ks * m.G * m.area, m.length)
+            if self.theory == "timoshenko"
+            else np.zeros(m.n_elements)
+        )
         sf = shape_functions(m.length, phi)
         return np.einsum("g,egi->ei", WEIGHTS, sf.Nw) * m.length[:, None]
 

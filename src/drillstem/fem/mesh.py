@@ -92,6 +92,15 @@ def forced_points(case: Case, extra: tuple[float, ...] = ()) -> list[float]:
     return points
 
 
+def _distinct(points: list[float]) -> list[float]:
+    """Sorted points with those closer than the node tolerance merged."""
+    out: list[float] = []
+    for p in points:
+        if not out or p - out[-1] > _TOL:
+            out.append(p)
+    return out
+
+
 def build_mesh(
     case: Case,
     *,
@@ -120,7 +129,7 @@ def build_mesh(
             start = end
             continue
         a = max(start, top)
-        inside = sorted(p for p in points if a + _TOL < p < end - _TOL)
+        inside = _distinct(sorted(p for p in points if a + _TOL < p < end - _TOL))
         if component.kind in SINGLE_ELEMENT_TOOLS:
             if inside:
                 raise CaseError(
@@ -151,6 +160,7 @@ def build_mesh(
     x = np.array(xs)
     comp_arr = np.array(comp, dtype=int)
     ne = len(comp_arr)
+
     def per_element(values) -> np.ndarray:
         return np.asarray(values, dtype=float)[comp_arr]
 

@@ -61,8 +61,12 @@ class FluidLoads:
         a_i = np.pi / 4 * mesh.id**2
         a_o = np.pi / 4 * mesh.od**2
         start = np.zeros(1)
-        inner = self.inner_top - np.concatenate([start, np.cumsum(self.pipe_gradient * mesh.length)])
-        outer = self.outer_top + np.concatenate([start, np.cumsum(self.annular_gradient * mesh.length)])
+        inner = self.inner_top - np.concatenate(
+            [start, np.cumsum(self.pipe_gradient * mesh.length)]
+        )
+        outer = self.outer_top + np.concatenate(
+            [start, np.cumsum(self.annular_gradient * mesh.length)]
+        )
         top = inner[:-1] * a_i - outer[:-1] * a_o
         bottom = inner[1:] * a_i - outer[1:] * a_o
         return top, bottom
@@ -114,8 +118,10 @@ def fluid_loads(case: Case, mesh: Mesh) -> FluidLoads:
     if dissertation and fluid.flow_rate is None:
         raise _needs_flow_model(model)
     if not confined and (fluid.flow_rate or model != "reference"):
-        raise CaseError("wellbore.diameter: the flowing fluid models need the hole diameter "
-                        "(wellbore.diameter, bit.diameter or a casing)")
+        raise CaseError(
+            "wellbore.diameter: the flowing fluid models need the hole diameter "
+            "(wellbore.diameter, bit.diameter or a casing)"
+        )
     a_ann = np.pi / 4 * (dh**2 - od**2) if confined else np.zeros(ne)
     if fluid.annular_velocity is not None:
         u_o = np.full(ne, fluid.annular_velocity)
@@ -131,8 +137,21 @@ def fluid_loads(case: Case, mesh: Mesh) -> FluidLoads:
     if not dissertation:
         return loads
     inner_top, outer_top, bit, pipe_gradient = _pressures(case, mesh, g_f)
-    return FluidLoads(rho, added, softening, coriolis, viscous, f_ann, g_f, chi, True,
-                      pipe_gradient, inner_top, outer_top, bit)
+    return FluidLoads(
+        rho,
+        added,
+        softening,
+        coriolis,
+        viscous,
+        f_ann,
+        g_f,
+        chi,
+        True,
+        pipe_gradient,
+        inner_top,
+        outer_top,
+        bit,
+    )
 
 
 def _annular_terms(case: Case, mesh: Mesh, dh: np.ndarray, u_o: np.ndarray):
@@ -187,10 +206,13 @@ def _pressures(case: Case, mesh: Mesh, annular_gradient: np.ndarray):
     elif fluid.bit_nozzles is not None:
         area = nozzle_area(fluid.bit_nozzles)
     else:
-        raise CaseError("fluid.bit_nozzles: the dissertation bit-pressure load needs the nozzles "
-                        "(32nds of an inch) or fluid.total_flow_area")
-    bit = bit_hydraulics(fluid.flow_rate, fluid.density, area,
-                         fluid.discharge_coefficient).pressure_drop_pa
+        raise CaseError(
+            "fluid.bit_nozzles: the dissertation bit-pressure load needs the nozzles "
+            "(32nds of an inch) or fluid.total_flow_area"
+        )
+    bit = bit_hydraulics(
+        fluid.flow_rate, fluid.density, area, fluid.discharge_coefficient
+    ).pressure_drop_pa
     dh = hole_diameter(case, mesh.element_midpoints)
     pipe_gradient = _gradients(case, mesh, dh, inside=True)
     full = mesh if mesh.x[0] <= 0 else build_mesh(case)

@@ -13,6 +13,7 @@ from .bit import BitHydraulics, bit_hydraulics, nozzle_area
 from .losses import FlowSection, annulus_flow, pipe_flow
 from .rheology import Rheology, rheology_from_parameters, rheology_from_readings
 
+
 def case_rheology(case: Case) -> tuple[Rheology, str]:
     """The rheology of the case's fluid and the loss law it goes with.
 
@@ -50,7 +51,9 @@ def hole_intervals(case: Case) -> list[tuple[float, float, float]]:
     """(top, bottom, hole diameter) intervals from surface to the bit, m; error where none."""
     open_hole = case.wellbore.diameter or case.bit.diameter
     total = case.total_length
-    cuts = sorted({0.0, total, *[c.shoe_depth for c in case.wellbore.casing if c.shoe_depth < total]})
+    cuts = sorted(
+        {0.0, total, *[c.shoe_depth for c in case.wellbore.casing if c.shoe_depth < total]}
+    )
     out = []
     for top, bottom in zip(cuts[:-1], cuts[1:], strict=True):
         mid = 0.5 * (top + bottom)
@@ -133,8 +136,11 @@ class HydraulicsResult:
     @property
     def pump_pressure_pa(self) -> float:
         """Standpipe pressure: string, bit, annulus and surface losses (Eq. 97), Pa."""
-        return self.string_loss_pa + self.bit.pressure_drop_pa + self.annulus_loss_pa + (
-            self.surface_loss_pa
+        return (
+            self.string_loss_pa
+            + self.bit.pressure_drop_pa
+            + self.annulus_loss_pa
+            + (self.surface_loss_pa)
         )
 
     def string_loss_to(self, depth) -> np.ndarray:
@@ -196,12 +202,20 @@ def hydraulics(case: Case) -> HydraulicsResult:
         bottom = top + comp.length
         if comp.id <= 0:
             raise CaseError(f"string[{i}].id: 0 m — a solid component leaves no bore for the flow")
-        string.append(HydraulicSection("string", top, bottom, pipe_flow(rheology, q, comp.id, rho,
-                                                                       law), comp.id))
+        string.append(
+            HydraulicSection(
+                "string", top, bottom, pipe_flow(rheology, q, comp.id, rho, law), comp.id
+            )
+        )
         top = bottom
     annulus = []
-    bounds = sorted({0.0, *np.cumsum([c.length for c in case.string]).tolist(),
-                     *[a for a, _, _ in hole_intervals(case)]})
+    bounds = sorted(
+        {
+            0.0,
+            *np.cumsum([c.length for c in case.string]).tolist(),
+            *[a for a, _, _ in hole_intervals(case)],
+        }
+    )
     holes = hole_intervals(case)
     for a, b in zip(bounds[:-1], bounds[1:], strict=True):
         mid = 0.5 * (a + b)
@@ -212,20 +226,36 @@ def hydraulics(case: Case) -> HydraulicsResult:
                 f"wellbore: hole diameter {hole:g} m at {mid:.1f} m is not larger than the "
                 f"string OD {od:g} m"
             )
-        annulus.append(HydraulicSection("annulus", a, b, annulus_flow(rheology, q, hole, od, rho,
-                                                                      law), hole, od))
+        annulus.append(
+            HydraulicSection(
+                "annulus", a, b, annulus_flow(rheology, q, hole, od, rho, law), hole, od
+            )
+        )
     if fluid.total_flow_area is not None:
         area = fluid.total_flow_area
     elif fluid.bit_nozzles is not None:
         area = nozzle_area(fluid.bit_nozzles)
     else:
-        raise CaseError("fluid.bit_nozzles: hydraulics need the nozzles (32nds of an inch) or "
-                        "fluid.total_flow_area")
+        raise CaseError(
+            "fluid.bit_nozzles: hydraulics need the nozzles (32nds of an inch) or "
+            "fluid.total_flow_area"
+        )
     bit = bit_hydraulics(q, rho, area, fluid.discharge_coefficient)
     notes = list(rheology.notes)
     notes.append("the jet reaction at the bit is left out of the static state")
-    return HydraulicsResult(case.name, rheology, law, q, rho, string, annulus, bit,
-                            fluid.surface_pressure_loss, case.total_length, notes)
+    return HydraulicsResult(
+        case.name,
+        rheology,
+        law,
+        q,
+        rho,
+        string,
+        annulus,
+        bit,
+        fluid.surface_pressure_loss,
+        case.total_length,
+        notes,
+    )
 
 
 def _component_at(case: Case, depth: float):

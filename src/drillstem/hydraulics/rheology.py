@@ -276,8 +276,9 @@ def _hb_least_squares(rpm: np.ndarray, dial: np.ndarray) -> tuple[float, float, 
         )
     rate, stress = _stress_and_rate(rpm, dial)
     guess_y = 0.5 * float(stress[0])
-    k0, n0 = _log_fit(rate, stress, guess_y)
-    n0 = min(max(n0, 0.05), 5.0)
+    above = stress > guess_y  # all but a zero lowest reading
+    k0, n0 = _log_fit(rate[above], stress[above], guess_y)
+    k0, n0 = max(k0, 1e-12), min(max(n0, 0.05), 5.0)
 
     def residual(x: np.ndarray) -> np.ndarray:
         return x[0] + x[1] * rate**x[2] - stress
@@ -288,10 +289,10 @@ def _hb_least_squares(rpm: np.ndarray, dial: np.ndarray) -> tuple[float, float, 
 
     fit = least_squares(
         residual,
-        x0=[guess_y, max(k0, 1e-12), n0],
+        x0=[guess_y, k0, n0],
         jac=jacobian,
         bounds=([0.0, 1e-300, 1e-6], [np.inf, np.inf, np.inf]),
-        x_scale=[float(stress[-1]), max(k0, 1e-12), 1.0],
+        x_scale=[float(stress[-1]), k0, 1.0],
         method="trf",
         ftol=1e-15,
         xtol=1e-15,

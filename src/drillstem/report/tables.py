@@ -202,20 +202,43 @@ def hydraulics_tables(result) -> list[Table]:
             rheo.add_row(label, f"{value:.4g} {unit}".strip())
     if r.pipe is not None:
         rheo.add_row("power law, pipe n / K", f"{r.pipe.n:.4f} / {r.pipe.k_pa_sn:.4g} Pa·sⁿ")
-        rheo.add_row("power law, annulus n / K",
-                     f"{r.annulus.n:.4f} / {r.annulus.k_pa_sn:.4g} Pa·sⁿ")
-    sections = Table(title=f"sections at {result.flow_rate:.4g} m³/s "
-                           f"({result.flow_rate / GPM:.0f} gal/min), {result.density:.0f} kg/m³ "
-                           f"({result.density / PPG:.2f} lb/gal)")
-    for col in ("where", "top m", "bottom m", "V m/s", "Re", "Re crit", "regime", "f",
-                "dP/dx Pa/m", "loss bar", "loss psi"):
+        rheo.add_row(
+            "power law, annulus n / K", f"{r.annulus.n:.4f} / {r.annulus.k_pa_sn:.4g} Pa·sⁿ"
+        )
+    sections = Table(
+        title=f"sections at {result.flow_rate:.4g} m³/s "
+        f"({result.flow_rate / GPM:.0f} gal/min), {result.density:.0f} kg/m³ "
+        f"({result.density / PPG:.2f} lb/gal)"
+    )
+    for col in (
+        "where",
+        "top m",
+        "bottom m",
+        "V m/s",
+        "Re",
+        "Re crit",
+        "regime",
+        "f",
+        "dP/dx Pa/m",
+        "loss bar",
+        "loss psi",
+    ):
         sections.add_column(col, justify="left" if col in ("where", "regime") else "right")
     for s in result.string + result.annulus:
         f = s.flow
-        sections.add_row(s.where, f"{s.top_m:.1f}", f"{s.bottom_m:.1f}", f"{f.velocity_m_s:.3f}",
-                         f"{f.reynolds:.0f}", f"{f.critical_reynolds:.0f}", f.regime,
-                         f"{f.friction_factor:.5f}", f"{f.gradient_pa_m:.1f}",
-                         f"{s.pressure_loss_pa / 1e5:.2f}", f"{s.pressure_loss_pa / PSI:.0f}")
+        sections.add_row(
+            s.where,
+            f"{s.top_m:.1f}",
+            f"{s.bottom_m:.1f}",
+            f"{f.velocity_m_s:.3f}",
+            f"{f.reynolds:.0f}",
+            f"{f.critical_reynolds:.0f}",
+            f.regime,
+            f"{f.friction_factor:.5f}",
+            f"{f.gradient_pa_m:.1f}",
+            f"{s.pressure_loss_pa / 1e5:.2f}",
+            f"{s.pressure_loss_pa / PSI:.0f}",
+        )
     totals = Table(title="totals")
     totals.add_column("quantity")
     totals.add_column("SI", justify="right")
@@ -229,14 +252,26 @@ def hydraulics_tables(result) -> list[Table]:
     ]
     for label, value, _ in rows:
         totals.add_row(label, f"{value / 1e5:.2f} bar", f"{value / PSI:.0f} psi")
-    totals.add_row("total flow area", f"{bit.total_flow_area_m2 * 1e4:.3f} cm²",
-                   f"{bit.total_flow_area_m2 / 0.0254**2:.4f} in²")
-    totals.add_row("nozzle velocity", f"{bit.nozzle_velocity_m_s:.1f} m/s",
-                   f"{bit.nozzle_velocity_m_s / 0.3048:.0f} ft/s")
-    totals.add_row("hydraulic power", f"{bit.hydraulic_power_w / 1e3:.1f} kW",
-                   f"{bit.hydraulic_power_w / 745.699872:.0f} hp")
-    totals.add_row("jet impact force", f"{bit.impact_force_n / 1e3:.2f} kN",
-                   f"{bit.impact_force_n / 4.4482216152605:.0f} lbf")
+    totals.add_row(
+        "total flow area",
+        f"{bit.total_flow_area_m2 * 1e4:.3f} cm²",
+        f"{bit.total_flow_area_m2 / 0.0254**2:.4f} in²",
+    )
+    totals.add_row(
+        "nozzle velocity",
+        f"{bit.nozzle_velocity_m_s:.1f} m/s",
+        f"{bit.nozzle_velocity_m_s / 0.3048:.0f} ft/s",
+    )
+    totals.add_row(
+        "hydraulic power",
+        f"{bit.hydraulic_power_w / 1e3:.1f} kW",
+        f"{bit.hydraulic_power_w / 745.699872:.0f} hp",
+    )
+    totals.add_row(
+        "jet impact force",
+        f"{bit.impact_force_n / 1e3:.2f} kN",
+        f"{bit.impact_force_n / 4.4482216152605:.0f} lbf",
+    )
     ecd = float(result.ecd(result.depth_m))
     totals.add_row("ECD at the bit", f"{ecd:.1f} kg/m³", f"{ecd / PPG:.2f} lb/gal")
     return [rheo, sections, totals]
