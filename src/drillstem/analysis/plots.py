@@ -127,3 +127,20 @@ def plot_response(result, path=None):
         ax.legend(fontsize=8)
     fig.suptitle(f"Forced response — {result.case_name}")
     return save_figure(fig, path)
+
+
+def plot_simulation(result, path=None):
+    """Time series at each probe: lateral acceleration (g) and rotary speed (rpm)."""
+    fig, axes = _figure(2, 11, 4.5)
+    for probe in result.probes:
+        axes[0].plot(result.t, probe.lateral_g, lw=0.8, label=f"{probe.depth_m:.0f} m")
+        axes[1].plot(result.t, probe.rpm, lw=0.8, label=f"{probe.depth_m:.0f} m")
+    for ax in axes:
+        ax.axvline(result.summary_start_s, color="0.6", ls=":", lw=1)
+        ax.set_xlabel("time, s")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
+    axes[0].set_ylabel("lateral acceleration, g")
+    axes[1].set_ylabel("rotary speed, rpm")
+    fig.suptitle(f"{result.case_name} — {result.method}, Δt = {result.dt_s:.3g} s")
+    return save_figure(fig, path)

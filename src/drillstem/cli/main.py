@@ -187,6 +187,64 @@ def hydraulics_command(case_file: CaseArg, json_out: JsonOpt = False, plot: Plot
         out.print(f"pressure profiles written to {plot}")
 
 
+@app.command("response")
+def response_command(
+    case_file: CaseArg,
+    rpm: Annotated[str, typer.Option(help="Rotary speeds START:STOP:STEP, rpm.")] = "0:250:1",
+    probe: Annotated[
+        list[float] | None, typer.Option(help="Probe depth from the top, m (repeatable).")
+    ] = None,
+    json_out: JsonOpt = False,
+    plot: PlotOpt = None,
+) -> None:
+    """Forced (harmonic) response against rotary speed at the probes (Bode plot)."""
+    from ..analysis.response import harmonic_response
+    from ..report.tables import peaks_table
+
+    speeds = parse_range(rpm, "--rpm")
+    case = _load(case_file)
+    result = _run(lambda: harmonic_response(case, speeds, probes=probe or None))
+    warn(result.warnings)
+    if plot is not None:
+        result.plot(plot)
+    if json_out:
+        _emit_json(result.to_dict())
+        return
+    out.print(peaks_table(result))
+    if plot is not None:
+        out.print(f"response written to {plot}")
+
+
+@app.command("simulate")
+def simulate_command(
+    case_file: CaseArg,
+    out_file: Annotated[Path, typer.Option("--out", help="Time series, .csv or .parquet.")],
+    json_out: JsonOpt = False,
+    plot: PlotOpt = None,
+) -> None:
+    """Time-domain run of the case's simulation section; summaries per probe."""
+    from rich.progress import Progress
+
+    from ..analysis.simulation import simulate
+    from ..report.tables import simulation_table
+
+    case = _load(case_file)
+    if out_file.suffix.lower() not in (".csv", ".parquet"):
+        fail(f"--out: {out_file.name!r} — expected a .csv or .parquet file")
+    with Progress(console=err, transient=True, disable=not sys.stderr.isatty()) as bar:
+        task = bar.add_task("simulating", total=1.0)
+        result = _run(lambda: simulate(case, progress=lambda f: bar.update(task, completed=f)))
+    warn(result.warnings)
+    _run(lambda: result.write(out_file))
+    if plot is not None:
+        result.plot(plot)
+    if json_out:
+        _emit_json(result.to_dict())
+        return
+    out.print(simulation_table(result))
+    out.print(f"time series written to {out_file}")
+
+
 @app.command()
 def verify() -> None:
     """Run the verification suite: FE against exact solutions; exit 1 if any is off."""

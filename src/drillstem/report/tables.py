@@ -275,3 +275,47 @@ def hydraulics_tables(result) -> list[Table]:
     ecd = float(result.ecd(result.depth_m))
     totals.add_row("ECD at the bit", f"{ecd:.1f} kg/m³", f"{ecd / PPG:.2f} lb/gal")
     return [rheo, sections, totals]
+
+
+def peaks_table(result) -> Table:
+    table = Table(
+        title=f"{result.case_name}: response peaks ({', '.join(result.sources) or 'none'})"
+    )
+    for col in ("probe depth m", "type", "rpm"):
+        table.add_column(col, justify="right" if col != "type" else "left")
+    for p in result.peaks():
+        table.add_row(f"{p['depth_m']:.1f}", p["type"], f"{p['rpm']:.1f}")
+    return table
+
+
+def simulation_table(result) -> Table:
+    summary = result.to_dict()
+    table = Table(
+        title=f"{result.case_name}: {summary['method']}, Δt {summary['dt_s']:.3g} s, "
+        f"{summary['steps']} steps; summary from {result.summary_start_s:g} s"
+    )
+    for col in (
+        "probe m",
+        "lateral RMS g",
+        "class",
+        "lateral peak g",
+        "class",
+        "rpm min",
+        "rpm max",
+        "stick-slip",
+        "class",
+    ):
+        table.add_column(col, justify="right")
+    for p in summary["probes"]:
+        table.add_row(
+            f"{p['depth_m']:.1f}",
+            f"{p['lateral_rms_g']:.3f}",
+            p["lateral_rms_class"],
+            f"{p['lateral_peak_g']:.3f}",
+            p["lateral_peak_class"],
+            f"{p['rpm_min']:.1f}",
+            f"{p['rpm_max']:.1f}",
+            f"{p['stick_slip']:.2f}",
+            p["stick_slip_class"],
+        )
+    return table
