@@ -12,6 +12,8 @@ import scipy.sparse.linalg as spla
 
 DENSE_LIMIT = 400  # DOFs: below this a dense solver is faster and exact
 SHIFT = -1e-3  # (rad/s)²: a small negative shift keeps the factorisation definite
+#: Im λ / |λ| below this (damping ratio above 0.999) is an overdamped root: left out
+OSCILLATORY = float(np.sqrt(1 - 0.999**2))
 
 
 def _start_vector(n: int) -> np.ndarray:
@@ -39,7 +41,9 @@ def first_order_modes(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Eigenvalues λ = σ + iω of M ẍ + D ẋ + K x = 0 with Im λ > 0, lowest ``count`` by ω.
 
-    Returns (λ in rad/s, displacement shapes). Overdamped (real) roots are left out.
+    Returns (λ in rad/s, displacement shapes). Overdamped roots (damping ratio above 0.999,
+    no oscillation) are left out; more roots are sought until ``count`` oscillatory ones are found
+    or the system has no more.
     """
     n = K.shape[0]
     if n == 0 or count <= 0:
@@ -49,16 +53,23 @@ def first_order_modes(
     A = sp.bmat([[zero, eye], [-K, -D]], format="csc")
     B = sp.bmat([[eye, zero], [zero, M]], format="csc")
     wanted = min(2 * count + 4, 2 * n)
-    if 2 * n <= DENSE_LIMIT or wanted >= 2 * n - 2:
-        vals, vecs = la.eig(A.toarray(), B.toarray())
-    else:
-        lu = spla.splu((A - SHIFT * B).tocsc())
-        op = spla.LinearOperator((2 * n, 2 * n), matvec=lambda x: lu.solve(B @ x), dtype=float)
-        mu, vecs = spla.eigs(op, k=wanted, which="LM", v0=_start_vector(2 * n))
-        vals = SHIFT + 1.0 / mu
-    finite = np.isfinite(vals)
-    vals, vecs = vals[finite], vecs[:, finite]
-    keep = vals.imag > 1e-9 * np.maximum(np.abs(vals), 1e-12)
+    lu = spla.splu((A - SHIFT * B).tocsc()) if 2 * n > DENSE_LIMIT else None
+    while True:
+        if 2 * n <= DENSE_LIMIT or wanted >= 2 * n - 2:
+            vals, vecs = la.eig(A.toarray(), B.toarray())
+            dense = True
+        else:
+            op = spla.LinearOperator((2 * n, 2 * n), matvec=lambda x: lu.solve(B @ x), dtype=float)  # noqa: B023
+            mu, vecs = spla.eigs(op, k=wanted, which="LM", v0=_start_vector(2 * n))
+            vals = SHIFT + 1.0 / mu
+            dense = False
+        finite = np.isfinite(vals)
+        vals, vecs = vals[finite], vecs[:, finite]
+        # oscillatory roots only: overdamped (near-real) roots carry no frequency
+        keep = vals.imag > OSCILLATORY * np.maximum(np.abs(vals), 1e-300)
+        if dense or np.count_nonzero(keep) >= count or wanted >= 2 * n - 2:
+            break
+        wanted = min(2 * wanted, 2 * n)
     vals, vecs = vals[keep], vecs[:n, keep]
     order = np.argsort(vals.imag)
     return vals[order][:count], vecs[:, order][:, :count]

@@ -11,14 +11,27 @@ EXAMPLES = {
     "C1": "c1_analytical.yaml",
     "C2": "c2_payne.yaml",
     "C3": "c3_parametric.yaml",
+    "C4": "c4_tools.yaml",
+    "C4-IVS": "c4_ivs.yaml",
+    "C4-no-tool": "c4_no_tool.yaml",
+    "C4-compliant-TVS": "c4_compliant_tvs.yaml",
+    "C4-printed": "c4_printed.yaml",
+    "C5-A": "c5_well_a.yaml",
+    "C5-B": "c5_well_b.yaml",
+    "C5-C": "c5_well_c.yaml",
+    "C5-C-20kN": "c5_well_c_20kn.yaml",
     "C6": "c6_hydraulics.yaml",
+    "C8": "c8_no_tool.yaml",
+    "C8-shock-sub": "c8_shock_sub.yaml",
+    "C8-V-stab": "c8_v_stab.yaml",
+    "C8-printed": "c8_printed.yaml",
 }
 
 
 def example_path(name: str) -> Path:
     """Path of a bundled example case by name (C1, C2, …; case-insensitive) or file name."""
-    key = name.upper()
-    file = EXAMPLES.get(key) or (name if name in EXAMPLES.values() else None)
+    by_upper = {k.upper(): v for k, v in EXAMPLES.items()}
+    file = by_upper.get(name.upper()) or (name if name in EXAMPLES.values() else None)
     if file is None:
         known = ", ".join(EXAMPLES)
         raise KeyError(f"no example named {name!r}; expected one of {known}")
