@@ -20,7 +20,7 @@ from ..case.errors import CaseError
 from ..case.loader import load_case
 from ..case.model import Case
 from .excitation import bit_excitation_kind, unbalance_sources
-from .integrators import AUTO_FRACTION, Solution, central_difference_limit, integrate
+from .integrators import AUTO_FRACTION, central_difference_limit, integrate
 from .modal import RPM_TO_RAD_S
 from .statics import static_state
 from .system import StringSystem, full_system
@@ -248,7 +248,9 @@ def simulate(case: Case | dict | str, *, progress=None) -> SimulationResult:
     else:
         dt = sim.dt
     every = max(1, int(round(sim.output_interval / dt)))
-    duration = sim.duration
+    # a whole number of output intervals, the same steps for every block
+    total_steps = every * math.ceil(max(1, math.ceil(sim.duration / dt - 1e-9)) / every)
+    duration = total_steps * dt
     method = sim.method
     # 1. torsion, every step kept (it drives the other blocks)
     n_t = Kt.shape[0]
@@ -298,112 +300,143 @@ def simulate(case: Case | dict | str, *, progress=None) -> SimulationResult:
     me_elem, phase, node_me = unbalance_sources(system)
     pattern = system.fe.plane_load_pattern
     ne = system.mesh.n_elements
-    elem_idx = 2 * np.arange(ne)[:, None] + np.arange(4)[None, :]
     n_nodes = system.mesh.n_nodes
     free_l = cl_cons.free
 
-    def unbalance(t):
-        i = index(t)
-        base = float(angle(t))
-        w0, a0 = float(omega(t)), float(omega_dot(t))
-        psi_n = base + theta[i] + np.angle(node_me)
-        dpsi_n = w0 + theta_v[i]
-        ddpsi_n = a0 + theta_a[i]
-        amp_n = np.abs(node_me)
-        fv = amp_n * (dpsi_n**2 * np.cos(psi_n) + ddpsi_n * np.sin(psi_n))
-        fw = amp_n * (dpsi_n**2 * np.sin(psi_n) - ddpsi_n * np.cos(psi_n))
-        th_e = 0.5 * (theta[i][:-1] + theta[i][1:])
-        dth_e = 0.5 * (theta_v[i][:-1] + theta_v[i][1:])
-        ddth_e = 0.5 * (theta_a[i][:-1] + theta_a[i][1:])
-        psi_e = base + th_e + phase
-        dpsi_e, ddpsi_e = w0 + dth_e, a0 + ddth_e
-        pe_v = me_elem * (dpsi_e**2 * np.cos(psi_e) + ddpsi_e * np.sin(psi_e))
-        pe_w = me_elem * (dpsi_e**2 * np.sin(psi_e) - ddpsi_e * np.cos(psi_e))
-        plane_v = np.zeros(2 * n_nodes)
-        plane_w = np.zeros(2 * n_nodes)
-        np.add.at(plane_v, elem_idx.ravel(), (pattern * pe_v[:, None]).ravel())
-        np.add.at(plane_w, elem_idx.ravel(), (pattern * pe_w[:, None]).ravel())
-        plane_v[0::2] += fv
-        plane_w[0::2] += fw
-        out = np.zeros(4 * n_nodes)
-        out[0::4], out[1::4] = plane_v[0::2], plane_v[1::2]
-        out[2::4], out[3::4] = plane_w[0::2], plane_w[1::2]
-        return out[free_l]
+    # sparse maps from [element loads ρAe_c(…), node loads m e(…)] to the reduced lateral DOFs
+    n_free = len(free_l)
+    position = -np.ones(4 * n_nodes, dtype=int)
+    position[free_l] = np.arange(n_free)
+    nodes_e = np.arange(ne)[:, None] + np.arange(4)[None, :] // 2  # node of each element DOF
+    local = np.arange(4)[None, :] % 2
+    load_maps = []
+    for plane in (0, 2):
+        rows = np.concatenate(
+            [(4 * nodes_e + plane + local).ravel(), 4 * np.arange(n_nodes) + plane]
+        )
+        cols = np.concatenate([np.repeat(np.arange(ne), 4), ne + np.arange(n_nodes)])
+        vals = np.concatenate([pattern.ravel(), np.ones(n_nodes)])
+        keep = position[rows] >= 0
+        load_maps.append(
+            sp.csr_matrix(
+                (vals[keep], (position[rows[keep]], cols[keep])), shape=(n_free, ne + n_nodes)
+            )
+        )
+    node_amp, node_phase = np.abs(node_me), np.angle(node_me)
+    # only the loaded columns (eccentric elements, IVS nodes) of the two planes
+    active = np.concatenate([me_elem != 0, node_amp != 0])
+    lateral_map = sp.hstack([load_maps[0][:, active], load_maps[1][:, active]]).tocsr()
 
-    has_lateral_load = bool(np.any(me_elem) or np.any(node_me))
+    def unbalance_rows(i0: int, i1: int) -> np.ndarray:
+        """Unbalance load amplitudes of steps i0…i1−1 (columns of ``lateral_map``)."""
+        tt = t_all[i0:i1]
+        base = angle(tt)[:, None]
+        w0, a0 = omega(tt)[:, None], omega_dot(tt)[:, None]
+        th, dth, ddth = theta[i0:i1], theta_v[i0:i1], theta_a[i0:i1]
+        psi_n = base + th + node_phase
+        dpsi_n, ddpsi_n = w0 + dth, a0 + ddth
+        psi_e = base + 0.5 * (th[:, :-1] + th[:, 1:]) + phase
+        dpsi_e = w0 + 0.5 * (dth[:, :-1] + dth[:, 1:])
+        ddpsi_e = a0 + 0.5 * (ddth[:, :-1] + ddth[:, 1:])
+        cos_n, sin_n, cos_e, sin_e = np.cos(psi_n), np.sin(psi_n), np.cos(psi_e), np.sin(psi_e)
+        load_v = np.hstack(
+            [
+                me_elem * (dpsi_e**2 * cos_e + ddpsi_e * sin_e),
+                node_amp * (dpsi_n**2 * cos_n + ddpsi_n * sin_n),
+            ]
+        )
+        load_w = np.hstack(
+            [
+                me_elem * (dpsi_e**2 * sin_e - ddpsi_e * cos_e),
+                node_amp * (dpsi_n**2 * sin_n - ddpsi_n * cos_n),
+            ]
+        )
+        return np.hstack([load_v[:, active], load_w[:, active]])
+
+    has_lateral_load = bool(np.any(active))
     final = rpm * RPM_TO_RAD_S
-    lat = _piecewise_gyroscopic(
-        Ml,
-        Cl,
-        Kl,
-        G1,
-        unbalance if has_lateral_load else None,
-        omega,
-        final,
-        sim.spin_up,
-        duration,
-        dt,
-        method,
-        every,
-        progress,
-    )
-    if not has_lateral_load:
+    n_free = Kl.shape[0]
+    if has_lateral_load:
+        lat_x, lat_a = _lateral_run(
+            Ml,
+            Cl,
+            Kl,
+            G1,
+            lateral_map,
+            unbalance_rows,
+            omega,
+            final,
+            sim.spin_up,
+            dt,
+            total_steps,
+            method,
+            every,
+            progress,
+        )
+    else:
         warnings.append("no lateral excitation (no eccentricity, no IVS): lateral response is zero")
-    # 3. axial: bit excitation
+        lat_x = lat_a = np.zeros((total_steps // every + 1, n_free))
+    # 3. axial: bit excitation, the axial block driven through the fixed bit's columns (or a
+    # force on the rock spring)
     kind = bit_excitation_kind(system)
     n_a = Ka.shape[0]
-    axial_force = None
-    if kind is not None:
+    samples = total_steps // every + 1
+    if kind is None:
+        ax_x = np.zeros((samples, n_a))
+    else:
         exc = sim.bit_excitation
         bit = system.bit_node
         order = exc.order
+        theta_bit, dtheta_bit, ddtheta_bit = theta[:, bit], theta_v[:, bit], theta_a[:, bit]
         if kind == "displacement":
-            cols = [sp.csr_matrix(A)[ca_cons.free][:, [bit]].toarray()[:, 0] for A in (ka, ma, ca)]
+            cols = [sp.csr_matrix(A)[ca_cons.free][:, [bit]] for A in (ka, ma, ca)]
+            axial_map = -sp.hstack(cols).tocsr()
 
-            def axial_force(t, x, v):
-                i = index(t)
-                psi = float(angle(t)) + theta[i, bit]
-                dpsi = float(omega(t)) + theta_v[i, bit]
-                ddpsi = float(omega_dot(t)) + theta_a[i, bit]
-                s, c = math.sin(order * psi), math.cos(order * psi)
-                u = exc.amplitude * s
-                du = exc.amplitude * order * c * dpsi
-                ddu = exc.amplitude * order * (c * ddpsi - order * s * dpsi**2)
-                return -(cols[0] * u + cols[1] * ddu + cols[2] * du)
+            def axial_rows(i0, i1):
+                tt = t_all[i0:i1]
+                psi = angle(tt) + theta_bit[i0:i1]
+                dpsi = omega(tt) + dtheta_bit[i0:i1]
+                ddpsi = omega_dot(tt) + ddtheta_bit[i0:i1]
+                sn, cs = np.sin(order * psi), np.cos(order * psi)
+                u = exc.amplitude * sn
+                du = exc.amplitude * order * cs * dpsi
+                ddu = exc.amplitude * order * (cs * ddpsi - order * sn * dpsi**2)
+                return np.stack([u, ddu, du], axis=1)
         else:
             j = ca_cons.free.tolist().index(bit)
-            unit = np.zeros(n_a)
-            unit[j] = 1.0
+            axial_map = sp.csr_matrix(([1.0], ([j], [0])), shape=(n_a, 1))
 
-            def axial_force(t, x, v):
-                i = index(t)
-                psi = float(angle(t)) + theta[i, bit]
-                return unit * case.operation.wob * exc.amplitude * math.sin(order * psi)
+            def axial_rows(i0, i1):
+                psi = angle(t_all[i0:i1]) + theta_bit[i0:i1]
+                return (case.operation.wob * exc.amplitude * np.sin(order * psi))[:, None]
 
-    ax = integrate(
-        Ma,
-        Ca,
-        Ka,
-        axial_force,
-        np.zeros(n_a),
-        np.zeros(n_a),
-        duration=duration,
-        dt=dt,
-        method=method,
-        output_every=every,
-        progress=_scaled(progress, 0.8, 1.0),
-    )
+        ax_x, _ = _linear_run(
+            Ma,
+            Ca,
+            Ka,
+            axial_map,
+            axial_rows,
+            np.zeros(n_a),
+            np.zeros(n_a),
+            0,
+            total_steps,
+            dt,
+            method,
+            every,
+            _scaled(progress, 0.8, 1.0),
+        )
+    del ax_x  # axial time series are not among the outputs of MODEL.md §10
+    t = np.arange(samples) * every * dt
     # outputs at the probes (the bit always)
     depths = list(sim.probes)
     if not any(abs(d - case.total_length) < 1e-6 for d in depths):
         depths.append(case.total_length)
     nodes = _probe_nodes(system, depths)
-    t = ax.t
-    n_out = min(len(t), len(lat.t))
+    n_out = min(samples, len(lat_x), len(t_all[::every]))
     t = t[:n_out]
     pick = np.minimum(np.arange(len(t)) * every, len(t_all) - 1)
     lat_full = {}
-    for name, arr in (("x", lat.x), ("a", lat.a)):
+    for name, arr in (("x", lat_x), ("a", lat_a)):
         full = np.zeros((len(t), 4 * n_nodes))
         full[:, free_l] = arr[:n_out]
         lat_full[name] = full
@@ -440,47 +473,99 @@ def _scaled(progress, lo: float, hi: float):
     return lambda f: progress(lo + (hi - lo) * f)
 
 
-def _piecewise_gyroscopic(
-    M, C, K, G1, unbalance, omega, final, spin_up, duration, dt, method, every, progress
-) -> Solution:
-    """Integrate the lateral block with G factorised at a speed within 10 % of Ω(t).
+def _linear_run(
+    M,
+    D,
+    K,
+    load_map,
+    load_rows,
+    x0,
+    v0,
+    first_step,
+    steps,
+    dt,
+    method,
+    every,
+    progress,
+    output_dofs=None,
+):
+    """A linear block over ``steps`` steps from ``first_step`` with loads known in advance
+    (rows of ``load_rows`` mapped by ``load_map``). Returns (x, a) every ``every`` steps at
+    ``output_dofs`` (default all) and the final velocity row."""
+    cache = {"start": -1, "rows": None}
+    block = 2000  # steps of load rows computed at once (vectorised)
 
-    Segments are whole multiples of the output interval, so each restarts from a stored state.
-    """
+    def force(t, x, vel):
+        i = first_step + int(round(t / dt))
+        if (
+            not cache["start"]
+            <= i
+            < cache["start"] + len(cache["rows"] if cache["rows"] is not None else ())
+        ):
+            cache["rows"] = load_rows(i, i + block)
+            cache["start"] = i
+        return load_map @ cache["rows"][i - cache["start"]]
+
+    sol = integrate(
+        M,
+        D,
+        K,
+        force,
+        x0,
+        v0,
+        duration=steps * dt,
+        dt=dt,
+        method=method,
+        output_every=every,
+        output_dofs=output_dofs,
+        progress=progress,
+    )
+    return (sol.x, sol.a), sol.v
+
+
+def _lateral_run(
+    M,
+    C,
+    K,
+    G1,
+    load_map,
+    load_rows,
+    omega,
+    final,
+    spin_up,
+    dt,
+    total_steps,
+    method,
+    every,
+    progress,
+):
+    """The lateral block: during the ramp G is refactorised whenever Ω moves by 10 % of Ω_f and
+    the difference −(Ω(t) − Ω_seg) G₁ ẋ goes on the right-hand side (MODEL.md §10); at the final
+    speed the loads are known in advance and the block goes as a linear run."""
     n = K.shape[0]
     has_g = G1.nnz > 0 and final != 0
-    # segment boundaries: during the ramp, every time Ω moves by 10 % of Ω_f
+    ramp_steps = 0
     if has_g and spin_up > 0:
-        pieces = max(1, math.ceil(1.0 / RAMP_REFACTOR))
-        steps_ramp = max(1, round(min(spin_up, duration) / dt))
-        edges = sorted({every * round(k * steps_ramp / pieces / every) for k in range(pieces + 1)})
-    else:
-        edges = [0]
-    total_steps = max(1, math.ceil(duration / dt - 1e-9))
-    total_steps = every * math.ceil(total_steps / every)
-    edges = [e for e in edges if e < total_steps] + [total_steps]
-    xs, vs, as_, ts = [], [], [], []
+        ramp_steps = min(total_steps, every * math.ceil(round(spin_up / dt) / every))
+    pieces = max(1, math.ceil(1.0 / RAMP_REFACTOR))
+    edges = sorted({every * round(k * ramp_steps / pieces / every) for k in range(pieces + 1)})
+    xs, as_ = [], []
     x0 = np.zeros(n)
     v0 = np.zeros(n)
-    offset = 0.0
-    for k, (s0, s1) in enumerate(zip(edges[:-1], edges[1:], strict=True)):
-        t0 = s0 * dt
-        t_mid = 0.5 * (s0 + s1) * dt
-        spin = float(omega(min(t_mid, spin_up))) if spin_up > 0 else final
-        if not has_g:
-            spin = 0.0
-        D = C + spin * G1 if has_g else C
+    for s0, s1 in zip(edges[:-1], edges[1:], strict=True):
+        if s1 <= s0:
+            continue
+        spin = float(omega(0.5 * (s0 + s1) * dt))
 
-        def force(t, x, v, t0=t0, spin=spin):
-            tt = t + t0
-            f = unbalance(tt) if unbalance is not None else np.zeros(n)
-            if has_g:
-                f = f - (float(omega(tt)) - spin) * (G1 @ v)
-            return f
+        rows = load_rows(s0, s1 + 1)
+
+        def force(t, x, v, s0=s0, spin=spin, rows=rows):
+            i = int(round(t / dt))
+            return load_map @ rows[i] - (float(omega((s0 + i) * dt)) - spin) * (G1 @ v)
 
         seg = integrate(
             M,
-            D,
+            C + spin * G1,
             K,
             force,
             x0,
@@ -491,20 +576,27 @@ def _piecewise_gyroscopic(
             output_every=every,
             progress=_scaled(progress, 0.4 + 0.4 * s0 / total_steps, 0.4 + 0.4 * s1 / total_steps),
         )
-        start = 0 if k == 0 else 1
+        start = 0 if not xs else 1
         xs.append(seg.x[start:])
-        vs.append(seg.v[start:])
         as_.append(seg.a[start:])
-        ts.append(seg.t[start:] + t0)
-        x0, v0 = seg.x[-1], seg.v[-1]
-        offset = t0
-    del offset
-    return Solution(
-        np.concatenate(ts),
-        np.concatenate(xs),
-        np.concatenate(vs),
-        np.concatenate(as_),
-        dt,
-        total_steps,
-        method,
-    )
+        x0, v0 = seg.x[-1].copy(), seg.v[-1].copy()
+    if ramp_steps < total_steps:
+        (x, a), _ = _linear_run(
+            M,
+            C + (final if has_g else 0.0) * G1,
+            K,
+            load_map,
+            load_rows,
+            x0,
+            v0,
+            ramp_steps,
+            total_steps - ramp_steps,
+            dt,
+            method,
+            every,
+            _scaled(progress, 0.4 + 0.4 * ramp_steps / total_steps, 0.8),
+        )
+        start = 0 if not xs else 1
+        xs.append(x[start:])
+        as_.append(a[start:])
+    return np.concatenate(xs), np.concatenate(as_)
