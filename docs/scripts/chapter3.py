@@ -14,6 +14,7 @@ import time
 import numpy as np
 
 import drillstem as ds
+from drillstem.analysis.response import harmonic_response
 from drillstem.analysis.simulation import simulate
 from drillstem.case import read_mapping
 from drillstem.examples import example_path
@@ -41,7 +42,7 @@ def run(data: dict) -> tuple[object, float]:
     return result, time.perf_counter() - start
 
 
-def probe_rows(result) -> list[dict]:
+def probe_rows(result, spin_up: float) -> list[dict]:
     mask = result.summary_mask
     rows = []
     for probe, summary in zip(result.probes, result.to_dict()["probes"], strict=True):
@@ -50,6 +51,10 @@ def probe_rows(result) -> list[dict]:
         summary["lateral_peak_mm"] = 1e3 * float(np.max(probe.lateral_m[mask]))
         summary["torsional_acc_rms"] = float(np.sqrt(np.mean(acc**2)))
         summary["torsional_acc_peak"] = float(np.max(np.abs(acc)))
+        # twist about the static state, θ = ∫(ω − Ω) dt (trapezoid on the output grid)
+        slip = (probe.rpm - result.surface_rpm * np.minimum(result.t / spin_up, 1.0)) * np.pi / 30
+        twist = np.concatenate([[0.0], np.cumsum(0.5 * (slip[1:] + slip[:-1]) * np.diff(result.t))])
+        summary["twist_p2p_rad"] = float(np.ptp(twist[mask]))
         rows.append(summary)
     return rows
 
@@ -61,14 +66,25 @@ def line(cells) -> str:
 def statics_table() -> None:
     print("\n### Buckling status (each file's own fluid and flow)\n")
     print(line(["case", "WOB, kN", "buckled", "buckling WOB, kN", "span, m"]))
-    for name in ["C4-printed", "C4-no-tool", "C4", "C4-IVS", "C5-A", "C5-B", "C5-C",
-                 "C5-C-20kN", "C8-printed", "C8"]:
+    for name in [
+        "C4-printed",
+        "C4-no-tool",
+        "C4",
+        "C4-IVS",
+        "C5-A",
+        "C5-B",
+        "C5-C",
+        "C5-C-20kN",
+        "C8-printed",
+        "C8",
+    ]:
         state = ds.statics(example_path(name))
         wob = -state.to_dict()["axial_force_bit_n"] / 1e3
         span = state.to_dict().get("buckled_span")
         span_text = f"{span['top_m']:g}–{span['bottom_m']:g}" if span else "—"
-        print(line([name, f"{wob:g}", state.buckled, f"{state.buckling_wob_n / 1e3:.1f}",
-                    span_text]))
+        print(
+            line([name, f"{wob:g}", state.buckled, f"{state.buckling_wob_n / 1e3:.1f}", span_text])
+        )
 
 
 def undamped(name: str) -> dict:
@@ -94,66 +110,153 @@ def torsion_table() -> None:
         print(line(cells))
 
 
-def c4_table() -> None:
-    print("\n### C4 time runs (WOB 90 kN, 100 rpm)\n")
-    print(line(["run", "depth, m", "lat. RMS, g", "lat. peak, g", "lat. peak, mm", "rpm min",
-                "rpm max", "stick-slip", "tors. acc. RMS, rad/s²", "wall, s"]))
-    for label, name in C4_RUNS.items():
+COLUMNS = [
+    ("depth, m", "depth_m", "{:g}"),
+    ("lat. RMS, g", "lateral_rms_g", "{:.4f}"),
+    ("lat. peak, g", "lateral_peak_g", "{:.4f}"),
+    ("lat. peak, mm", "lateral_peak_mm", "{:.2f}"),
+    ("rpm min", "rpm_min", "{:.1f}"),
+    ("rpm max", "rpm_max", "{:.1f}"),
+    ("stick-slip", "stick_slip", "{:.2f}"),
+    ("twist p-p, rad", "twist_p2p_rad", "{:.3f}"),
+    ("tors. acc. RMS, rad/s²", "torsional_acc_rms", "{:.2f}"),
+    ("tors. acc. peak, rad/s²", "torsional_acc_peak", "{:.1f}"),
+]
+
+
+def time_runs(title: str, runs: dict, extra_probes) -> None:
+    """One 20 s run per file; ``extra_probes(data)`` gives the probes to add to the file's."""
+    print(f"\n### {title}\n")
+    print(line(["run", *(c[0] for c in COLUMNS), "wall, s"]))
+    for label, name in runs.items():
         data = case_dict(name)
-        data["simulation"]["probes"] = C4_PROBES
+        data["simulation"]["probes"] = extra_probes(data)
         result, wall = run(data)
-        for row in probe_rows(result):
-            print(line([label, f"{row['depth_m']:g}", f"{row['lateral_rms_g']:.4f}",
-                        f"{row['lateral_peak_g']:.4f}", f"{row['lateral_peak_mm']:.3f}",
-                        f"{row['rpm_min']:.1f}", f"{row['rpm_max']:.1f}",
-                        f"{row['stick_slip']:.2f}", f"{row['torsional_acc_rms']:.2f}",
-                        f"{wall:.1f}"]))
-        print(line([f"({result.method}, Δt {result.dt_s:g} s, {result.steps} steps)"]))
+        for row in probe_rows(result, data["simulation"]["spin_up"]):
+            cells = [fmt.format(row[key]) for _, key, fmt in COLUMNS]
+            print(line([label, *cells, f"{wall:.1f}"]))
+        print(f"({label}: {result.method}, Δt {result.dt_s:g} s, {result.steps} steps)")
 
 
-def c5_table() -> None:
-    print("\n### C5 time runs\n")
-    print(line(["well", "depth, m", "lat. RMS, g", "lat. peak, g", "lat. peak, mm", "rpm min",
-                "rpm max", "stick-slip", "tors. acc. RMS, rad/s²", "tors. acc. peak, rad/s²",
-                "wall, s"]))
-    for label, name in C5_RUNS.items():
+def near_bit(data: dict) -> list[float]:
+    total = ds.load_case(data).total_length
+    return [*data["simulation"]["probes"], total - NEAR_BIT]
+
+
+def tob_sensitivity() -> None:
+    """C4 without a tool: where the stick-slip of the 20 s runs comes from."""
+    print("\n### C4 no tool: torque on bit and spin-up transient\n")
+    print(line(["variant", "window, s", "rpm min / max at 540", "at the bit", "SS 540", "SS bit"]))
+
+    def no_tob(sim):
+        sim.pop("torque_on_bit")
+
+    def constant_mu(sim):
+        sim["torque_on_bit"]["static_friction"] = sim["torque_on_bit"]["dynamic_friction"]
+
+    def long_ramp(sim):
+        sim.update(duration=80.0, spin_up=20.0, summary_start=60.0)
+
+    variants = {
+        "file (μ_s 0.8, μ_d 0.5, 10 rpm)": [],
+        "no torque on bit": [no_tob],
+        "μ_s = μ_d = 0.5": [constant_mu],
+        "file law, 20 s ramp": [long_ramp],
+        "μ_s = μ_d = 0.5, 20 s ramp": [constant_mu, long_ramp],
+    }
+    for label, edits in variants.items():
+        data = case_dict("C4-no-tool")
+        for edit in edits:
+            edit(data["simulation"])
+        result, wall = run(data)
+        rows = result.to_dict()["probes"]
+        top, bit = rows[0], rows[-1]
+        window = f"{result.summary_start_s:g}–{data['simulation']['duration']:g}"
+        print(
+            line(
+                [
+                    label,
+                    window,
+                    f"{top['rpm_min']:.1f} / {top['rpm_max']:.1f}",
+                    f"{bit['rpm_min']:.1f} / {bit['rpm_max']:.1f}",
+                    f"{top['stick_slip']:.2f}",
+                    f"{bit['stick_slip']:.2f}",
+                ]
+            )
+        )
+        print(f"(wall {wall:.1f} s)")
+
+
+def well_b_steady() -> None:
+    """Well B with steady rotation (no torque on bit, 40 s ramp) against the harmonic response
+    of the full string (the BHA sub-model's pipe stub taken up to the surface)."""
+    print("\n### Well B, steady rotation at 150 rpm: lateral displacement, mm\n")
+    probes = [1490.0, 1605.0, 1615.0, 1625.0]
+    data = case_dict("C5-B")
+    data["simulation"].pop("torque_on_bit")
+    data["simulation"].update(probes=probes, duration=120.0, spin_up=40.0, summary_start=100.0)
+    result, wall = run(data)
+    data["analysis"]["bha_model"] = {"pipe_length": data["string"][0]["length"]}
+    harmonic = harmonic_response(data, np.array([150.0]), probes=probes).to_dict()["probes"]
+    print(line(["depth, m", "time run min–max (100–120 s)", "harmonic, full string"]))
+    for probe, steady in zip(result.probes, harmonic, strict=False):
+        x = 1e3 * probe.lateral_m[result.summary_mask]
+        print(
+            line(
+                [
+                    f"{probe.depth_m:g}",
+                    f"{x.min():.2f}–{x.max():.2f}",
+                    f"{1e3 * steady['lateral_m'][0]:.2f}",
+                ]
+            )
+        )
+    print(f"(wall {wall:.1f} s)")
+
+
+def critical_table() -> None:
+    """Critical speeds of Wells A and B against bit depth (drill pipe lengthened), ±10 %."""
+    print("\n### Wells A and B: critical speeds within ±10 % of the applied rpm\n")
+    print(
+        line(["well", "bit depth, m", "rpm", "torsional", "axial", "lateral (BHA)", "within 10 %"])
+    )
+    plan = [("C5-A", 215.0, d, 150.0) for d in (800.0, 1070.0, 1340.0, 1610.0, 1880.0)]
+    plan += [("C5-B", 280.0, d, 150.0) for d in (800.0, 1070.0, 1340.0, 1550.0, 1610.0, 1880.0)]
+    plan += [("C5-B", 280.0, 1612.0, 135.0)]
+    for name, bha, depth, rpm in plan:
         data = case_dict(name)
-        total = ds.load_case(data).total_length
-        data["simulation"]["probes"] = [*data["simulation"]["probes"], total - NEAR_BIT]
-        result, wall = run(data)
-        for row in probe_rows(result):
-            print(line([label, f"{row['depth_m']:g}", f"{row['lateral_rms_g']:.4f}",
-                        f"{row['lateral_peak_g']:.4f}", f"{row['lateral_peak_mm']:.3f}",
-                        f"{row['rpm_min']:.1f}", f"{row['rpm_max']:.1f}",
-                        f"{row['stick_slip']:.2f}", f"{row['torsional_acc_rms']:.2f}",
-                        f"{row['torsional_acc_peak']:.1f}", f"{wall:.1f}"]))
-
-
-def well_b_table() -> None:
-    """Well B's critical speeds at the bit depths the dissertation names (drill pipe shortened)."""
-    print("\n### Well B critical speeds at the dissertation's depths (±10 % margin)\n")
-    print(line(["bit depth, m", "rpm", "torsional critical rpm", "axial critical rpm",
-                "lateral (BHA) critical rpm", "within 10 %"]))
-    collar = 280.0
-    for depth, rpm in ((1550.0, 150.0), (1612.0, 135.0), (1630.0, 150.0)):
-        data = case_dict("C5-B")
-        data["string"][0]["length"] = depth - collar
-        data["operation"]["rpm"] = rpm
+        data.pop("simulation")  # its probes may lie below a shortened string
+        data["string"][0]["length"] = depth - bha
         result = ds.modal(data, rpm=rpm, modes_per_type=6)
         crit = {
             kind: sorted({round(c, 1) for m in result.of_type(kind) for c in m.critical_rpm})
             for kind in ("torsional", "axial", "lateral")
         }
-        near = [f"{kind} {c:g}" for kind, values in crit.items() for c in values
-                if abs(c - rpm) <= 0.1 * rpm]
-        print(line([f"{depth:g}", f"{rpm:g}", ", ".join(f"{c:g}" for c in crit["torsional"]),
-                    ", ".join(f"{c:g}" for c in crit["axial"]),
-                    ", ".join(f"{c:g}" for c in crit["lateral"]), "; ".join(near) or "none"]))
+        near = [
+            f"{kind} {c:g}"
+            for kind, values in crit.items()
+            for c in values
+            if abs(c - rpm) <= 0.1 * rpm
+        ]
+        print(
+            line(
+                [
+                    name,
+                    f"{depth:g}",
+                    f"{rpm:g}",
+                    ", ".join(f"{c:g}" for c in crit["torsional"][:4]),
+                    ", ".join(f"{c:g}" for c in crit["axial"][:3]),
+                    f"{crit['lateral'][0]:g}–{crit['lateral'][-1]:g}",
+                    "; ".join(near) or "none",
+                ]
+            )
+        )
 
 
 if __name__ == "__main__":
     statics_table()
     torsion_table()
-    well_b_table()
-    c4_table()
-    c5_table()
+    critical_table()
+    time_runs("C4 time runs (WOB 90 kN, 100 rpm)", C4_RUNS, lambda data: C4_PROBES)
+    time_runs("C5 time runs", C5_RUNS, near_bit)
+    tob_sensitivity()
+    well_b_steady()

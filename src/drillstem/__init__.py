@@ -6,7 +6,19 @@ exact solutions and published cases. SI units inside; rotary speeds in rpm at th
 
 from .analysis import assemble, campbell, modal, statics
 from .case import Case, CaseError, load_case
+from .study.sweep import critical_speeds
+from .study.vary import study
 
 __version__ = "0.1.0"
 
-__all__ = ["Case", "CaseError", "assemble", "campbell", "load_case", "modal", "statics"]
+__all__ = [
+    "Case",
+    "CaseError",
+    "assemble",
+    "campbell",
+    "critical_speeds",
+    "load_case",
+    "modal",
+    "statics",
+    "study",
+]

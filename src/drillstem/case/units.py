@@ -11,8 +11,13 @@ from pydantic import BeforeValidator
 
 @lru_cache(maxsize=1)
 def registry() -> pint.UnitRegistry:
-    """The package's unit registry (pint's defaults; ``rpm`` is revolutions per minute)."""
-    return pint.UnitRegistry()
+    """The package's unit registry (pint's defaults; ``rpm`` is revolutions per minute).
+
+    Adds the drillers' tonne of force (``"7 tonne_force"``, ``"7 tf"``: 1000 kgf).
+    """
+    ureg = pint.UnitRegistry()
+    ureg.define("tonne_force = 1000 * kilogram_force = tf")
+    return ureg
 
 
 #: dimension name -> (pint dimensionality, SI unit used inside the code, words for errors)

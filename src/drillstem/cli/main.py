@@ -245,6 +245,97 @@ def simulate_command(
     out.print(f"time series written to {out_file}")
 
 
+@app.command("critical-speeds")
+def critical_speeds_command(
+    case_file: CaseArg,
+    depths: Annotated[str | None, typer.Option(help="Bit depths START:STOP:STEP, m.")] = None,
+    workers: Annotated[int | None, typer.Option(help="Run on a local Dask cluster.")] = None,
+    scheduler: Annotated[str | None, typer.Option(help="Address of a Dask scheduler.")] = None,
+    csv: Annotated[
+        Path | None, typer.Option("--csv", help="Write the table to a CSV file.")
+    ] = None,
+    json_out: JsonOpt = False,
+    plot: PlotOpt = None,
+) -> None:
+    """Critical speeds against bit depth, and where the applied rpm is unsafe."""
+    from rich.progress import Progress
+
+    from ..report.tables import critical_speeds_table
+    from ..study.sweep import critical_speeds
+
+    if workers is not None and scheduler is not None:
+        fail("--workers and --scheduler: give one of them")
+    if workers is not None and workers < 1:
+        fail(f"--workers: {workers} — expected at least 1")
+    grid = parse_range(depths, "--depths") if depths is not None else None
+    case = _load(case_file)
+    with Progress(console=err, transient=True, disable=not sys.stderr.isatty()) as bar:
+        task = bar.add_task("critical speeds", total=1.0)
+        table = _run(
+            lambda: critical_speeds(
+                case,
+                depths=grid,
+                workers=workers,
+                scheduler=scheduler,
+                progress=lambda f: bar.update(task, completed=f),
+            )
+        )
+    warn(table.warnings)
+    failed = [r for r in table.rows if r["error"]]
+    warn([f"{r['depth_m']:g} m: {r['error']}" for r in failed])
+    if csv is not None:
+        from .._atomic import write_atomically
+
+        frame = table.to_frame()
+        write_atomically(csv, lambda p: frame.to_csv(p, index=False))
+    if plot is not None:
+        table.plot(plot)
+    if json_out:
+        _emit_json(table.to_dict())
+        return
+    out.print(critical_speeds_table(table))
+    for kind, where in table.unsafe_depths().items():
+        shown = ", ".join(f"{d:g}" for d in where) or "none"
+        out.print(f"unsafe depths ({kind}, ±{100 * table.margin:.0f} %): {shown}")
+    for target, label in ((csv, "table"), (plot, "plot")):
+        if target is not None:
+            out.print(f"{label} written to {target}")
+
+
+@app.command("study")
+def study_command(
+    case_file: CaseArg,
+    vary: Annotated[list[str], typer.Option(help="FIELD=START:STOP:STEP (repeatable).")],
+    all_lateral: Annotated[
+        bool, typer.Option("--all-lateral", help="Add the full string's lateral modes.")
+    ] = False,
+    rpm: Annotated[
+        float | None, typer.Option(help="Rotary speed, rpm (default: the case's).")
+    ] = None,
+    csv: Annotated[Path | None, typer.Option("--csv", help="Write the tidy table to CSV.")] = None,
+    json_out: JsonOpt = False,
+    plot: PlotOpt = None,
+) -> None:
+    """Parameter study: frequencies and critical speeds over a grid of case fields."""
+    from ..study.vary import study
+
+    case = _load(case_file)
+    result = _run(lambda: study(case, vary, all_lateral=all_lateral, rpm=rpm))
+    warn([f"{p['values']}: {p['error']}" for p in result.points if p["error"]])
+    frame = result.to_frame()
+    if csv is not None:
+        from .._atomic import write_atomically
+
+        write_atomically(csv, lambda p: frame.to_csv(p, index=False))
+    if plot is not None:
+        result.plot(plot)
+    if json_out:
+        _emit_json(result.to_dict())
+        return
+    first = frame[frame["mode"] == 1] if "mode" in frame else frame
+    out.print(first.to_string(index=False))
+
+
 @app.command()
 def verify() -> None:
     """Run the verification suite: FE against exact solutions; exit 1 if any is off."""

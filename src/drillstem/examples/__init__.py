@@ -21,6 +21,7 @@ EXAMPLES = {
     "C5-C": "c5_well_c.yaml",
     "C5-C-20kN": "c5_well_c_20kn.yaml",
     "C6": "c6_hydraulics.yaml",
+    "C7": "c7_performance.yaml",
     "C8": "c8_no_tool.yaml",
     "C8-shock-sub": "c8_shock_sub.yaml",
     "C8-V-stab": "c8_v_stab.yaml",

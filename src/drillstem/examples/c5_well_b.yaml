@@ -60,3 +60,8 @@ simulation:
     static_friction: 0.8
     dynamic_friction: 0.5
     decay_rpm: 10
+
+sweep:
+  depths: {start: 553, stop: 1633, step: 270}   # bit depth, diss. Fig. 3.11 (270 m steps)
+  margin: 0.1
+  mode_types: [axial, torsional, lateral]

@@ -319,3 +319,33 @@ def simulation_table(result) -> Table:
             p["stick_slip_class"],
         )
     return table
+
+
+def critical_speeds_table(table) -> Table:
+    out = Table(title=f"{table.case_name}: critical speeds against bit depth")
+    for col in (
+        "depth m",
+        "WOB kN",
+        "rpm",
+        "axial crit. rpm",
+        "torsional crit. rpm",
+        "lateral crit. rpm",
+        "unsafe",
+    ):
+        out.add_column(col, justify="right")
+    for r in table.rows:
+        cells = []
+        for kind in ("axial", "torsional", "lateral"):
+            crit = sorted(
+                {round(c, 1) for m in r["modes"] if m["type"] == kind for c in m["critical_rpm"]}
+            )
+            cells.append(", ".join(f"{c:g}" for c in crit[:4]) or "—")
+        unsafe = ", ".join(f"{u['type']} {u['critical_rpm']:.0f}" for u in r["unsafe"])
+        out.add_row(
+            f"{r['depth_m']:.0f}",
+            f"{r['wob_n'] / 1e3:.1f}",
+            f"{r['rpm']:.0f}",
+            *cells,
+            unsafe or (r["error"] or ""),
+        )
+    return out

@@ -1,1 +1,1 @@
-"""Studies built on the analyses: verification suite (sweeps and windows to come)."""
+"""Studies built on the analyses: verification suite, sweeps along the well, parameter grids."""

@@ -1,0 +1,314 @@
+"""Critical speeds along the well (MODEL.md §6): a sweep of bit depth, serial or on Dask."""
+
+from __future__ import annotations
+
+import copy
+from dataclasses import dataclass, field
+
+from ..analysis.modal import RPM_TO_RAD_S, bar_modes, bha_lateral_modes
+from ..analysis.statics import static_state
+from ..analysis.system import full_system
+from ..case.errors import CaseError
+from ..case.loader import load_case
+from ..case.model import Case
+from .schedule import schedule_values, sweep_depths
+
+MODE_TYPES = ("axial", "torsional", "lateral")
+
+
+def case_at_depth(data: dict, depth: float, wob: float, rpm: float) -> dict:
+    """The case mapping with its top-most drill pipe stretched to put the bit at ``depth``."""
+    out = copy.deepcopy(data)
+    string = out["string"]
+    total = sum(float(c["length"]) for c in string)
+    first = next((i for i, c in enumerate(string) if c["kind"] == "drill_pipe"), None)
+    if first is None:
+        if abs(depth - total) > 1e-6:
+            raise CaseError("sweep.depths: a string with no drill pipe cannot change its depth")
+    else:
+        length = float(string[first]["length"]) + depth - total
+        if length <= 0:
+            raise CaseError(
+                f"depth {depth:g} m is shallower than the BHA (the drill pipe would "
+                f"be {length:g} m)"
+            )
+        # stabilizers below the top-most drill pipe belong to the deeper string: they keep their
+        # distance from the bit (MODEL.md §1); those given in the drill pipe keep their depth
+        top_pipe_end = float(data["string"][first]["length"]) + sum(
+            float(c["length"]) for c in data["string"][:first]
+        )
+        for stab in out.get("stabilizers", []):
+            if stab.get("depth") is not None and stab["depth"] > top_pipe_end:
+                stab["distance_from_bit"] = total - stab.pop("depth")
+        string[first]["length"] = length
+    out.setdefault("operation", {})
+    out["operation"]["wob"] = float(wob)
+    out["operation"]["rpm"] = float(rpm)
+    return out
+
+
+def _si_mapping(case: Case) -> dict:
+    """The validated case as a plain mapping of SI numbers (the sweep changes lengths in it)."""
+    data = case.model_dump(exclude_none=True)
+    data.pop("sweep", None)
+    data.pop("window", None)
+    data.pop("simulation", None)
+    return data
+
+
+def _mode_dicts(modes) -> list[dict]:
+    return [
+        {"type": m.type, "frequency_hz": m.frequency_hz, "critical_rpm": list(m.critical_rpm)}
+        for m in modes
+    ]
+
+
+def bha_modes(data: dict, wob: float, rpm: float, count: int) -> list[dict] | str:
+    """Lateral BHA critical-speed modes at (WOB, rpm), or the reason there are none."""
+    case = load_case(case_at_depth(data, sum(float(c["length"]) for c in data["string"]), wob, rpm))
+    if case.bha_top_depth >= case.total_length - 1e-9:
+        return "no BHA below the drill pipe"
+    return _mode_dicts(bha_lateral_modes(case, count, rpm * RPM_TO_RAD_S))
+
+
+def analyse_point(
+    data: dict,
+    depth: float,
+    wob: float,
+    rpm: float,
+    mode_types: tuple[str, ...],
+    count: int,
+    margin: float,
+    lateral: list[dict] | str | None,
+) -> dict:
+    """One row of the table: modes and unsafe critical speeds at one bit depth."""
+    row = {
+        "depth_m": float(depth),
+        "wob_n": float(wob),
+        "rpm": float(rpm),
+        "error": None,
+        "modes": [],
+        "unsafe": [],
+    }
+    try:
+        case = load_case(case_at_depth(data, depth, wob, rpm))
+        system = full_system(case)
+        state = static_state(system)
+        orders = case.excitation_orders()
+        modes = []
+        for kind in ("axial", "torsional"):
+            if kind in mode_types:
+                modes += _mode_dicts(bar_modes(system, kind, count, orders[kind]))
+        if "lateral" in mode_types:
+            if state.buckled:
+                row["error"] = (
+                    f"buckled: buckling WOB {state.buckling_wob_n:.0f} N, span "
+                    f"{state.buckled_span[0]:.1f}–{state.buckled_span[1]:.1f} m"
+                )
+            elif isinstance(lateral, list):
+                modes += copy.deepcopy(lateral)
+        modes.sort(key=lambda m: m["frequency_hz"])
+        row["modes"] = modes
+        for m in modes:
+            for c in m["critical_rpm"]:
+                if abs(rpm - c) <= margin * c:
+                    row["unsafe"].append({"type": m["type"], "critical_rpm": c})
+    except (CaseError, ValueError) as exc:
+        row["error"] = str(exc)
+    return row
+
+
+@dataclass
+class CriticalSpeedTable:
+    """Depth × mode → critical rpm, with the unsafe depths of the applied rpm (± margin)."""
+
+    case_name: str
+    rows: list[dict]
+    margin: float
+    mode_types: tuple[str, ...]
+    warnings: list[str] = field(default_factory=list)
+
+    def to_dict(self) -> dict:
+        return {"rows": copy.deepcopy(self.rows)}
+
+    def to_frame(self):
+        """One row per depth and mode (tidy): depth_m, wob_n, rpm, type, frequency_hz,
+        critical_rpm, unsafe, error."""
+        import pandas as pd
+
+        records = []
+        for r in self.rows:
+            if not r["modes"]:
+                records.append(
+                    {
+                        "depth_m": r["depth_m"],
+                        "wob_n": r["wob_n"],
+                        "rpm": r["rpm"],
+                        "type": None,
+                        "mode": None,
+                        "frequency_hz": None,
+                        "critical_rpm": None,
+                        "unsafe": False,
+                        "error": r["error"],
+                    }
+                )
+            counters: dict[str, int] = {}
+            for m in r["modes"]:
+                counters[m["type"]] = counters.get(m["type"], 0) + 1
+                for c in m["critical_rpm"] or [None]:
+                    records.append(
+                        {
+                            "depth_m": r["depth_m"],
+                            "wob_n": r["wob_n"],
+                            "rpm": r["rpm"],
+                            "type": m["type"],
+                            "mode": counters[m["type"]],
+                            "frequency_hz": m["frequency_hz"],
+                            "critical_rpm": c,
+                            "unsafe": c is not None and abs(r["rpm"] - c) <= self.margin * c,
+                            "error": r["error"],
+                        }
+                    )
+        return pd.DataFrame(records)
+
+    def unsafe_depths(self) -> dict[str, list[float]]:
+        """Depths where the applied rpm lies within the margin of a critical one, by type."""
+        out: dict[str, list[float]] = {t: [] for t in self.mode_types}
+        for r in self.rows:
+            for u in r["unsafe"]:
+                if r["depth_m"] not in out[u["type"]]:
+                    out[u["type"]].append(r["depth_m"])
+        return out
+
+    def plot(self, path=None, rpm_limit: float | None = None):
+        from .plots import plot_critical_speeds
+
+        return plot_critical_speeds(self, path=path, rpm_limit=rpm_limit)
+
+
+def critical_speeds(
+    case,
+    depths=None,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    *,
+    threads: bool = False,
+    progress=None,
+    count: int | None = None,
+    mode_types=None,
+) -> CriticalSpeedTable:
+    """Critical speeds at each bit depth of ``case.sweep`` (or ``depths``, m).
+
+    Serial by default; ``workers`` starts a local Dask cluster (processes, or threads with
+    ``threads=True``) and ``scheduler`` uses an existing one. Results do not depend on how the
+    points are run. A point that fails is reported in its row and the others go on; an
+    interrupted run keeps the rows done so far (the rest say "interrupted").
+    """
+    case = load_case(case)
+    depth_values = sweep_depths(case, depths)
+    wobs = schedule_values(case, "wob", depth_values)
+    rpms = schedule_values(case, "rpm", depth_values)
+    sweep = case.sweep
+    margin = sweep.margin if sweep is not None else 0.1
+    types = tuple(mode_types or (sweep.mode_types if sweep is not None else MODE_TYPES))
+    count = count or case.analysis.modes_per_type
+    data = _si_mapping(case)
+    if case.source_dir is not None:
+        data = copy.deepcopy(data)
+    keys: list[tuple[float, float]] = []
+    if "lateral" in types and case.fluid.bit_pressure_load != "dissertation":
+        # the BHA sub-model does not depend on the drill-pipe length: once per (WOB, rpm)
+        # (with the dissertation's pressure load it does, and each point computes its own)
+        keys = sorted(set(zip(wobs.tolist(), rpms.tolist(), strict=True)))
+    points = [
+        (float(d), float(w), float(r)) for d, w, r in zip(depth_values, wobs, rpms, strict=True)
+    ]
+    rows, lateral = _run(
+        data, points, keys, types, count, margin, workers, scheduler, threads, progress
+    )
+    warnings = []
+    if lateral and all(isinstance(v, str) for v in lateral.values()):
+        warnings.append(f"no lateral critical speeds: {next(iter(lateral.values()))}")
+    return CriticalSpeedTable(case.name, rows, margin, types, warnings)
+
+
+def _bha_or_reason(data, wob, rpm, count):
+    try:
+        return bha_modes(data, wob, rpm, count)
+    except (CaseError, ValueError) as exc:
+        return str(exc)
+
+
+def _run(data, points, keys, types, count, margin, workers, scheduler, threads, progress):
+    """Rows of every point (and the BHA results by key), serial or on a Dask cluster."""
+    total = len(points)
+    done = 0
+    rows: list[dict | None] = [None] * total
+    lateral: dict = {}
+    try:
+        if workers is None and scheduler is None:
+            lateral = {k: _bha_or_reason(data, *k, count) for k in keys}
+            for i, (d, w, r) in enumerate(points):
+                rows[i] = analyse_point(data, d, w, r, types, count, margin, lateral.get((w, r)))
+                done += 1
+                if progress is not None:
+                    progress(done / total)
+        else:
+            from dask.distributed import Client, LocalCluster, as_completed
+
+            cluster = None
+            if scheduler is not None:
+                client = Client(scheduler)
+            else:
+                cluster = LocalCluster(
+                    n_workers=workers,
+                    threads_per_worker=1,
+                    processes=not threads,
+                    dashboard_address=None,
+                )
+                client = Client(cluster)
+            try:
+                shared = client.scatter(data, broadcast=True)
+                bha = {
+                    k: client.submit(_bha_or_reason, shared, *k, count, pure=False) for k in keys
+                }
+                futures = [
+                    client.submit(
+                        analyse_point,
+                        shared,
+                        d,
+                        w,
+                        r,
+                        types,
+                        count,
+                        margin,
+                        bha.get((w, r)),
+                        pure=False,
+                    )
+                    for d, w, r in points
+                ]
+                index = {f.key: i for i, f in enumerate(futures)}
+                for future in as_completed(futures):
+                    rows[index[future.key]] = future.result()
+                    done += 1
+                    if progress is not None:
+                        progress(done / total)
+                lateral = {k: f.result() for k, f in bha.items()}
+            finally:
+                client.close()
+                if cluster is not None:
+                    cluster.close()
+    except KeyboardInterrupt:
+        pass  # keep what is done
+    for i, r in enumerate(rows):
+        if r is None:
+            d, w, rpm = points[i]
+            rows[i] = {
+                "depth_m": d,
+                "wob_n": w,
+                "rpm": rpm,
+                "error": "interrupted",
+                "modes": [],
+                "unsafe": [],
+            }
+    return rows, lateral

@@ -1,0 +1,158 @@
+"""Parameter studies: any numeric case field varied over a grid (``drillstem study``)."""
+
+from __future__ import annotations
+
+import copy
+import itertools
+import re
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..analysis.modal import modal
+from ..case.errors import CaseError
+from ..case.loader import load_case
+from ..case.model import Case
+
+_PART = re.compile(r"^([A-Za-z_]\w*)((?:\[\d+\])*)$")
+
+
+def parse_vary(text: str) -> tuple[str, np.ndarray]:
+    """``FIELD=START:STOP:STEP`` (stop included) or ``FIELD=a,b,c`` → (field, values)."""
+    if "=" not in text:
+        raise CaseError(f"--vary: {text!r} — expected FIELD=START:STOP:STEP")
+    name, spec = text.split("=", 1)
+    try:
+        if ":" in spec:
+            start, stop, step = (float(v) for v in spec.split(":"))
+            if step <= 0 or stop < start:
+                raise ValueError
+            values = start + step * np.arange(int(np.floor((stop - start) / step + 1e-9)) + 1)
+        else:
+            values = np.array([float(v) for v in spec.split(",")])
+    except ValueError:
+        raise CaseError(
+            f"--vary: {text!r} — expected FIELD=START:STOP:STEP with STEP > 0 or FIELD=a,b,c"
+        ) from None
+    return name.strip(), values
+
+
+def set_field(data: dict, path: str, value: float) -> None:
+    """Set ``operation.wob`` or ``string[0].length`` style paths in a case mapping."""
+    target = data
+    parts = path.split(".")
+    for k, part in enumerate(parts):
+        match = _PART.match(part)
+        if match is None:
+            raise CaseError(
+                f"--vary: {path!r} is not a field path (e.g. operation.wob, string[0].length)"
+            )
+        key, indices = match.group(1), [int(i) for i in re.findall(r"\d+", match.group(2))]
+        last = k == len(parts) - 1 and not indices
+        if last:
+            if not isinstance(target, dict):
+                raise CaseError(f"--vary: {path!r} does not name a field of the case")
+            target[key] = float(value)
+            return
+        if key not in target or target[key] is None:
+            target[key] = {}
+        target = target[key]
+        for j, i in enumerate(indices):
+            if not isinstance(target, list) or i >= len(target):
+                raise CaseError(f"--vary: {path!r} — index {i} is outside {key}")
+            if k == len(parts) - 1 and j == len(indices) - 1:
+                raise CaseError(f"--vary: {path!r} names a component, not a number")
+            target = target[i]
+
+
+@dataclass
+class StudyResult:
+    case_name: str
+    fields: list[str]
+    points: list[dict]  # {"values": {field: value}, "modes": [...], "error": str|None}
+    warnings: list[str] = field(default_factory=list)
+
+    def to_frame(self):
+        """Tidy table: the varied fields, mode type, scope, mode number, frequency, critical rpm."""
+        import pandas as pd
+
+        records = []
+        for p in self.points:
+            counters: dict[tuple[str, str], int] = {}
+            if not p["modes"]:
+                records.append(
+                    {
+                        **p["values"],
+                        "type": None,
+                        "scope": None,
+                        "mode": None,
+                        "frequency_hz": None,
+                        "critical_rpm": None,
+                        "error": p["error"],
+                    }
+                )
+            for m in p["modes"]:
+                key = (m["type"], m["scope"])
+                counters[key] = counters.get(key, 0) + 1
+                records.append(
+                    {
+                        **p["values"],
+                        "type": m["type"],
+                        "scope": m["scope"],
+                        "mode": counters[key],
+                        "frequency_hz": m["frequency_hz"],
+                        "critical_rpm": m["critical_rpm"][0] if m["critical_rpm"] else None,
+                        "error": p["error"],
+                    }
+                )
+        return pd.DataFrame(records)
+
+    def to_dict(self) -> dict:
+        return {"fields": self.fields, "points": copy.deepcopy(self.points)}
+
+    def plot(self, path=None):
+        from .plots import plot_study
+
+        return plot_study(self, path=path)
+
+
+def study(
+    case: Case | dict | str,
+    varies: list[str],
+    *,
+    all_lateral: bool = False,
+    rpm: float | None = None,
+) -> StudyResult:
+    """Modes at every point of the grid of ``varies`` (``FIELD=START:STOP:STEP`` each)."""
+    case = load_case(case)
+    data = case.model_dump(exclude_none=True)
+    grids = [parse_vary(v) for v in varies]
+    if not grids:
+        raise CaseError("--vary: give at least one FIELD=START:STOP:STEP")
+    names = [g[0] for g in grids]
+    points = []
+    for combo in itertools.product(*[g[1] for g in grids]):
+        point = copy.deepcopy(data)
+        values = dict(zip(names, (float(v) for v in combo), strict=True))
+        for name, value in values.items():
+            set_field(point, name, value)
+        record = {"values": values, "modes": [], "error": None}
+        try:
+            result = modal(point, rpm=rpm, all_lateral=all_lateral)
+            record["modes"] = [
+                {
+                    "type": m.type,
+                    "scope": m.scope,
+                    "frequency_hz": m.frequency_hz,
+                    "critical_rpm": list(m.critical_rpm),
+                }
+                for m in result.modes
+            ]
+            if result.statics.buckled:
+                record["error"] = f"buckled (buckling WOB {result.statics.buckling_wob_n:.0f} N)"
+        except CaseError as exc:
+            record["error"] = "; ".join(exc.messages)
+        except ValueError as exc:
+            record["error"] = str(exc)
+        points.append(record)
+    return StudyResult(case.name, names, points)

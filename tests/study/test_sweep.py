@@ -1,0 +1,184 @@
+"""Critical speeds along the well and parameter studies (MODEL.md §6)."""
+
+import json
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+import drillstem as ds
+from drillstem.case import read_mapping
+from drillstem.cli.main import app
+from drillstem.examples import example_path
+from drillstem.study.sweep import _si_mapping, case_at_depth, critical_speeds
+from drillstem.study.vary import study
+
+ROW_KEYS = {"depth_m", "wob_n", "rpm", "error", "modes", "unsafe"}
+
+
+@pytest.fixture(scope="module")
+def well_a():
+    return ds.load_case(example_path("C5-A"))
+
+
+@pytest.fixture(scope="module")
+def serial_table(well_a):
+    return critical_speeds(well_a)
+
+
+def test_rows_equal_single_modal_runs(well_a, serial_table):
+    data = _si_mapping(well_a)
+    for row in serial_table.rows:
+        single = ds.modal(
+            ds.load_case(case_at_depth(data, row["depth_m"], row["wob_n"], row["rpm"]))
+        )
+        expected = sorted(
+            (m.type, m.frequency_hz)
+            for m in single.modes
+            if m.scope == "string" or m.type == "lateral"
+        )
+        got = sorted((m["type"], m["frequency_hz"]) for m in row["modes"])
+        assert len(got) == len(expected)
+        for (ta, fa), (tb, fb) in zip(got, expected, strict=True):
+            assert ta == tb and fa == pytest.approx(fb, rel=1e-9)  # eigen-solver round-off
+
+
+def test_depths_and_schedules(well_a, serial_table):
+    assert [r["depth_m"] for r in serial_table.rows] == [485.0, 755.0, 1025.0, 1295.0]
+    assert all(set(r) == ROW_KEYS for r in serial_table.rows)
+    # lateral (BHA) critical speeds do not change with depth at constant WOB; axial fall
+    lateral = [
+        [m["frequency_hz"] for m in r["modes"] if m["type"] == "lateral"] for r in serial_table.rows
+    ]
+    assert all(np.allclose(lateral[0], x, rtol=1e-12) for x in lateral)
+    axial = [
+        min(m["frequency_hz"] for m in r["modes"] if m["type"] == "axial")
+        for r in serial_table.rows
+    ]
+    assert np.all(np.diff(axial) < 0)
+    # the applied 150 rpm is within 10 % of the first axial critical at 1295 m
+    assert serial_table.unsafe_depths()["axial"] == [1295.0]
+
+
+def test_serial_cluster_and_threads_give_identical_tables(well_a, serial_table):
+    processes = critical_speeds(well_a, workers=2)
+    threads = critical_speeds(well_a, workers=2, threads=True)
+    assert processes.to_dict() == serial_table.to_dict()
+    assert threads.to_dict() == serial_table.to_dict()
+
+
+def test_a_failing_point_is_reported_and_the_rest_complete(well_a):
+    table = critical_speeds(well_a, depths=[100.0, 755.0, 1295.0])
+    first, *rest = table.rows
+    assert "shallower than the BHA" in first["error"] and first["modes"] == []
+    assert all(r["error"] is None and r["modes"] for r in rest)
+
+
+def test_buckled_depth_is_reported_as_buckled():
+    table = critical_speeds(example_path("C5-C"), mode_types=("axial", "lateral"))
+    assert all("buckled" in r["error"] for r in table.rows)
+    assert all(all(m["type"] == "axial" for m in r["modes"]) for r in table.rows)
+
+
+def test_wob_and_rpm_from_a_table_and_a_log(tmp_path):
+    data = read_mapping(example_path("C5-A"))
+    data["sweep"]["wob"] = {"table": [[400, 20e3], [1300, 60e3]]}
+    log = tmp_path / "plan.las"
+    log.write_text(
+        "~Version\n VERS. 2.0 :\n WRAP. NO :\n~Well\n NULL. -999.25 :\n~Curve\n"
+        " DEPT.M : depth\n RPM.rpm : surface rpm\n~ASCII\n 400 120\n 900 140\n 1300 160\n"
+    )
+    data["sweep"]["rpm"] = {"log": str(log), "curve": "RPM"}
+    table = critical_speeds(data)
+    assert [r["wob_n"] for r in table.rows] == pytest.approx(
+        [np.interp(d, [400, 1300], [20e3, 60e3]) for d in (485, 755, 1025, 1295)]
+    )
+    assert [r["rpm"] for r in table.rows] == pytest.approx(
+        [np.interp(d, [400, 900, 1300], [120, 140, 160]) for d in (485, 755, 1025, 1295)]
+    )
+
+
+def test_vary_wob_reproduces_the_c3_direction():
+    result = study(example_path("C3"), ["operation.wob=0:150000:75000"], all_lateral=True, rpm=0)
+    frame = result.to_frame()
+    first = frame[
+        (frame["type"] == "lateral") & (frame["scope"] == "string") & (frame["mode"] == 1)
+    ]
+    assert np.all(np.diff(first["frequency_hz"].to_numpy()) < 0)
+    axial = frame[(frame["type"] == "axial") & (frame["mode"] == 1)]["frequency_hz"].to_numpy()
+    assert np.all(np.abs(axial / axial[0] - 1) < 0.01)
+
+
+def test_vary_other_fields_and_bad_paths():
+    result = study(
+        example_path("C3"), ["string[0].length=500:2700:2200", "fluid.density=1000,1500"], rpm=0
+    )
+    assert len(result.points) == 4
+    with pytest.raises(ds.CaseError, match="--vary"):
+        study(example_path("C3"), ["string[9].length=1:2:1"])
+    with pytest.raises(ds.CaseError, match="--vary"):
+        study(example_path("C3"), ["operation.wob"])
+
+
+def test_cli_critical_speeds_json_csv_plot(tmp_path):
+    runner = CliRunner()
+    csv, plot = tmp_path / "cs.csv", tmp_path / "cs.png"
+    result = runner.invoke(
+        app,
+        [
+            "critical-speeds",
+            str(example_path("C5-A")),
+            "--depths",
+            "755:1295:540",
+            "--csv",
+            str(csv),
+            "--plot",
+            str(plot),
+            "--json",
+        ],
+    )
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert set(data) == {"rows"}
+    for row in data["rows"]:
+        assert set(row) == ROW_KEYS
+        for m in row["modes"]:
+            assert set(m) == {"type", "frequency_hz", "critical_rpm"}
+        for u in row["unsafe"]:
+            assert set(u) == {"type", "critical_rpm"}
+    assert [r["depth_m"] for r in data["rows"]] == [755.0, 1295.0]
+    assert csv.exists() and plot.exists()
+    both = runner.invoke(
+        app,
+        [
+            "critical-speeds",
+            str(example_path("C5-A")),
+            "--workers",
+            "2",
+            "--scheduler",
+            "tcp://x:1",
+        ],
+    )
+    assert both.exit_code == 2
+
+
+def test_cli_study(tmp_path):
+    runner = CliRunner()
+    result = runner.invoke(
+        app,
+        [
+            "study",
+            str(example_path("C3")),
+            "--vary",
+            "operation.wob=0:100000:50000",
+            "--all-lateral",
+            "--rpm",
+            "0",
+            "--csv",
+            str(tmp_path / "s.csv"),
+            "--plot",
+            str(tmp_path / "s.png"),
+        ],
+    )
+    assert result.exit_code == 0, result.output
+    assert (tmp_path / "s.csv").exists() and (tmp_path / "s.png").exists()
