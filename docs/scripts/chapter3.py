@@ -1,9 +1,11 @@
 """Reproduce the chapter-3 comparison of docs/validation.md (C4 tools, C5 wells, buckled cases).
 
 Run with ``OPENBLAS_NUM_THREADS=1 python docs/scripts/chapter3.py``; prints the tables in
-Markdown. The bundled example files are used as they are; only extra output probes are added
-(a probe selects an output node and does not change the run), and for the torsional
-frequencies the damping is removed so that the frequencies are the undamped ones.
+Markdown (about 3 minutes on two cores). The bundled example files are used as they are, with
+extra output probes (1130 and 1230 m in C4, 5 m above the bit in C5). A probe is a mesh node, so
+adding one moves a few neighbouring nodes by less than 2 m; the summaries at the files' own
+probes agree with the unmodified files to the digits printed. For the torsional frequencies the
+damping is removed (undamped frequencies); the sensitivity runs change only what they name.
 """
 
 from __future__ import annotations
@@ -196,28 +198,22 @@ def well_b_steady() -> None:
     data["simulation"].pop("torque_on_bit")
     data["simulation"].update(probes=probes, duration=120.0, spin_up=40.0, summary_start=100.0)
     result, wall = run(data)
+    stub = harmonic_response(data, np.array([150.0]), probes=probes).to_dict()["probes"]
     data["analysis"]["bha_model"] = {"pipe_length": data["string"][0]["length"]}
-    harmonic = harmonic_response(data, np.array([150.0]), probes=probes).to_dict()["probes"]
-    print(line(["depth, m", "time run min–max (100–120 s)", "harmonic, full string"]))
-    for probe, steady in zip(result.probes, harmonic, strict=False):
+    full = harmonic_response(data, np.array([150.0]), probes=probes).to_dict()["probes"]
+    print(line(["depth, m", "time run min–max (100–120 s)", "harmonic, full string", "28 m stub"]))
+    for probe, a, b in zip(result.probes, full, stub, strict=False):
         x = 1e3 * probe.lateral_m[result.summary_mask]
-        print(
-            line(
-                [
-                    f"{probe.depth_m:g}",
-                    f"{x.min():.2f}–{x.max():.2f}",
-                    f"{1e3 * steady['lateral_m'][0]:.2f}",
-                ]
-            )
-        )
+        cells = [f"{x.min():.2f}–{x.max():.2f}", f"{1e3 * a['lateral_m'][0]:.2f}"]
+        print(line([f"{probe.depth_m:g}", *cells, f"{1e3 * b['lateral_m'][0]:.2f}"]))
     print(f"(wall {wall:.1f} s)")
 
 
 def critical_table() -> None:
     """Critical speeds of Wells A and B against bit depth (drill pipe lengthened), ±10 %."""
-    print("\n### Wells A and B: critical speeds within ±10 % of the applied rpm\n")
+    print("\n### Wells A and B: nearest critical speeds (order 1)\n")
     print(
-        line(["well", "bit depth, m", "rpm", "torsional", "axial", "lateral (BHA)", "within 10 %"])
+        line(["well", "bit depth, m", "rpm", "torsional", "axial", "lateral (BHA)", "within ±10 %"])
     )
     plan = [("C5-A", 215.0, d, 150.0) for d in (800.0, 1070.0, 1340.0, 1610.0, 1880.0)]
     plan += [("C5-B", 280.0, d, 150.0) for d in (800.0, 1070.0, 1340.0, 1550.0, 1610.0, 1880.0)]
@@ -225,14 +221,20 @@ def critical_table() -> None:
     for name, bha, depth, rpm in plan:
         data = case_dict(name)
         data.pop("simulation")  # its probes may lie below a shortened string
+        data.pop("sweep", None)
         data["string"][0]["length"] = depth - bha
         result = ds.modal(data, rpm=rpm, modes_per_type=6)
         crit = {
-            kind: sorted({round(c, 1) for m in result.of_type(kind) for c in m.critical_rpm})
+            kind: sorted({c for m in result.of_type(kind) for c in m.critical_rpm})
             for kind in ("torsional", "axial", "lateral")
         }
+
+        def nearest(values, rpm=rpm):
+            c = min(values, key=lambda v: abs(v - rpm))
+            return f"{c:.1f} ({100 * (c / rpm - 1):+.0f} %)"
+
         near = [
-            f"{kind} {c:g}"
+            f"{kind} {c:.1f}"
             for kind, values in crit.items()
             for c in values
             if abs(c - rpm) <= 0.1 * rpm
@@ -243,9 +245,9 @@ def critical_table() -> None:
                     name,
                     f"{depth:g}",
                     f"{rpm:g}",
-                    ", ".join(f"{c:g}" for c in crit["torsional"][:4]),
-                    ", ".join(f"{c:g}" for c in crit["axial"][:3]),
-                    f"{crit['lateral'][0]:g}–{crit['lateral'][-1]:g}",
+                    nearest(crit["torsional"]),
+                    nearest(crit["axial"]),
+                    f"{crit['lateral'][0]:.1f}–{crit['lateral'][-1]:.1f}",
                     "; ".join(near) or "none",
                 ]
             )
