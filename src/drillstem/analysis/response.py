@@ -12,7 +12,7 @@ from ..case.loader import load_case
 from ..case.model import Case
 from .excitation import bit_excitation_kind, has_unbalance, unbalance_amplitude
 from .modal import RPM_TO_RAD_S
-from .statics import static_state
+from .statics import require_stable, static_state
 from .system import bha_system, full_system
 
 
@@ -118,11 +118,7 @@ def harmonic_response(case: Case | dict | str, rpm, probes=None) -> ResponseResu
         raise ValueError("rpm: expected rotary speeds ≥ 0")
     full = full_system(case)
     state = static_state(full)
-    if state.buckled:
-        raise ValueError(
-            f"the string is buckled at WOB {case.operation.wob:.0f} N (buckling WOB "
-            f"{state.buckling_wob_n:.0f} N): no forced response about an unstable static state"
-        )
+    require_stable(state, "a forced response")
     sim = case.simulation
     depths = list(probes) if probes is not None else (list(sim.probes) if sim else [])
     if not any(abs(d - case.total_length) < 1e-6 for d in depths):

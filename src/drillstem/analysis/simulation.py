@@ -22,7 +22,7 @@ from ..case.model import Case
 from .excitation import bit_excitation_kind, unbalance_sources
 from .integrators import AUTO_FRACTION, central_difference_limit, integrate
 from .modal import RPM_TO_RAD_S
-from .statics import static_state
+from .statics import require_stable, static_state
 from .system import StringSystem, full_system
 
 G0 = 9.80665  # m/s² per g
@@ -221,11 +221,7 @@ def simulate(case: Case | dict | str, *, progress=None) -> SimulationResult:
         raise CaseError("simulation: the case has no simulation section (CASEFILE.md)")
     system = full_system(case)
     state = static_state(system)
-    if state.buckled:
-        raise CaseError(
-            f"operation.wob: the string is buckled at {case.operation.wob:.0f} N (buckling WOB "
-            f"{state.buckling_wob_n:.0f} N); a time run needs a WOB below it"
-        )
+    require_stable(state, "a time run")
     warnings = list(state.warnings)
     force = system.axial_force()
     rpm = case.operation.rpm

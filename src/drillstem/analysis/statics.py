@@ -264,3 +264,12 @@ def statics(case: Case | dict | str) -> StaticsResult:
     """Static state of a case (path, mapping or ``Case``) at its operating WOB."""
     case = load_case(case)
     return static_state(full_system(case))
+
+
+def require_stable(state: StaticsResult, what: str) -> None:
+    """Refuse a dynamic analysis about a buckled static state, naming the buckling WOB."""
+    if state.buckled:
+        raise CaseError(
+            f"operation.wob: the string is buckled at {state.wob_n:.0f} N (buckling WOB "
+            f"{state.buckling_wob_n:.0f} N); {what} needs a WOB below it"
+        )

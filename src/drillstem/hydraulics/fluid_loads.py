@@ -198,18 +198,11 @@ def _pressures(case: Case, mesh: Mesh, annular_gradient: np.ndarray):
     P_i(0) = ΔP_string + ΔP_bit + ΔP_annulus needs the whole string: a BHA sub-model takes the
     losses above its top from the full string's mesh.
     """
-    from .bit import bit_hydraulics, nozzle_area
+    from .bit import bit_hydraulics
+    from .profile import bit_flow_area
 
     fluid = case.fluid
-    if fluid.total_flow_area is not None:
-        area = fluid.total_flow_area
-    elif fluid.bit_nozzles is not None:
-        area = nozzle_area(fluid.bit_nozzles)
-    else:
-        raise CaseError(
-            "fluid.bit_nozzles: the dissertation bit-pressure load needs the nozzles "
-            "(32nds of an inch) or fluid.total_flow_area"
-        )
+    area = bit_flow_area(case, "the dissertation bit-pressure load needs")
     bit = bit_hydraulics(
         fluid.flow_rate, fluid.density, area, fluid.discharge_coefficient
     ).pressure_drop_pa

@@ -202,8 +202,11 @@ def hb_annulus_laminar_gradient(
     c_a = _annulus_ca(tau_y, k, n, flow_rate, hole_diameter, outer_diameter)
     gap2 = hole_diameter - outer_diameter
     shear = (
-        16.0 * (2.0 * n + 1.0) / (n * c_a * gap2)
-        * flow_rate / (math.pi * (hole_diameter**2 - outer_diameter**2))
+        16.0
+        * (2.0 * n + 1.0)
+        / (n * c_a * gap2)
+        * flow_rate
+        / (math.pi * (hole_diameter**2 - outer_diameter**2))
     )
     return 4.0 / gap2 * (tau_y + k * shear**n)
 

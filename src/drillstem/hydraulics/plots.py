@@ -21,6 +21,8 @@ def plot_pressures(result, path=None):
     ax2.plot(result.ecd(depth[1:]), depth[1:], color="C3")
     ax2.set_xlabel("ECD, kg/m³")
     ax2.grid(True, alpha=0.3)
-    fig.suptitle(f"{result.case_name}: {result.flow_rate * 1e3:.1f} L/s, "
-                 f"pump {result.pump_pressure_pa / 1e5:.1f} bar")
+    fig.suptitle(
+        f"{result.case_name}: {result.flow_rate * 1e3:.1f} L/s, "
+        f"pump {result.pump_pressure_pa / 1e5:.1f} bar"
+    )
     return save_figure(fig, path)

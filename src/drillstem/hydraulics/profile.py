@@ -187,6 +187,18 @@ class HydraulicsResult:
         return plot_pressures(self, path=path)
 
 
+def bit_flow_area(case: Case, purpose: str) -> float:
+    """Total flow area of the bit nozzles (m²) from ``fluid.total_flow_area`` or the nozzles."""
+    fluid = case.fluid
+    if fluid.total_flow_area is not None:
+        return fluid.total_flow_area
+    if fluid.bit_nozzles is not None:
+        return nozzle_area(fluid.bit_nozzles)
+    raise CaseError(
+        f"fluid.bit_nozzles: {purpose} the nozzles (32nds of an inch) or fluid.total_flow_area"
+    )
+
+
 def hydraulics(case: Case) -> HydraulicsResult:
     """Pressure losses, bit hydraulics, pump pressure and profiles of a case at its flow rate."""
     fluid = case.fluid
@@ -231,15 +243,7 @@ def hydraulics(case: Case) -> HydraulicsResult:
                 "annulus", a, b, annulus_flow(rheology, q, hole, od, rho, law), hole, od
             )
         )
-    if fluid.total_flow_area is not None:
-        area = fluid.total_flow_area
-    elif fluid.bit_nozzles is not None:
-        area = nozzle_area(fluid.bit_nozzles)
-    else:
-        raise CaseError(
-            "fluid.bit_nozzles: hydraulics need the nozzles (32nds of an inch) or "
-            "fluid.total_flow_area"
-        )
+    area = bit_flow_area(case, "hydraulics need")
     bit = bit_hydraulics(q, rho, area, fluid.discharge_coefficient)
     notes = list(rheology.notes)
     notes.append("the jet reaction at the bit is left out of the static state")

@@ -281,10 +281,10 @@ def _hb_least_squares(rpm: np.ndarray, dial: np.ndarray) -> tuple[float, float, 
     k0, n0 = max(k0, 1e-12), min(max(n0, 0.05), 5.0)
 
     def residual(x: np.ndarray) -> np.ndarray:
-        return x[0] + x[1] * rate**x[2] - stress
+        return x[0] + x[1] * rate ** x[2] - stress
 
     def jacobian(x: np.ndarray) -> np.ndarray:
-        power = rate**x[2]
+        power = rate ** x[2]
         return np.column_stack([np.ones_like(rate), power, x[1] * power * np.log(rate)])
 
     fit = least_squares(
@@ -436,14 +436,16 @@ def rheology_from_parameters(model: str, **params: float) -> Rheology:
         )
     p = {name: _parameter(params, name) for name in required}
     if model == "herschel-bulkley":
-        return Rheology(model, p["yield_stress"], p["consistency"], p["flow_index"],
-                        None, None, None, None)
+        return Rheology(
+            model, p["yield_stress"], p["consistency"], p["flow_index"], None, None, None, None
+        )
     if model == "power-law":
         pair = PowerLawParameters(p["flow_index"], p["consistency"])
         return Rheology(model, 0.0, pair.k_pa_sn, pair.n, None, None, pair, pair)
     if model == "bingham":
-        return Rheology(model, None, None, None, p["plastic_viscosity"], p["yield_point"],
-                        None, None)
+        return Rheology(
+            model, None, None, None, p["plastic_viscosity"], p["yield_point"], None, None
+        )
     mu = p["viscosity"]
     pair = PowerLawParameters(1.0, mu)
     return Rheology(model, 0.0, mu, 1.0, mu, 0.0, pair, pair)

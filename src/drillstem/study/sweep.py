@@ -81,7 +81,18 @@ def analyse_point(
     margin: float,
     lateral: list[dict] | str | None,
 ) -> dict:
-    """One row of the table: modes and unsafe critical speeds at one bit depth."""
+    """One row of the table: modes and unsafe critical speeds at one bit depth.
+
+    ``lateral`` is the BHA model's result at this (WOB, rpm), or None to compute it here.
+    """
+    row = _string_point(data, depth, wob, rpm, mode_types, count)
+    if "lateral" in mode_types and lateral is None and row.get("error") is None:
+        lateral = _bha_or_reason(data, wob, rpm, count)
+    return _finish(row, lateral, mode_types, margin)
+
+
+def _string_point(data, depth, wob, rpm, mode_types, count) -> dict:
+    """The full-string part of a row: axial and torsional modes, buckling."""
     row = {
         "depth_m": float(depth),
         "wob_n": float(wob),
@@ -89,32 +100,48 @@ def analyse_point(
         "error": None,
         "modes": [],
         "unsafe": [],
+        "buckled": False,
     }
     try:
         case = load_case(case_at_depth(data, depth, wob, rpm))
         system = full_system(case)
         state = static_state(system)
         orders = case.excitation_orders()
-        modes = []
         for kind in ("axial", "torsional"):
             if kind in mode_types:
-                modes += _mode_dicts(bar_modes(system, kind, count, orders[kind]))
-        if "lateral" in mode_types:
-            if state.buckled:
-                row["error"] = (
-                    f"buckled: buckling WOB {state.buckling_wob_n:.0f} N, span "
-                    f"{state.buckled_span[0]:.1f}–{state.buckled_span[1]:.1f} m"
-                )
-            elif isinstance(lateral, list):
-                modes += copy.deepcopy(lateral)
-        modes.sort(key=lambda m: m["frequency_hz"])
-        row["modes"] = modes
-        for m in modes:
-            for c in m["critical_rpm"]:
-                if abs(rpm - c) <= margin * c:
-                    row["unsafe"].append({"type": m["type"], "critical_rpm": c})
+                row["modes"] += _mode_dicts(bar_modes(system, kind, count, orders[kind]))
+        if state.buckled and "lateral" in mode_types:
+            row["buckled"] = True
+            row["error"] = (
+                f"buckled: buckling WOB {state.buckling_wob_n:.0f} N, span "
+                f"{state.buckled_span[0]:.1f}–{state.buckled_span[1]:.1f} m"
+            )
     except (CaseError, ValueError) as exc:
         row["error"] = str(exc)
+    return row
+
+
+def _string_points(data, points, mode_types, count) -> list[dict]:
+    return [_string_point(data, d, w, r, mode_types, count) for d, w, r in points]
+
+
+def _finish(row: dict, lateral, mode_types, margin) -> dict:
+    """Add the BHA's lateral modes (unless buckled or failed), sort, flag unsafe speeds."""
+    row = dict(row)
+    buckled = row.pop("buckled", False)
+    failed = row["error"] is not None and not buckled
+    modes = list(row["modes"])
+    if "lateral" in mode_types and not buckled and not failed and isinstance(lateral, list):
+        modes += copy.deepcopy(lateral)
+    modes.sort(key=lambda m: m["frequency_hz"])
+    row["modes"] = [] if failed else modes
+    rpm = row["rpm"]
+    row["unsafe"] = [
+        {"type": m["type"], "critical_rpm": c}
+        for m in row["modes"]
+        for c in m["critical_rpm"]
+        if abs(rpm - c) <= margin * c
+    ]
     return row
 
 
@@ -240,19 +267,21 @@ def _bha_or_reason(data, wob, rpm, count):
 
 
 def _run(data, points, keys, types, count, margin, workers, scheduler, threads, progress):
-    """Rows of every point (and the BHA results by key), serial or on a Dask cluster."""
+    """Rows of every point (and the BHA results by key), serial or on a Dask cluster.
+
+    The full-string part of the points and the BHA models run as independent tasks (points in
+    chunks, to keep the scheduling overhead small); the rows are finished when both are in.
+    """
     total = len(points)
-    done = 0
-    rows: list[dict | None] = [None] * total
+    partial: list[dict | None] = [None] * total
     lateral: dict = {}
     try:
         if workers is None and scheduler is None:
             lateral = {k: _bha_or_reason(data, *k, count) for k in keys}
             for i, (d, w, r) in enumerate(points):
-                rows[i] = analyse_point(data, d, w, r, types, count, margin, lateral.get((w, r)))
-                done += 1
+                partial[i] = _string_point(data, d, w, r, types, count)
                 if progress is not None:
-                    progress(done / total)
+                    progress((i + 1) / total)
         else:
             from dask.distributed import Client, LocalCluster, as_completed
 
@@ -268,29 +297,26 @@ def _run(data, points, keys, types, count, margin, workers, scheduler, threads, 
                 )
                 client = Client(cluster)
             try:
+                n_workers = max(1, len(client.scheduler_info().get("workers", {})) or 1)
+                size = max(1, -(-total // (4 * n_workers)))
+                chunks = [list(range(i, min(i + size, total))) for i in range(0, total, size)]
                 shared = client.scatter(data, broadcast=True)
                 bha = {
                     k: client.submit(_bha_or_reason, shared, *k, count, pure=False) for k in keys
                 }
-                futures = [
+                tasks = [
                     client.submit(
-                        analyse_point,
-                        shared,
-                        d,
-                        w,
-                        r,
-                        types,
-                        count,
-                        margin,
-                        bha.get((w, r)),
-                        pure=False,
+                        _string_points, shared, [points[i] for i in chunk], types, count, pure=False
                     )
-                    for d, w, r in points
+                    for chunk in chunks
                 ]
-                index = {f.key: i for i, f in enumerate(futures)}
-                for future in as_completed(futures):
-                    rows[index[future.key]] = future.result()
-                    done += 1
+                chunk_of = {task.key: chunk for task, chunk in zip(tasks, chunks, strict=True)}
+                done = 0
+                for future in as_completed(tasks):
+                    chunk = chunk_of[future.key]
+                    for i, row in zip(chunk, future.result(), strict=True):
+                        partial[i] = row
+                    done += len(chunk)
                     if progress is not None:
                         progress(done / total)
                 lateral = {k: f.result() for k, f in bha.items()}
@@ -300,15 +326,20 @@ def _run(data, points, keys, types, count, margin, workers, scheduler, threads, 
                     cluster.close()
     except KeyboardInterrupt:
         pass  # keep what is done
-    for i, r in enumerate(rows):
-        if r is None:
-            d, w, rpm = points[i]
-            rows[i] = {
-                "depth_m": d,
-                "wob_n": w,
-                "rpm": rpm,
-                "error": "interrupted",
-                "modes": [],
-                "unsafe": [],
-            }
+    rows = []
+    for i, row in enumerate(partial):
+        d, w, rpm = points[i]
+        if row is None:
+            rows.append(
+                {
+                    "depth_m": d,
+                    "wob_n": w,
+                    "rpm": rpm,
+                    "error": "interrupted",
+                    "modes": [],
+                    "unsafe": [],
+                }
+            )
+        else:
+            rows.append(_finish(row, lateral.get((w, rpm)), types, margin))
     return rows, lateral
