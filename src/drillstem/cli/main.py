@@ -336,6 +336,89 @@ def study_command(
     out.print(first.to_string(index=False))
 
 
+def _interval(text: str, name: str) -> tuple[float, float]:
+    try:
+        a, b = (float(v) for v in text.split(":"))
+    except ValueError:
+        fail(f"{name}: {text!r} — expected TOP:BOTTOM in m")
+    if b <= a:
+        fail(f"{name}: {text!r} — expected TOP:BOTTOM with BOTTOM > TOP")
+    return a, b
+
+
+@app.command("field")
+def field_command(
+    log: Annotated[Path, typer.Argument(help="Drilling / vibration log, LAS 2.0 or CSV.")],
+    tops: Annotated[Path | None, typer.Option(help="Formation tops, CSV (name, top).")] = None,
+    map_file: Annotated[
+        Path | None, typer.Option("--map", help="YAML quantity → mnemonic.")
+    ] = None,
+    compare: Annotated[
+        list[str] | None, typer.Option(help="Two depth intervals A:B for Welch's t-test.")
+    ] = None,
+    rop_interval: Annotated[
+        str | None, typer.Option("--rop-fit", help="Interval TOP:BOTTOM for ROP vs lateral RMS.")
+    ] = None,
+    json_out: JsonOpt = False,
+    report: Annotated[
+        Path | None, typer.Option(help="Write the report (tables, figures) here.")
+    ] = None,
+) -> None:
+    """Field analysis of a log: stick-slip, severity classes, formations, t-test, ROP fit."""
+    from ..study.field import analyse_field
+    from ..study.logs import read_log, read_tops
+
+    if compare is not None and len(compare) != 2:
+        fail("--compare: give exactly two intervals, e.g. --compare 2900:3000 --compare 3000:3100")
+    intervals = tuple(_interval(c, "--compare") for c in compare) if compare else None
+    fit = _interval(rop_interval, "--rop-fit") if rop_interval else None
+    data = _run(lambda: read_log(log, mnemonic_map=map_file))
+    formations = _run(lambda: read_tops(tops)) if tops is not None else None
+    result = _run(lambda: analyse_field(data, tops=formations, compare=intervals, rop_interval=fit))
+    if report is not None:
+        _run(lambda: result.write_report(report))
+    if json_out:
+        _emit_json(result.to_dict())
+        return
+    out.print_json(data=result.to_dict())
+    if report is not None:
+        out.print(f"report written to {report}")
+
+
+@app.command("window")
+def window_command(
+    case_file: CaseArg,
+    log: Annotated[Path | None, typer.Option(help="Log of the zone (LAS or CSV).")] = None,
+    zone: Annotated[str | None, typer.Option(help="Depth interval TOP:BOTTOM, m.")] = None,
+    wob: Annotated[str | None, typer.Option(help="WOB grid START:STOP:STEP, N.")] = None,
+    rpm: Annotated[str | None, typer.Option(help="RPM grid START:STOP:STEP.")] = None,
+    margin: Annotated[float | None, typer.Option(help="± fraction around critical rpm.")] = None,
+    json_out: JsonOpt = False,
+    plot: PlotOpt = None,
+) -> None:
+    """WOB × RPM operating window: predicted ROP clear of critical speeds and buckling."""
+    from ..study.window import operating_window
+
+    if margin is not None and not 0 < margin < 1:
+        fail(f"--margin: {margin} — expected a fraction between 0 and 1")
+    case = _load(case_file)
+    zone_values = _interval(zone, "--zone") if zone else None
+    wobs = parse_range(wob, "--wob") if wob else None
+    rpms = parse_range(rpm, "--rpm") if rpm else None
+    result = _run(
+        lambda: operating_window(case, log=log, zone=zone_values, wob=wobs, rpm=rpms, margin=margin)
+    )
+    warn(result.notes)
+    if plot is not None:
+        result.plot(plot)
+    if json_out:
+        _emit_json(result.to_dict())
+        return
+    out.print_json(data=result.to_dict())
+    if plot is not None:
+        out.print(f"window written to {plot}")
+
+
 @app.command()
 def verify() -> None:
     """Run the verification suite: FE against exact solutions; exit 1 if any is off."""

@@ -81,3 +81,35 @@ def plot_study(result, path=None):
         ax.legend(fontsize=7)
     fig.suptitle(f"{result.case_name}: frequencies against {name}")
     return save_figure(fig, path)
+
+
+def plot_window(result, path=None):
+    """Predicted ROP over WOB × RPM with the unsafe points hatched (diss. Fig. 5.7–5.8)."""
+    fig, (ax,) = new_figure(1, 8, 6)
+    rop = result.rop_m_s * 3600.0
+    extent = (result.rpm[0], result.rpm[-1], result.wob_n[0] / 1e3, result.wob_n[-1] / 1e3)
+    image = ax.imshow(rop, origin="lower", aspect="auto", extent=extent, cmap="viridis")
+    fig.colorbar(image, ax=ax, label="predicted ROP, m/h")
+    masked = np.ma.masked_where(~result.unsafe, np.ones_like(rop))
+    ax.imshow(
+        masked,
+        origin="lower",
+        aspect="auto",
+        extent=extent,
+        cmap="Greys",
+        alpha=0.55,
+        vmin=0,
+        vmax=1.5,
+    )
+    if result.best is not None:
+        ax.plot(result.best["rpm"], result.best["wob_n"] / 1e3, "r*", ms=14, label="best safe")
+    d = result.drilled_average
+    ax.plot(d["rpm"], d["wob_n"] / 1e3, "wo", ms=8, mec="k", label="drilled average")
+    ax.set_xlabel("rotary speed, rpm")
+    ax.set_ylabel("WOB, kN")
+    ax.set_title(
+        f"Operating window {result.zone[0]:g}–{result.zone[1]:g} m — {result.case_name}"
+        " (grey: unsafe)"
+    )
+    ax.legend(fontsize=8, loc="upper left")
+    return save_figure(fig, path)

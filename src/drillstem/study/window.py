@@ -1,0 +1,297 @@
+"""The WOB × RPM operating window (PERFORMANCE.md; diss. 5.2–5.3, Fig. 5.7–5.8).
+
+For a depth interval: a grid of WOB × RPM with the ROP predicted by a calibrated model, the
+bands within a margin of every critical rpm (bit at the top and at the bottom of the zone), the
+rows at or above 90 % of the buckling WOB, a torque limit and the founder point; the best safe
+point against the interval's drilled average.
+"""
+
+from __future__ import annotations
+
+import copy
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ..case.errors import CaseError
+from ..case.loader import load_case
+from ..case.model import Range
+from .sweep import _si_mapping, _string_point, bha_modes
+
+BUCKLING_FRACTION = 0.9  # rows at or above this fraction of the buckling WOB are unsafe
+M_PER_H = 1 / 3600.0
+
+
+def _grid(spec: Range | None, override: np.ndarray | None, default: tuple[float, float, float]):
+    if override is not None:
+        return np.asarray(override, dtype=float)
+    start, stop, step = (spec.start, spec.stop, spec.step) if spec is not None else default
+    count = int(np.floor((stop - start) / step + 1e-9)) + 1
+    if count < 1 or step <= 0:
+        raise CaseError("window: a grid needs start ≤ stop and step > 0")
+    return start + step * np.arange(count)
+
+
+@dataclass
+class WindowResult:
+    """The map (ROP in m/s on WOB rows × RPM columns) and what limits it."""
+
+    case_name: str
+    zone: tuple[float, float]
+    wob_n: np.ndarray
+    rpm: np.ndarray
+    rop_m_s: np.ndarray
+    unsafe: np.ndarray  # bool, same shape as rop
+    bands: list[dict]
+    buckling_wob_n: float | None
+    best: dict | None
+    drilled_average: dict
+    safe_region: dict | None
+    calibration: dict | None
+    notes: list[str] = field(default_factory=list)
+
+    def to_dict(self) -> dict:
+        out = {
+            "best": self.best,
+            "drilled_average": self.drilled_average,
+            "unsafe_bands": copy.deepcopy(self.bands),
+            "buckling_wob_n": self.buckling_wob_n,
+            "safe_region": self.safe_region,
+            "predicted_gain": None
+            if self.best is None
+            else self.best["rop_m_per_h"] / self.drilled_average["rop_m_per_h"],
+            "calibration": self.calibration,
+        }
+        return out
+
+    def to_frame(self):
+        import pandas as pd
+
+        w, r = np.meshgrid(self.wob_n, self.rpm, indexing="ij")
+        return pd.DataFrame(
+            {
+                "wob_n": w.ravel(),
+                "rpm": r.ravel(),
+                "rop_m_per_h": self.rop_m_s.ravel() / M_PER_H,
+                "unsafe": self.unsafe.ravel(),
+            }
+        )
+
+    def plot(self, path=None):
+        from .plots import plot_window
+
+        return plot_window(self, path=path)
+
+
+def _founder_from_log(frame) -> float | None:
+    """WOB (N) above which the log's ROP stops rising at similar rpm, or None."""
+    if not {"wob", "rop", "rpm_surface"} <= set(frame.columns):
+        return None
+    data = frame[["wob", "rop", "rpm_surface"]].dropna()
+    if len(data) < 30:
+        return None
+    median = data["rpm_surface"].median()
+    data = data[(data["rpm_surface"] - median).abs() <= 0.1 * median]
+    if len(data) < 30:
+        return None
+    bins = np.quantile(data["wob"], np.linspace(0, 1, 7))
+    means = [
+        data["rop"][(data["wob"] >= a) & (data["wob"] <= b)].mean()
+        for a, b in zip(bins[:-1], bins[1:], strict=True)
+    ]
+    centres = 0.5 * (bins[:-1] + bins[1:])
+    for k in range(1, len(means)):
+        if means[k] <= means[k - 1] * 1.02:
+            return float(centres[k - 1])
+    return None
+
+
+def operating_window(case, log=None, zone=None, wob=None, rpm=None, margin=None) -> WindowResult:
+    """The operating window of ``case`` (its ``window`` section; arguments override it).
+
+    ``log``: a log path (LAS or CSV); ``zone``: (top, bottom) in m; ``wob``/``rpm``: grid values
+    (N, rev/min); ``margin``: ± fraction around each critical rpm.
+    """
+    from .logs import read_log
+    from .performance import calibrate_warren, ucs_from_sonic, warren_rop
+
+    case = load_case(case)
+    win = case.window
+    if win is None and (log is None or zone is None):
+        raise CaseError("window: the case has no window section; give --log and --zone")
+    top, bottom = zone if zone is not None else (win.zone.top, win.zone.bottom)
+    if bottom <= top:
+        raise CaseError(f"--zone: {top:g}:{bottom:g} — expected TOP:BOTTOM with BOTTOM > TOP")
+    margin = margin if margin is not None else (win.margin if win else 0.1)
+    log_path = Path(log if log is not None else win.log)
+    if not log_path.is_absolute() and log is None and case.source_dir is not None:
+        log_path = case.source_dir / log_path
+    zone_log = read_log(log_path, required=("wob", "rpm_surface", "rop")).interval(top, bottom)
+    frame = zone_log.frame
+    bit = case.bit.diameter or case.wellbore.diameter
+    if bit is None:
+        raise CaseError("bit.diameter: the window needs the bit diameter")
+    wear = win.bit_wear if win else 0.0
+    f_hyd = win.f_hyd if win else 1.0
+    ucs_spec = dict(win.ucs or {"correlation": "horsrud"}) if win else {"correlation": "horsrud"}
+    correlation = ucs_spec.pop("correlation", "horsrud")
+    if "sonic" not in frame.columns:
+        raise CaseError("window.log: the log has no sonic (DT) curve for the rock strength")
+    ucs = ucs_from_sonic(frame["sonic"].to_numpy(), correlation, **ucs_spec)
+    ucs_zone = float(np.nanmedian(ucs))
+    notes = [f"rock strength: {correlation} from the sonic log, median {ucs_zone / 1e6:.1f} MPa"]
+    constants = (
+        dict(win.rop_constants or {"calibrate": {"top": top, "bottom": bottom}})
+        if win
+        else {"calibrate": {"top": top, "bottom": bottom}}
+    )
+    calibration = None
+    if "calibrate" in constants:
+        interval = constants["calibrate"]
+        cal_log = read_log(log_path, required=("wob", "rpm_surface", "rop")).interval(
+            float(interval.get("top", top)), float(interval.get("bottom", bottom))
+        )
+        cf = cal_log.frame
+        cal_ucs = ucs_from_sonic(cf["sonic"].to_numpy(), correlation, **ucs_spec)
+        fit = calibrate_warren(
+            cf["rop"].to_numpy(),
+            cf["wob"].to_numpy(),
+            cf["rpm_surface"].to_numpy(),
+            np.asarray(cal_ucs),
+            bit,
+            wear=wear,
+            f_hyd=f_hyd,
+        )
+        a, b, c = (fit.constants[k] for k in ("a", "b", "c"))
+        calibration = fit.to_dict()
+    else:
+        try:
+            a, b, c = (float(constants[k]) for k in ("a", "b", "c"))
+        except KeyError:
+            raise CaseError(
+                "window.rop_constants: give {a, b, c} or {calibrate: {top, bottom}}"
+            ) from None
+    wobs = _grid(win.wob if win else None, wob, (2e4, 2e5, 1e4))
+    rpms = _grid(win.rpm if win else None, rpm, (60.0, 240.0, 5.0))
+    founder = win.founder_wob if win and win.founder_wob is not None else _founder_from_log(frame)
+    if founder is not None:
+        notes.append(f"founder WOB {founder / 1e3:.1f} kN: ROP does not rise above it")
+    w_grid, n_grid = np.meshgrid(wobs, rpms, indexing="ij")
+    w_eff = np.minimum(w_grid, founder) if founder is not None else w_grid
+    rop = np.asarray(warren_rop(w_eff, n_grid, ucs_zone, bit, a, b, c, wear=wear, f_hyd=f_hyd))
+    unsafe = np.zeros_like(rop, dtype=bool)
+    bands: list[dict] = []
+    data = _si_mapping(case)
+    count = case.analysis.modes_per_type
+    types = ("axial", "torsional", "lateral")
+    buckling = []
+    rotary = case.operation.rpm
+    for i, w in enumerate(wobs):
+        lateral = bha_modes(data, float(w), rotary, count)
+        criticals: dict[str, set[float]] = {t: set() for t in types}
+        row_buckled = None
+        for depth in (top, bottom):
+            point = _string_point(data, depth, float(w), rotary, types, count)
+            if point.get("buckled") or (point["error"] and "buckled" in point["error"]):
+                row_buckled = point["error"]
+            elif point["error"]:
+                raise CaseError(f"window.zone: {point['error']}")
+            for m in point["modes"]:
+                criticals[m["type"]].update(m["critical_rpm"])
+        if isinstance(lateral, list):
+            for m in lateral:
+                criticals["lateral"].update(m["critical_rpm"])
+        for kind, values in criticals.items():
+            for cval in sorted(values):
+                low, high = cval * (1 - margin), cval * (1 + margin)
+                if high < rpms[0] or low > rpms[-1]:
+                    continue
+                unsafe[i] |= (rpms >= low) & (rpms <= high)
+                bands.append(
+                    {
+                        "type": kind,
+                        "wob_n": float(w),
+                        "rpm_low": float(low),
+                        "rpm_high": float(high),
+                    }
+                )
+        if row_buckled:
+            unsafe[i] = True
+    # the buckling WOB of the string with the bit at either end of the zone
+    from ..analysis.statics import static_state
+    from ..analysis.system import full_system
+    from .sweep import case_at_depth
+
+    for depth in (top, bottom):
+        state = static_state(full_system(load_case(case_at_depth(data, depth, 0.0, rotary))))
+        if state.buckling_wob_n is not None:
+            buckling.append(state.buckling_wob_n)
+    buckling_wob = min(buckling) if buckling else None
+    if buckling_wob is not None:
+        heavy = wobs >= BUCKLING_FRACTION * buckling_wob
+        unsafe[heavy] = True
+        for w in wobs[heavy]:
+            bands.append(
+                {
+                    "type": "buckling",
+                    "wob_n": float(w),
+                    "rpm_low": float(rpms[0]),
+                    "rpm_high": float(rpms[-1]),
+                }
+            )
+    if win is not None and win.max_torque is not None:
+        r_eff = 2 * (bit / 2) / 3
+        torque = win.bit_friction * w_grid * r_eff
+        over = torque > win.max_torque
+        unsafe |= over
+        for w in wobs[over.any(axis=1)]:
+            bands.append(
+                {
+                    "type": "torque",
+                    "wob_n": float(w),
+                    "rpm_low": float(rpms[0]),
+                    "rpm_high": float(rpms[-1]),
+                }
+            )
+    safe = ~unsafe
+    best = None
+    region = None
+    if safe.any():
+        best_rop = rop[safe].max()
+        candidates = np.argwhere(safe & np.isclose(rop, best_rop, rtol=1e-12, atol=0))
+        i, j = min(candidates.tolist())  # ties: lower WOB, then lower RPM
+        best = {
+            "wob_n": float(wobs[i]),
+            "rpm": float(rpms[j]),
+            "rop_m_per_h": float(rop[i, j] / M_PER_H),
+        }
+        rows, cols = np.nonzero(safe)
+        region = {
+            "wob_min_n": float(wobs[rows.min()]),
+            "wob_max_n": float(wobs[rows.max()]),
+            "rpm_min": float(rpms[cols.min()]),
+            "rpm_max": float(rpms[cols.max()]),
+        }
+    else:
+        notes.append("no safe point on the grid")
+    drilled = {
+        "wob_n": float(frame["wob"].mean()),
+        "rpm": float(frame["rpm_surface"].mean()),
+        "rop_m_per_h": float(frame["rop"].mean() / M_PER_H),
+    }
+    return WindowResult(
+        case.name,
+        (top, bottom),
+        wobs,
+        rpms,
+        rop,
+        unsafe,
+        bands,
+        buckling_wob,
+        best,
+        drilled,
+        region,
+        calibration,
+        notes,
+    )
