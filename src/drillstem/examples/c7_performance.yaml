@@ -54,3 +54,17 @@ sweep:
   rpm: {table: [[0, 160], [3100, 160], [3200, 190], [3360, 190]]}
   margin: 0.1
   mode_types: [axial, torsional, lateral]
+
+window:
+  zone: {top: 2900, bottom: 3100}      # zone 1
+  log: c7_zone1.las                    # synthetic, built to the zone statistics (CASES.md C7)
+  wob: {start: 2.0e4, stop: 2.0e5, step: 1.0e4}
+  rpm: {start: 60, stop: 240, step: 5}
+  margin: 0.1
+  rop_model: warren
+  rop_constants: {calibrate: {top: 2900, bottom: 3100}}
+  ucs: {correlation: horsrud}
+  mse_efficiency: 0.35
+  bit_wear: 0
+  f_hyd: 1.0
+  bit_friction: 0.5

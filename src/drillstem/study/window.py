@@ -84,26 +84,25 @@ class WindowResult:
         return plot_window(self, path=path)
 
 
-def _founder_from_log(frame) -> float | None:
-    """WOB (N) above which the log's ROP stops rising at similar rpm, or None."""
-    if not {"wob", "rop", "rpm_surface"} <= set(frame.columns):
+def _founder_from_log(wob, rop, predicted) -> float | None:
+    """WOB (N) above which the log's ROP stops following the calibrated model, or None.
+
+    The ratio of drilled to predicted ROP (the model accounts for rpm and rock strength) is
+    averaged in six WOB bins; a founder point is the first bin after which every later bin falls
+    more than 15 % below it.
+    """
+    ok = np.isfinite(wob) & np.isfinite(rop) & np.isfinite(predicted) & (predicted > 0)
+    if ok.sum() < 30:
         return None
-    data = frame[["wob", "rop", "rpm_surface"]].dropna()
-    if len(data) < 30:
-        return None
-    median = data["rpm_surface"].median()
-    data = data[(data["rpm_surface"] - median).abs() <= 0.1 * median]
-    if len(data) < 30:
-        return None
-    bins = np.quantile(data["wob"], np.linspace(0, 1, 7))
-    means = [
-        data["rop"][(data["wob"] >= a) & (data["wob"] <= b)].mean()
-        for a, b in zip(bins[:-1], bins[1:], strict=True)
-    ]
-    centres = 0.5 * (bins[:-1] + bins[1:])
-    for k in range(1, len(means)):
-        if means[k] <= means[k - 1] * 1.02:
-            return float(centres[k - 1])
+    w, ratio = wob[ok], rop[ok] / predicted[ok]
+    edges = np.quantile(w, np.linspace(0, 1, 7))
+    means = np.array(
+        [ratio[(w >= lo) & (w <= hi)].mean() for lo, hi in zip(edges[:-1], edges[1:], strict=True)]
+    )
+    centres = 0.5 * (edges[:-1] + edges[1:])
+    for k in range(len(means) - 1):
+        if np.all(means[k + 1 :] < 0.85 * means[k]):
+            return float(centres[k])
     return None
 
 
@@ -174,7 +173,24 @@ def operating_window(case, log=None, zone=None, wob=None, rpm=None, margin=None)
             ) from None
     wobs = _grid(win.wob if win else None, wob, (2e4, 2e5, 1e4))
     rpms = _grid(win.rpm if win else None, rpm, (60.0, 240.0, 5.0))
-    founder = win.founder_wob if win and win.founder_wob is not None else _founder_from_log(frame)
+    if win is not None and win.founder_wob is not None:
+        founder = win.founder_wob
+    else:
+        zone_ucs = np.asarray(ucs, dtype=float)
+        predicted = np.asarray(
+            warren_rop(
+                frame["wob"].to_numpy(),
+                frame["rpm_surface"].to_numpy(),
+                zone_ucs,
+                bit,
+                a,
+                b,
+                c,
+                wear=wear,
+                f_hyd=f_hyd,
+            )
+        )
+        founder = _founder_from_log(frame["wob"].to_numpy(), frame["rop"].to_numpy(), predicted)
     if founder is not None:
         notes.append(f"founder WOB {founder / 1e3:.1f} kN: ROP does not rise above it")
     w_grid, n_grid = np.meshgrid(wobs, rpms, indexing="ij")
