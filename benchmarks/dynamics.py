@@ -45,8 +45,10 @@ def main() -> int:
         rows[label] = rate(data)
     newmark = rows["newmark, dt 1 ms"][0]
     for label, (speed, dt, steps) in rows.items():
-        print(f"{label:30s} {speed:7.2f} simulated s per wall s (dt {dt:.3g} s, {steps} steps); "
-              f"{speed / newmark:.2f}x Newmark")
+        print(
+            f"{label:30s} {speed:7.2f} simulated s per wall s (dt {dt:.3g} s, {steps} steps); "
+            f"{speed / newmark:.2f}x Newmark"
+        )
     ok = newmark >= 10.0
     print("target met" if ok else "TARGET MISSED (Newmark at 1 ms below 10 simulated s per s)")
     return 0 if ok else 1

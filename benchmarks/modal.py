@@ -38,10 +38,20 @@ def string_case(pipe_element: float, collar_element: float) -> dict:
         "name": "3000 m benchmark string",
         "material": {"youngs_modulus": 2.1e11, "density": 7850},
         "string": [
-            {"kind": "drill_pipe", "length": 2800.0, "od": 0.127, "id": 0.108,
-             "element_length": pipe_element},
-            {"kind": "drill_collar", "length": 200.0, "od": 0.2032, "id": 0.0714,
-             "element_length": collar_element},
+            {
+                "kind": "drill_pipe",
+                "length": 2800.0,
+                "od": 0.127,
+                "id": 0.108,
+                "element_length": pipe_element,
+            },
+            {
+                "kind": "drill_collar",
+                "length": 200.0,
+                "od": 0.2032,
+                "id": 0.0714,
+                "element_length": collar_element,
+            },
         ],
         "stabilizers": [{"distance_from_bit": 20.0}, {"distance_from_bit": 60.0}],
         "wellbore": {"diameter": 0.311},
@@ -95,9 +105,11 @@ def main() -> int:
     t_ours = best_of(lambda: drillstem_modes(case))
     error = np.max(np.abs(ours / dense - 1))
     ratio = t_dense / t_ours
-    print(f"modal: {n_dofs} free DOFs; drillstem {t_ours * 1e3:.1f} ms (statics+assembly+solve), "
-          f"dense eigh {t_dense * 1e3:.0f} ms (solve only): {ratio:.0f}x; "
-          f"max relative difference of the {MODES} frequencies {error:.1e}")
+    print(
+        f"modal: {n_dofs} free DOFs; drillstem {t_ours * 1e3:.1f} ms (statics+assembly+solve), "
+        f"dense eigh {t_dense * 1e3:.0f} ms (solve only): {ratio:.0f}x; "
+        f"max relative difference of the {MODES} frequencies {error:.1e}"
+    )
     big = load_case(string_case(0.029, 0.029))  # 2800/0.029 + 200/0.029 ≈ 103 000 elements
     mesh = build_mesh(big)
 
@@ -111,8 +123,10 @@ def main() -> int:
         fe.lateral_gyroscopic()
 
     t_asm = best_of(assembly, repeat=3)
-    print(f"assembly: {mesh.n_elements} elements (axial, torsion, bending K, M, K_G, G) in "
-          f"{t_asm:.2f} s")
+    print(
+        f"assembly: {mesh.n_elements} elements (axial, torsion, bending K, M, K_G, G) in "
+        f"{t_asm:.2f} s"
+    )
     ok = ratio >= 20 and error <= 1e-6 and t_asm < 1.0
     print("targets met" if ok else "TARGET MISSED")
     return 0 if ok else 1

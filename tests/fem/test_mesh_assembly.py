@@ -90,7 +90,8 @@ def test_series_spring_of_tvs_in_torsional_stiffness():
 
 
 def test_coinciding_forced_points_make_one_node():
-    case = _case(stabilizers=[{"depth": 47.3}, {"depth": 47.3 + 1e-9}],
-                 simulation={"probes": [47.3, 126.0]})
+    case = _case(
+        stabilizers=[{"depth": 47.3}, {"depth": 47.3 + 1e-9}], simulation={"probes": [47.3, 126.0]}
+    )
     mesh = build_mesh(case)
     assert np.all(mesh.length > 1e-3)

@@ -29,7 +29,8 @@ C6_AREA = 3 * math.pi / 4 * (18 / 32 * INCH) ** 2
 def test_nozzle_area():
     assert nozzle_area([18, 18, 18]) == pytest.approx(C6_AREA, rel=EXACT)
     assert nozzle_area([18, 18, 10]) == pytest.approx(
-        math.pi / 4 * INCH**2 * (2 * 18**2 + 10**2) / 32**2, rel=EXACT)
+        math.pi / 4 * INCH**2 * (2 * 18**2 + 10**2) / 32**2, rel=EXACT
+    )
 
 
 def test_c6_bit_pressure_drop():
@@ -50,11 +51,14 @@ def test_field_constants_are_the_published_ones():
     assert BIT_CONST == pytest.approx(12031, rel=2.5e-4)
 
 
-@pytest.mark.parametrize("q_gpm, rho_ppg, nozzles, cd", [
-    (634.0, 10.83, [18, 18, 18], 0.95),
-    (600.0, 13.77, [18, 18, 14, 14, 14, 14], 0.95),
-    (350.0, 9.0, [12, 12, 12], 0.98),
-])
+@pytest.mark.parametrize(
+    "q_gpm, rho_ppg, nozzles, cd",
+    [
+        (634.0, 10.83, [18, 18, 18], 0.95),
+        (600.0, 13.77, [18, 18, 14, 14, 14, 14], 0.95),
+        (350.0, 9.0, [12, 12, 12], 0.98),
+    ],
+)
 def test_si_against_field_units(q_gpm, rho_ppg, nozzles, cd):
     area_in2 = sum(math.pi / 4 * (d / 32) ** 2 for d in nozzles)
     bit = bit_hydraulics(q_gpm * GPM, rho_ppg * PPG, nozzle_area(nozzles), cd)
@@ -69,16 +73,22 @@ def test_si_against_field_units(q_gpm, rho_ppg, nozzles, cd):
     assert bit.impact_force_n / LBF == pytest.approx(impact_lbf, rel=EXACT)
     # the printed constants: within their rounding (12031 is 2.4e-4 off, see above)
     assert bit.pressure_drop_pa / PSI == pytest.approx(
-        rho_ppg * q_gpm**2 / (12031 * cd**2 * area_in2**2), rel=2.5e-4)
+        rho_ppg * q_gpm**2 / (12031 * cd**2 * area_in2**2), rel=2.5e-4
+    )
     assert bit.hydraulic_power_w / HP == pytest.approx(dp_psi * q_gpm / 1714, rel=2e-4)
     assert bit.impact_force_n / LBF == pytest.approx(
-        0.01823 * cd * q_gpm * math.sqrt(rho_ppg * dp_psi), rel=1e-4)
+        0.01823 * cd * q_gpm * math.sqrt(rho_ppg * dp_psi), rel=1e-4
+    )
 
 
 def test_zero_flow_gives_zeros():
     bit = bit_hydraulics(0.0, 1298.0, C6_AREA)
-    assert (bit.pressure_drop_pa, bit.nozzle_velocity_m_s, bit.hydraulic_power_w,
-            bit.impact_force_n) == (0.0, 0.0, 0.0, 0.0)
+    assert (
+        bit.pressure_drop_pa,
+        bit.nozzle_velocity_m_s,
+        bit.hydraulic_power_w,
+        bit.impact_force_n,
+    ) == (0.0, 0.0, 0.0, 0.0)
 
 
 def test_to_dict():
@@ -99,13 +109,16 @@ def test_bad_nozzles(nozzles):
         nozzle_area(nozzles)
 
 
-@pytest.mark.parametrize("args, field", [
-    ((-0.01, 1298.0, C6_AREA, 0.95), "fluid.flow_rate"),
-    ((0.04, 0.0, C6_AREA, 0.95), "fluid.density"),
-    ((0.04, 1298.0, 0.0, 0.95), "fluid.total_flow_area"),
-    ((0.04, 1298.0, C6_AREA, 0.0), "fluid.discharge_coefficient"),
-    ((0.04, 1298.0, C6_AREA, 1.2), "fluid.discharge_coefficient"),
-])
+@pytest.mark.parametrize(
+    "args, field",
+    [
+        ((-0.01, 1298.0, C6_AREA, 0.95), "fluid.flow_rate"),
+        ((0.04, 0.0, C6_AREA, 0.95), "fluid.density"),
+        ((0.04, 1298.0, 0.0, 0.95), "fluid.total_flow_area"),
+        ((0.04, 1298.0, C6_AREA, 0.0), "fluid.discharge_coefficient"),
+        ((0.04, 1298.0, C6_AREA, 1.2), "fluid.discharge_coefficient"),
+    ],
+)
 def test_bad_bit_input(args, field):
     with pytest.raises(CaseError, match=field):
         bit_hydraulics(*args)

@@ -35,8 +35,9 @@ EXACT = 1e-10
 
 
 def power_law_rheology(n: float, k: float) -> Rheology:
-    return Rheology("power-law", 0.0, k, n, None, None, PowerLawParameters(n, k),
-                    PowerLawParameters(n, k))
+    return Rheology(
+        "power-law", 0.0, k, n, None, None, PowerLawParameters(n, k), PowerLawParameters(n, k)
+    )
 
 
 def pipe_area(d: float) -> float:
@@ -58,8 +59,12 @@ def c6_hb() -> tuple[float, float, float]:
 def _moment(tau_y: float, k: float, n: float, tau_w: float, power: int) -> float:
     """∫_{τy}^{τw} τ^power γ̇(τ) dτ with γ̇ = ((τ − τy)/K)^{1/n}, integrated in s = τ − τy."""
     value, _ = quad(
-        lambda s: (s + tau_y) ** power * (s / k) ** (1 / n), 0.0, tau_w - tau_y,
-        epsabs=0.0, epsrel=1e-12, limit=200,
+        lambda s: (s + tau_y) ** power * (s / k) ** (1 / n),
+        0.0,
+        tau_w - tau_y,
+        epsabs=0.0,
+        epsrel=1e-12,
+        limit=200,
     )
     return value
 
@@ -138,8 +143,9 @@ def test_hb_laminar_regime_uses_the_laminar_form():
     for q in (1e-4, 1e-3, 5e-3):
         s = pipe_flow(rh, q, PIPE_ID, RHO, "herschel-bulkley")
         assert s.regime == "laminar"
-        assert s.gradient_pa_m == pytest.approx(hb_pipe_laminar_gradient(ty, k, n, q, PIPE_ID),
-                                                rel=EXACT)
+        assert s.gradient_pa_m == pytest.approx(
+            hb_pipe_laminar_gradient(ty, k, n, q, PIPE_ID), rel=EXACT
+        )
         a = annulus_flow(rh, q, HOLE, OD, RHO, "herschel-bulkley")
         assert a.regime == "laminar"
         assert a.gradient_pa_m == pytest.approx(
@@ -157,8 +163,9 @@ def test_hb_switch_is_the_larger_friction_factor():
         s = pipe_flow(rh, q, PIPE_ID, RHO, "herschel-bulkley")
         assert s.gradient_pa_m >= hb_pipe_laminar_gradient(ty, k, n, q, PIPE_ID) * (1 - 1e-12)
         v = q / pipe_area(PIPE_ID)
-        assert s.gradient_pa_m == pytest.approx(2 * s.friction_factor * RHO * v**2 / PIPE_ID,
-                                                rel=EXACT)
+        assert s.gradient_pa_m == pytest.approx(
+            2 * s.friction_factor * RHO * v**2 / PIPE_ID, rel=EXACT
+        )
         regimes.append(s.regime)
     assert regimes[0] == "laminar" and regimes[-1] == "turbulent"
     assert regimes == sorted(regimes)  # "laminar" < "turbulent": one switch
@@ -172,8 +179,15 @@ def test_hb_turbulent_formula():
     r = d / 2
     v = q / (math.pi * r**2)
     cc = 1 - ty / ((2 * n + 1) * (ty + k * ((3 * n + 1) * q / (n * math.pi * r**3)) ** n))
-    re = (2 * (3 * n + 1) / n * RHO * v ** (2 - n) * r**n
-          / (ty * (r / v) ** n + k * ((3 * n + 1) / (n * cc)) ** n))
+    re = (
+        2
+        * (3 * n + 1)
+        / n
+        * RHO
+        * v ** (2 - n)
+        * r**n
+        / (ty * (r / v) ** n + k * ((3 * n + 1) / (n * cc)) ** n)
+    )
     c1 = (math.log10(n) + 3.93) / 50
     c2 = (1.75 - math.log10(n)) / 7
     f = c1 * (cc * re) ** (-c2)
@@ -182,8 +196,9 @@ def test_hb_turbulent_formula():
     assert s.reynolds == pytest.approx(re, rel=EXACT)
     assert s.friction_factor == pytest.approx(f, rel=EXACT)
     assert s.gradient_pa_m == pytest.approx(2 * f * RHO * v**2 / d, rel=EXACT)
-    assert s.critical_reynolds == pytest.approx((4 * (3 * n + 1) / (n * c1)) ** (1 / (1 - c2)),
-                                                rel=EXACT)
+    assert s.critical_reynolds == pytest.approx(
+        (4 * (3 * n + 1) / (n * c1)) ** (1 / (1 - c2)), rel=EXACT
+    )
 
 
 def test_hb_newtonian_switches_at_re_c():
@@ -202,13 +217,16 @@ def test_hb_newtonian_switches_at_re_c():
 
 def test_bingham_goes_through_hb_forms():
     bi = rheology_from_parameters("bingham", plastic_viscosity=0.034, yield_point=12.27)
-    hb = rheology_from_parameters("herschel-bulkley", yield_stress=12.27, consistency=0.034,
-                                  flow_index=1.0)
+    hb = rheology_from_parameters(
+        "herschel-bulkley", yield_stress=12.27, consistency=0.034, flow_index=1.0
+    )
     for q in (1e-3, 0.04):
         assert pipe_flow(bi, q, PIPE_ID, RHO, "herschel-bulkley") == pipe_flow(
-            hb, q, PIPE_ID, RHO, "herschel-bulkley")
+            hb, q, PIPE_ID, RHO, "herschel-bulkley"
+        )
         assert annulus_flow(bi, q, HOLE, OD, RHO, "herschel-bulkley") == annulus_flow(
-            hb, q, HOLE, OD, RHO, "herschel-bulkley")
+            hb, q, HOLE, OD, RHO, "herschel-bulkley"
+        )
 
 
 # --------------------------------------------------------------------------- Newtonian, power law
@@ -256,8 +274,11 @@ def test_newtonian_turbulent_dodge_metzner():
 def _flow_for_reynolds(rh: Rheology, target: float, where: str) -> float:
     """Q giving a Metzner–Reed Re of ``target`` (Re ∝ V^(2−n) at fixed geometry)."""
     q0 = 0.01
-    s = (pipe_flow(rh, q0, PIPE_ID, RHO, "power-law") if where == "pipe"
-         else annulus_flow(rh, q0, HOLE, OD, RHO, "power-law"))
+    s = (
+        pipe_flow(rh, q0, PIPE_ID, RHO, "power-law")
+        if where == "pipe"
+        else annulus_flow(rh, q0, HOLE, OD, RHO, "power-law")
+    )
     return q0 * (target / s.reynolds) ** (1 / (2 - rh.pipe.n))
 
 
@@ -269,8 +290,11 @@ def test_power_law_friction_continuous(n, where):
 
     def section(re: float) -> FlowSection:
         q = _flow_for_reynolds(rh, re, where)
-        return (pipe_flow(rh, q, PIPE_ID, RHO, "power-law") if where == "pipe"
-                else annulus_flow(rh, q, HOLE, OD, RHO, "power-law"))
+        return (
+            pipe_flow(rh, q, PIPE_ID, RHO, "power-law")
+            if where == "pipe"
+            else annulus_flow(rh, q, HOLE, OD, RHO, "power-law")
+        )
 
     for limit in (re_l, re_t):
         below, above = section(limit * (1 - 1e-9)), section(limit * (1 + 1e-9))
@@ -356,11 +380,14 @@ def test_power_law_si_against_field_units(q):
     ann = annulus_flow(rh, q, HOLE, OD, RHO, "power-law")
     # same formulas with exact unit conversions: round-off only
     assert pipe.gradient_pa_m / psi_per_ft == pytest.approx(
-        field_pipe_psi_ft(C6, q_gpm, PIPE_ID / INCH, rho_ppg), rel=EXACT)
+        field_pipe_psi_ft(C6, q_gpm, PIPE_ID / INCH, rho_ppg), rel=EXACT
+    )
     assert ann.gradient_pa_m / psi_per_ft == pytest.approx(
-        field_annulus_psi_ft(C6, q_gpm, HOLE / INCH, OD / INCH, rho_ppg), rel=EXACT)
+        field_annulus_psi_ft(C6, q_gpm, HOLE / INCH, OD / INCH, rho_ppg), rel=EXACT
+    )
     assert ann.velocity_m_s / FT == pytest.approx(
-        V_CONST * q_gpm / ((HOLE / INCH) ** 2 - (OD / INCH) ** 2), rel=EXACT)
+        V_CONST * q_gpm / ((HOLE / INCH) ** 2 - (OD / INCH) ** 2), rel=EXACT
+    )
 
 
 def test_power_law_regimes_c6():
@@ -401,7 +428,8 @@ def test_bad_input_rejected():
         pipe_flow(rh, 0.01, PIPE_ID, 0.0, "power-law")
     with pytest.raises(CaseError, match="fluid.model"):
         pipe_flow(rh, 0.01, PIPE_ID, RHO, "casson")
-    given = rheology_from_parameters("herschel-bulkley", yield_stress=3.2, consistency=0.32,
-                                     flow_index=0.71)
+    given = rheology_from_parameters(
+        "herschel-bulkley", yield_stress=3.2, consistency=0.32, flow_index=0.71
+    )
     with pytest.raises(CaseError, match="power-law pipe parameters"):
         pipe_flow(given, 0.01, PIPE_ID, RHO, "power-law")

@@ -323,8 +323,9 @@ def test_rheology_from_readings_partial():
 
 
 def test_rheology_from_parameters():
-    hb = rheology_from_parameters("herschel-bulkley", yield_stress=3.2, consistency=0.32,
-                                  flow_index=0.71)
+    hb = rheology_from_parameters(
+        "herschel-bulkley", yield_stress=3.2, consistency=0.32, flow_index=0.71
+    )
     assert (hb.yield_stress_pa, hb.consistency_pa_sn, hb.flow_index) == (3.2, 0.32, 0.71)
     assert hb.pipe is None and hb.to_dict()["power_law"] is None
     pl = rheology_from_parameters("power-law", consistency=0.47, flow_index=0.67)

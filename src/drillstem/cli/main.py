@@ -354,8 +354,9 @@ def field_command(
         Path | None, typer.Option("--map", help="YAML quantity → mnemonic.")
     ] = None,
     compare: Annotated[
-        list[str] | None, typer.Option(help="Two depth intervals A:B for Welch's t-test.")
-    ] = None,
+        tuple[str, str],
+        typer.Option(help="Two depth intervals A:B C:D for Welch's t-test (lateral RMS)."),
+    ] = (None, None),
     rop_interval: Annotated[
         str | None, typer.Option("--rop-fit", help="Interval TOP:BOTTOM for ROP vs lateral RMS.")
     ] = None,
@@ -368,9 +369,8 @@ def field_command(
     from ..study.field import analyse_field
     from ..study.logs import read_log, read_tops
 
-    if compare is not None and len(compare) != 2:
-        fail("--compare: give exactly two intervals, e.g. --compare 2900:3000 --compare 3000:3100")
-    intervals = tuple(_interval(c, "--compare") for c in compare) if compare else None
+    given = [c for c in compare if c is not None]
+    intervals = tuple(_interval(c, "--compare") for c in given) if given else None
     fit = _interval(rop_interval, "--rop-fit") if rop_interval else None
     data = _run(lambda: read_log(log, mnemonic_map=map_file))
     formations = _run(lambda: read_tops(tops)) if tops is not None else None

@@ -32,7 +32,9 @@ EXAMPLES = {
 def example_path(name: str) -> Path:
     """Path of a bundled example case by name (C1, C2, …; case-insensitive) or file name."""
     by_upper = {k.upper(): v for k, v in EXAMPLES.items()}
-    file = by_upper.get(name.upper()) or (name if name in EXAMPLES.values() else None)
+    file = by_upper.get(name.upper())
+    if file is None and (resources.files(__package__) / name).is_file():
+        file = name  # a bundled file by its own name (logs, tops)
     if file is None:
         known = ", ".join(EXAMPLES)
         raise KeyError(f"no example named {name!r}; expected one of {known}")
@@ -46,4 +48,9 @@ def copy_example(name: str, folder: str | Path) -> Path:
     target_dir.mkdir(parents=True, exist_ok=True)
     target = target_dir / source.name
     shutil.copyfile(source, target)
+    # the logs and tops that go with a case (same prefix, e.g. c7_zone1.las) travel with it
+    prefix = source.name.split("_")[0] + "_"
+    for extra in resources.files(__package__).iterdir():
+        if extra.name.startswith(prefix) and extra.name.endswith((".las", ".csv")):
+            shutil.copyfile(Path(str(extra)), target_dir / extra.name)
     return target

@@ -140,11 +140,9 @@ def operating_window(case, log=None, zone=None, wob=None, rpm=None, margin=None)
     ucs = ucs_from_sonic(frame["sonic"].to_numpy(), correlation, **ucs_spec)
     ucs_zone = float(np.nanmedian(ucs))
     notes = [f"rock strength: {correlation} from the sonic log, median {ucs_zone / 1e6:.1f} MPa"]
-    constants = (
-        dict(win.rop_constants or {"calibrate": {"top": top, "bottom": bottom}})
-        if win
-        else {"calibrate": {"top": top, "bottom": bottom}}
-    )
+    constants = dict(win.rop_constants or {"calibrate": {}}) if win else {"calibrate": {}}
+    if zone is not None and "calibrate" in constants:
+        constants["calibrate"] = {}  # a zone given on the command line is also calibrated on
     calibration = None
     if "calibrate" in constants:
         interval = constants["calibrate"]

@@ -1,0 +1,118 @@
+"""The WOB × RPM operating window on C7 (PERFORMANCE.md)."""
+
+import json
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from drillstem.case import read_mapping
+from drillstem.cli.main import app
+from drillstem.examples import example_path
+from drillstem.study.window import BUCKLING_FRACTION, operating_window
+
+
+@pytest.fixture(scope="module")
+def window():
+    return operating_window(
+        example_path("C7"), wob=np.arange(2e4, 2.01e5, 2e4), rpm=np.arange(60.0, 241.0, 10.0)
+    )
+
+
+def test_best_point_is_safe_and_below_the_buckling_limit(window):
+    best = window.best
+    assert best is not None
+    i = int(np.flatnonzero(window.wob_n == best["wob_n"])[0])
+    j = int(np.flatnonzero(window.rpm == best["rpm"])[0])
+    assert not window.unsafe[i, j]
+    assert best["wob_n"] < BUCKLING_FRACTION * window.buckling_wob_n
+    for band in window.bands:
+        if band["wob_n"] == best["wob_n"]:
+            assert not band["rpm_low"] <= best["rpm"] <= band["rpm_high"]
+    # the best safe point has the highest predicted ROP of all safe points
+    assert best["rop_m_per_h"] == pytest.approx(window.rop_m_s[~window.unsafe].max() * 3600)
+
+
+def test_rows_near_buckling_are_unsafe_as_a_whole(window):
+    heavy = window.wob_n >= BUCKLING_FRACTION * window.buckling_wob_n
+    assert heavy.any()
+    assert window.unsafe[heavy].all()
+    assert window.buckling_wob_n == pytest.approx(170e3, rel=0.03)  # CASES.md C7: ≈ 172 kN
+
+
+def test_drilled_average_matches_the_zone_log(window):
+    avg = window.drilled_average
+    assert avg["wob_n"] == pytest.approx(7 * 9806.65, rel=0.01)  # 7 t (CASES.md C7, zone 1)
+    assert avg["rpm"] == pytest.approx(160, rel=0.01)
+    assert avg["rop_m_per_h"] == pytest.approx(8.0, rel=0.05)
+
+
+def test_torque_limit_and_founder_wob(tmp_path):
+    data = read_mapping(example_path("C7"))
+    data["window"]["max_torque"] = 5000.0  # N·m: μ W R_eff = 0.5 · W · 0.1 m → W ≤ 100 kN
+    data["window"]["founder_wob"] = 60e3
+    data["window"]["log"] = str(example_path("c7_zone1.las"))
+    result = operating_window(data, wob=np.arange(2e4, 2.01e5, 2e4), rpm=[90.0, 200.0])
+    over = result.wob_n * 0.5 * (2 * 0.15 / 3) > 5000.0
+    assert result.unsafe[over].all()
+    flat = result.rop_m_s[result.wob_n >= 60e3, 0]
+    assert np.allclose(flat, flat[0])  # no gain above the founder WOB
+
+
+def test_window_cli_json(tmp_path):
+    runner = CliRunner()
+    result = runner.invoke(
+        app,
+        [
+            "window",
+            str(example_path("C7")),
+            "--wob",
+            "20000:200000:40000",
+            "--rpm",
+            "60:240:30",
+            "--json",
+            "--plot",
+            str(tmp_path / "w.png"),
+        ],
+    )
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert {"best", "drilled_average", "unsafe_bands", "buckling_wob_n"} <= set(data)
+    assert set(data["best"]) == {"wob_n", "rpm", "rop_m_per_h"}
+    for band in data["unsafe_bands"]:
+        assert set(band) == {"type", "wob_n", "rpm_low", "rpm_high"}
+    assert (tmp_path / "w.png").exists()
+    bad = runner.invoke(app, ["window", str(example_path("C7")), "--zone", "3100:2900"])
+    assert bad.exit_code == 2 and "--zone" in bad.output
+
+
+def test_field_cli(tmp_path):
+    runner = CliRunner()
+    result = runner.invoke(
+        app,
+        [
+            "field",
+            str(example_path("c7_zone1.las")),
+            "--tops",
+            str(example_path("c7_tops.csv")),
+            "--compare",
+            "2900:2959.5",
+            "2960:3020",
+            "--json",
+            "--report",
+            str(tmp_path / "report"),
+        ],
+    )
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert set(data) == {
+        "rows",
+        "missing",
+        "stick_slip",
+        "lateral_rms",
+        "lateral_peak",
+        "formations",
+        "comparison",
+    }
+    assert data["comparison"]["t"] > 0
+    assert (tmp_path / "report" / "summary.json").exists()
