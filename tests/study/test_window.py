@@ -116,3 +116,24 @@ def test_field_cli(tmp_path):
     }
     assert data["comparison"]["t"] > 0
     assert (tmp_path / "report" / "summary.json").exists()
+
+
+def test_field_cli_thresholds(tmp_path):
+    bounds = tmp_path / "bounds.yaml"
+    bounds.write_text("lateral_rms: [0.5]\nstick_slip: [0.2, 0.4]\n")
+    runner = CliRunner()
+    plain = json.loads(
+        runner.invoke(app, ["field", str(example_path("c7_zone1.las")), "--json"]).stdout
+    )
+    strict = runner.invoke(
+        app, ["field", str(example_path("c7_zone1.las")), "--thresholds", str(bounds), "--json"]
+    )
+    assert strict.exit_code == 0, strict.output
+    data = json.loads(strict.stdout)
+    assert data["lateral_rms"]["classes"]["severe"] > plain["lateral_rms"]["classes"]["severe"]
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("lateral_rms: [1, 2, 3]\n")
+    refused = runner.invoke(
+        app, ["field", str(example_path("c7_zone1.las")), "--thresholds", str(bad)]
+    )
+    assert refused.exit_code == 2 and "thresholds.lateral_rms" in refused.output

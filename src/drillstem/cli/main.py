@@ -12,7 +12,7 @@ import typer
 from rich.console import Console
 
 from ..case.errors import CaseError
-from ..case.loader import load_case
+from ..case.loader import load_case, read_mapping
 
 app = typer.Typer(
     help="Drill-string vibration analysis: statics, modes, critical speeds.",
@@ -354,11 +354,15 @@ def field_command(
         Path | None, typer.Option("--map", help="YAML quantity → mnemonic.")
     ] = None,
     compare: Annotated[
-        tuple[str, str],
+        tuple[str, str] | None,
         typer.Option(help="Two depth intervals A:B C:D for Welch's t-test (lateral RMS)."),
-    ] = (None, None),
+    ] = None,
     rop_interval: Annotated[
         str | None, typer.Option("--rop-fit", help="Interval TOP:BOTTOM for ROP vs lateral RMS.")
+    ] = None,
+    thresholds: Annotated[
+        Path | None,
+        typer.Option(help="YAML of class bounds, e.g. {lateral_peak: [15, 35]}."),
     ] = None,
     json_out: JsonOpt = False,
     report: Annotated[
@@ -369,12 +373,16 @@ def field_command(
     from ..study.field import analyse_field
     from ..study.logs import read_log, read_tops
 
-    given = [c for c in compare if c is not None]
-    intervals = tuple(_interval(c, "--compare") for c in given) if given else None
+    intervals = tuple(_interval(c, "--compare") for c in compare) if compare else None
     fit = _interval(rop_interval, "--rop-fit") if rop_interval else None
     data = _run(lambda: read_log(log, mnemonic_map=map_file))
     formations = _run(lambda: read_tops(tops)) if tops is not None else None
-    result = _run(lambda: analyse_field(data, tops=formations, compare=intervals, rop_interval=fit))
+    bounds = _run(lambda: read_mapping(thresholds)) if thresholds is not None else None
+    result = _run(
+        lambda: analyse_field(
+            data, tops=formations, thresholds=bounds, compare=intervals, rop_interval=fit
+        )
+    )
     if report is not None:
         _run(lambda: result.write_report(report))
     if json_out:
