@@ -78,6 +78,18 @@ def _emit_json(obj) -> None:
     sys.stdout.write(json.dumps(obj, allow_nan=False) + "\n")
 
 
+def _deliver(result, notes, plot, json_out: bool, payload=None) -> bool:
+    """Warnings to stderr, the figure to ``plot``, the JSON to stdout (``payload`` or the
+    result's ``to_dict()``); True when the JSON was printed (the caller prints no table)."""
+    warn(notes)
+    if plot is not None:
+        _run(lambda: result.plot(plot))
+    if json_out:
+        _emit_json(result.to_dict() if payload is None else payload)
+        return True
+    return False
+
+
 @app.command()
 def check(case_file: CaseArg) -> None:
     """Validate a case and print its string: components, weights, BHA, stabilizers."""
@@ -100,12 +112,7 @@ def statics_command(case_file: CaseArg, json_out: JsonOpt = False, plot: PlotOpt
 
     case = _load(case_file)
     result = _run(lambda: statics(case))
-    warn(result.warnings)
-    if plot is not None:
-        result.plot(plot)
-    if json_out:
-        _emit_json(result.to_dict(profile=True))
-    else:
+    if not _deliver(result, result.warnings, plot, json_out, result.to_dict(profile=True)):
         out.print(statics_table(result))
 
 
@@ -130,11 +137,7 @@ def modal_command(
         fail(f"--theory: {theory!r} — expected euler-bernoulli or timoshenko")
     case = _load(case_file)
     result = _run(lambda: modal(case, rpm=rpm, all_lateral=all_lateral, theory=theory))
-    warn(result.warnings)
-    if plot is not None:
-        result.plot(plot)
-    if json_out:
-        _emit_json(result.to_dict())
+    if _deliver(result, result.warnings, plot, json_out):
         return
     out.print(statics_table(result.statics))
     out.print(modes_table(result))
@@ -156,11 +159,7 @@ def campbell_command(
     speeds = parse_range(rpm, "--rpm")
     case = _load(case_file)
     diagram = _run(lambda: campbell(case, speeds))
-    warn(diagram.warnings)
-    if plot is not None:
-        diagram.plot(plot)
-    if json_out:
-        _emit_json(diagram.to_dict())
+    if _deliver(diagram, diagram.warnings, plot, json_out):
         return
     out.print(crossings_table(diagram))
     if plot is not None:
@@ -175,11 +174,7 @@ def hydraulics_command(case_file: CaseArg, json_out: JsonOpt = False, plot: Plot
 
     case = _load(case_file)
     result = _run(lambda: hydraulics(case))
-    warn(result.notes)
-    if plot is not None:
-        result.plot(plot)
-    if json_out:
-        _emit_json(result.to_dict())
+    if _deliver(result, result.notes, plot, json_out):
         return
     for table in hydraulics_tables(result):
         out.print(table)
@@ -204,11 +199,7 @@ def response_command(
     speeds = parse_range(rpm, "--rpm")
     case = _load(case_file)
     result = _run(lambda: harmonic_response(case, speeds, probes=probe or None))
-    warn(result.warnings)
-    if plot is not None:
-        result.plot(plot)
-    if json_out:
-        _emit_json(result.to_dict())
+    if _deliver(result, result.warnings, plot, json_out):
         return
     out.print(peaks_table(result))
     if plot is not None:
@@ -416,11 +407,7 @@ def window_command(
     result = _run(
         lambda: operating_window(case, log=log, zone=zone_values, wob=wobs, rpm=rpms, margin=margin)
     )
-    warn(result.notes)
-    if plot is not None:
-        result.plot(plot)
-    if json_out:
-        _emit_json(result.to_dict())
+    if _deliver(result, result.notes, plot, json_out):
         return
     out.print_json(data=result.to_dict())
     if plot is not None:

@@ -119,6 +119,13 @@ def operating_window(case, log=None, zone=None, wob=None, rpm=None, margin=None)
     win = case.window
     if win is None and (log is None or zone is None):
         raise CaseError("window: the case has no window section; give --log and --zone")
+    if win is not None and win.rop_model != "warren":
+        raise CaseError(
+            f"window.rop_model: {win.rop_model!r} is not available in the window yet "
+            "(expected warren; the Bourgoyne–Young functions are in drillstem.performance)"
+        )
+    if win is not None and zone is None and win.zone is None:
+        raise CaseError("window.zone: give the depth interval (or --zone TOP:BOTTOM)")
     top, bottom = zone if zone is not None else (win.zone.top, win.zone.bottom)
     if bottom <= top:
         raise CaseError(f"--zone: {top:g}:{bottom:g} — expected TOP:BOTTOM with BOTTOM > TOP")
