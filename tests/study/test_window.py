@@ -137,3 +137,22 @@ def test_field_cli_thresholds(tmp_path):
         app, ["field", str(example_path("c7_zone1.las")), "--thresholds", str(bad)]
     )
     assert refused.exit_code == 2 and "thresholds.lateral_rms" in refused.output
+
+
+def test_bourgoyne_young_window(tmp_path):
+    data = read_mapping(example_path("C7"))
+    data["window"]["rop_model"] = "bourgoyne-young"
+    data["window"]["log"] = str(example_path("c7_zone1.las"))
+    result = operating_window(data, wob=np.arange(4e4, 1.61e5, 4e4), rpm=np.arange(60.0, 241, 30))
+    assert result.calibration["model"] == "bourgoyne_young"
+    # the synthetic log is Warren's with rock strength varying by bed, which B–Y with its depth
+    # terms held (one interval) cannot follow: a looser fit than Warren's R² = 0.98
+    assert result.calibration["r2"] > 0.5
+    assert np.all(np.diff(result.rop_m_s, axis=0) > 0)  # ROP rises with WOB (a5 > 0)
+    assert (
+        result.best is not None
+        and not result.unsafe[
+            list(result.wob_n).index(result.best["wob_n"]),
+            list(result.rpm).index(result.best["rpm"]),
+        ]
+    )

@@ -106,6 +106,150 @@ def _founder_from_log(wob, rop, predicted) -> float | None:
     return None
 
 
+def _warren_model(
+    constants, calibration_frame, frame, ucs, ucs_zone, bit, wear, f_hyd, correlation, ucs_spec
+):
+    """Warren / Hareland–Nygaard: (rows → m/s, grid → m/s, calibration dict or None)."""
+    from .performance import calibrate_warren, ucs_from_sonic, warren_rop
+
+    calibration = None
+    if "calibrate" in constants:
+        cf = calibration_frame()
+        cal_ucs = ucs_from_sonic(cf["sonic"].to_numpy(), correlation, **ucs_spec)
+        fit = calibrate_warren(
+            cf["rop"].to_numpy(),
+            cf["wob"].to_numpy(),
+            cf["rpm_surface"].to_numpy(),
+            np.asarray(cal_ucs),
+            bit,
+            wear=wear,
+            f_hyd=f_hyd,
+        )
+        a, b, c = (fit.constants[k] for k in ("a", "b", "c"))
+        calibration = fit.to_dict()
+    else:
+        try:
+            a, b, c = (float(constants[k]) for k in ("a", "b", "c"))
+        except KeyError:
+            raise CaseError(
+                "window.rop_constants: give {a, b, c} or {calibrate: {top, bottom}}"
+            ) from None
+
+    def rows(f):
+        return warren_rop(
+            f["wob"].to_numpy(),
+            f["rpm_surface"].to_numpy(),
+            np.asarray(ucs),
+            bit,
+            a,
+            b,
+            c,
+            wear=wear,
+            f_hyd=f_hyd,
+        )
+
+    def grid(w, n):
+        return warren_rop(w, n, ucs_zone, bit, a, b, c, wear=wear, f_hyd=f_hyd)
+
+    return rows, grid, calibration
+
+
+#: Bourgoyne–Young terms held at 0 by default in a zone calibration: over one interval the depth,
+#: pore-pressure, tooth-wear and jet terms barely vary and are absorbed in a1
+BY_FIXED_DEFAULT = {"a2": 0.0, "a3": 0.0, "a4": 0.0, "a7": 0.0, "a8": 0.0}
+
+
+def _bourgoyne_young_model(case, constants, calibration_frame, frame, bit, wear, depth_mid):
+    """Bourgoyne–Young: (rows → m/s, grid → m/s, calibration dict or None, notes).
+
+    Pore gradient (``rop_constants.pore_gradient``, kg/m³, default 1030: normally pressured) and
+    the threshold WOB per inch (``threshold_wob_per_in``, N/m, default 0) are given; the ECD and
+    the jet impact force come from the case's hydraulics (the fluid density and 0 without it);
+    the tooth wear is ``bit_wear`` / 8.
+    """
+    from ..hydraulics.profile import hydraulics
+    from .performance import bourgoyne_young_rop, calibrate_bourgoyne_young
+
+    notes = []
+    pore = float(constants.get("pore_gradient", 1030.0))
+    threshold = float(constants.get("threshold_wob_per_in", 0.0))
+    tooth = wear / 8.0
+    try:
+        hyd = hydraulics(case)
+
+        def ecd(depth):
+            return hyd.ecd(np.minimum(depth, case.total_length))
+
+        jet = hyd.bit.impact_force_n
+    except CaseError as exc:
+        density = case.fluid.density or 1000.0
+
+        def ecd(depth):
+            return np.full(np.shape(depth), density, dtype=float)
+
+        jet = 0.0
+        notes.append(f"Bourgoyne–Young without hydraulics ({exc}): ECD = mud density, no jet")
+    names = ("a1", "a2", "a3", "a4", "a5", "a6", "a7", "a8")
+    calibration = None
+    if "calibrate" in constants:
+        cf = calibration_frame()
+        depth = cf.index.to_numpy(dtype=float)
+        fixed = dict(constants.get("fixed", BY_FIXED_DEFAULT))
+        fit = calibrate_bourgoyne_young(
+            cf["rop"].to_numpy(),
+            depth,
+            pore,
+            ecd(depth),
+            bit,
+            cf["wob"].to_numpy(),
+            cf["rpm_surface"].to_numpy(),
+            tooth,
+            jet,
+            threshold,
+            fixed=fixed,
+        )
+        coeffs = [fit.constants[k] for k in names]
+        calibration = fit.to_dict()
+    else:
+        try:
+            coeffs = [float(constants[k]) for k in names]
+        except KeyError:
+            raise CaseError(
+                "window.rop_constants: give a1…a8 or {calibrate: {top, bottom}}"
+            ) from None
+
+    def rows(f):
+        depth = f.index.to_numpy(dtype=float)
+        return bourgoyne_young_rop(
+            depth,
+            pore,
+            ecd(depth),
+            bit,
+            f["wob"].to_numpy(),
+            f["rpm_surface"].to_numpy(),
+            tooth,
+            jet,
+            threshold,
+            *coeffs,
+        )
+
+    def grid(w, n):
+        return bourgoyne_young_rop(
+            depth_mid,
+            pore,
+            float(ecd(np.array([depth_mid]))[0]),
+            bit,
+            w,
+            n,
+            tooth,
+            jet,
+            threshold,
+            *coeffs,
+        )
+
+    return rows, grid, calibration, notes
+
+
 def operating_window(case, log=None, zone=None, wob=None, rpm=None, margin=None) -> WindowResult:
     """The operating window of ``case`` (its ``window`` section; arguments override it).
 
@@ -113,17 +257,12 @@ def operating_window(case, log=None, zone=None, wob=None, rpm=None, margin=None)
     (N, rev/min); ``margin``: ± fraction around each critical rpm.
     """
     from .logs import read_log
-    from .performance import calibrate_warren, ucs_from_sonic, warren_rop
+    from .performance import ucs_from_sonic
 
     case = load_case(case)
     win = case.window
     if win is None and (log is None or zone is None):
         raise CaseError("window: the case has no window section; give --log and --zone")
-    if win is not None and win.rop_model != "warren":
-        raise CaseError(
-            f"window.rop_model: {win.rop_model!r} is not available in the window yet "
-            "(expected warren; the Bourgoyne–Young functions are in drillstem.performance)"
-        )
     if win is not None and zone is None and win.zone is None:
         raise CaseError("window.zone: give the depth interval (or --zone TOP:BOTTOM)")
     top, bottom = zone if zone is not None else (win.zone.top, win.zone.bottom)
@@ -150,57 +289,49 @@ def operating_window(case, log=None, zone=None, wob=None, rpm=None, margin=None)
     constants = dict(win.rop_constants or {"calibrate": {}}) if win else {"calibrate": {}}
     if zone is not None and "calibrate" in constants:
         constants["calibrate"] = {}  # a zone given on the command line is also calibrated on
-    calibration = None
-    if "calibrate" in constants:
-        interval = constants["calibrate"]
-        cal_log = read_log(log_path, required=("wob", "rpm_surface", "rop")).interval(
-            float(interval.get("top", top)), float(interval.get("bottom", bottom))
+    model = win.rop_model if win is not None else "warren"
+
+    def calibration_frame():
+        interval = constants["calibrate"] or {}
+        return (
+            read_log(log_path, required=("wob", "rpm_surface", "rop"))
+            .interval(float(interval.get("top", top)), float(interval.get("bottom", bottom)))
+            .frame
         )
-        cf = cal_log.frame
-        cal_ucs = ucs_from_sonic(cf["sonic"].to_numpy(), correlation, **ucs_spec)
-        fit = calibrate_warren(
-            cf["rop"].to_numpy(),
-            cf["wob"].to_numpy(),
-            cf["rpm_surface"].to_numpy(),
-            np.asarray(cal_ucs),
+
+    if model == "warren":
+        predict_rows, predict_grid, calibration = _warren_model(
+            constants,
+            calibration_frame,
+            frame,
+            ucs,
+            ucs_zone,
             bit,
-            wear=wear,
-            f_hyd=f_hyd,
+            wear,
+            f_hyd,
+            correlation,
+            ucs_spec,
         )
-        a, b, c = (fit.constants[k] for k in ("a", "b", "c"))
-        calibration = fit.to_dict()
     else:
-        try:
-            a, b, c = (float(constants[k]) for k in ("a", "b", "c"))
-        except KeyError:
-            raise CaseError(
-                "window.rop_constants: give {a, b, c} or {calibrate: {top, bottom}}"
-            ) from None
+        predict_rows, predict_grid, calibration, by_notes = _bourgoyne_young_model(
+            case, constants, calibration_frame, frame, bit, wear, (top + bottom) / 2
+        )
+        notes += by_notes
     wobs = _grid(win.wob if win else None, wob, (2e4, 2e5, 1e4))
     rpms = _grid(win.rpm if win else None, rpm, (60.0, 240.0, 5.0))
     if win is not None and win.founder_wob is not None:
         founder = win.founder_wob
     else:
-        zone_ucs = np.asarray(ucs, dtype=float)
-        predicted = np.asarray(
-            warren_rop(
-                frame["wob"].to_numpy(),
-                frame["rpm_surface"].to_numpy(),
-                zone_ucs,
-                bit,
-                a,
-                b,
-                c,
-                wear=wear,
-                f_hyd=f_hyd,
-            )
+        founder = _founder_from_log(
+            frame["wob"].to_numpy(),
+            frame["rop"].to_numpy(),
+            np.asarray(predict_rows(frame), dtype=float),
         )
-        founder = _founder_from_log(frame["wob"].to_numpy(), frame["rop"].to_numpy(), predicted)
     if founder is not None:
         notes.append(f"founder WOB {founder / 1e3:.1f} kN: ROP does not rise above it")
     w_grid, n_grid = np.meshgrid(wobs, rpms, indexing="ij")
     w_eff = np.minimum(w_grid, founder) if founder is not None else w_grid
-    rop = np.asarray(warren_rop(w_eff, n_grid, ucs_zone, bit, a, b, c, wear=wear, f_hyd=f_hyd))
+    rop = np.asarray(predict_grid(w_eff, n_grid), dtype=float)
     unsafe = np.zeros_like(rop, dtype=bool)
     bands: list[dict] = []
     data = _si_mapping(case)
