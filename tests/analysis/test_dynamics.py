@@ -235,3 +235,11 @@ def test_printed_examples_that_buckle_report_it(name):
 )
 def test_time_run_examples_are_below_buckling(name):
     assert not ds.statics(example_path(name)).buckled
+
+
+def test_time_run_reports_the_prescribed_bit_displacement():
+    data = _collar_rotor(duration=2.0, bit_excitation={"amplitude": 0.001, "order": 3})
+    run = simulate(data)
+    bit = run.probes[-1].axial_m
+    assert np.max(np.abs(bit)) == pytest.approx(0.001, rel=1e-3)  # a·sin(3ψ), sampled
+    assert "axial_m_60m" in run.to_frame().columns

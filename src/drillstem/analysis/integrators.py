@@ -474,6 +474,17 @@ def _allocate(steps: int, every: int, out: np.ndarray) -> tuple[np.ndarray, ...]
     return t, np.empty((ns, out.size)), np.empty((ns, out.size)), np.empty((ns, out.size))
 
 
+def _unit_response(lu, n: int, j, law):
+    """z = A⁻¹ e_j and z_j for the scalar Newton step at DOF j (MODEL.md §10); (None, 0) without
+    a non-linear law."""
+    if law is None:
+        return None, 0.0
+    e = np.zeros(n)
+    e[j] = 1.0
+    z = lu.solve(e)
+    return z, float(z[j])
+
+
 def _central_difference(M, D, K, fn, fconst, x0, v0, dt, steps, every, out, j, law, prog):
     """Implicit-velocity central difference (MODEL.md §10)."""
     n = M.shape[0]
@@ -484,13 +495,7 @@ def _central_difference(M, D, K, fn, fconst, x0, v0, dt, steps, every, out, j, l
     lu = spla.splu(A)
     B1 = _matvec(M * (2.0 * idt2) - K)  # multiplies x_n
     B0 = _matvec(D * i2dt - M * idt2)  # multiplies x_{n−1}
-    z = None
-    zj = 0.0
-    if law is not None:
-        e = np.zeros(n)
-        e[j] = 1.0
-        z = lu.solve(e)
-        zj = float(z[j])
+    z, zj = _unit_response(lu, n, j, law)
 
     ts, xs_out, vs_out, as_out = _allocate(steps, every, out)
     ts[0] = 0.0
@@ -549,13 +554,7 @@ def _newmark(M, D, K, fn, fconst, x0, v0, dt, steps, every, out, j, law, prog):
     lu = spla.splu((K + M * c0 + D * c1).tocsc())
     M_mul = _matvec(M)
     D_mul = _matvec(D) if D.nnz > 0 else None
-    z = None
-    zj = 0.0
-    if law is not None:
-        e = np.zeros(n)
-        e[j] = 1.0
-        z = lu.solve(e)
-        zj = float(z[j])
+    z, zj = _unit_response(lu, n, j, law)
 
     ts, xs_out, vs_out, as_out = _allocate(steps, every, out)
     xs_out[0], vs_out[0], as_out[0] = x0[out], v0[out], a_cur[out]

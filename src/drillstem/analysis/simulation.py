@@ -44,13 +44,14 @@ def classify(value: float, classes) -> str:
 @dataclass
 class ProbeSeries:
     """Time series at one depth: lateral displacement (m) and acceleration (g), rotary speed
-    (rpm) and torsional acceleration (rad/s²)."""
+    (rpm), torsional acceleration (rad/s²) and axial displacement (m)."""
 
     depth_m: float
     lateral_m: np.ndarray
     lateral_g: np.ndarray
     rpm: np.ndarray
     torsional_acceleration: np.ndarray
+    axial_m: np.ndarray  # axial displacement about the static state, m
 
     def summary(self, mask: np.ndarray, surface_rpm: float) -> dict:
         lat = self.lateral_g[mask]
@@ -108,6 +109,7 @@ class SimulationResult:
             data[f"lateral_g_{tag}"] = p.lateral_g
             data[f"rpm_{tag}"] = p.rpm
             data[f"torsional_acceleration_rad_s2_{tag}"] = p.torsional_acceleration
+            data[f"axial_m_{tag}"] = p.axial_m
         return pd.DataFrame(data)
 
     def write(self, path: str | Path) -> Path:
@@ -288,9 +290,6 @@ def simulate(case: Case | dict | str, *, progress=None) -> SimulationResult:
         tors.a,
     )
 
-    def index(t):
-        return min(int(round(t / tors.dt)), len(t_all) - 1)
-
     # 2. lateral: unbalance following each node's rotation, gyroscopic at the final speed with
     # the ramp's difference on the right-hand side (refactored in steps of 10 % of Ω_f)
     me_elem, phase, node_me = unbalance_sources(system)
@@ -406,7 +405,7 @@ def simulate(case: Case | dict | str, *, progress=None) -> SimulationResult:
                 psi = angle(t_all[i0:i1]) + theta_bit[i0:i1]
                 return (case.operation.wob * exc.amplitude * np.sin(order * psi))[:, None]
 
-        ax_x, _ = _linear_run(
+        (ax_x, _), _ = _linear_run(
             Ma,
             Ca,
             Ka,
@@ -421,7 +420,10 @@ def simulate(case: Case | dict | str, *, progress=None) -> SimulationResult:
             every,
             _scaled(progress, 0.8, 1.0),
         )
-    del ax_x  # axial time series are not among the outputs of MODEL.md §10
+    axial_nodes = np.zeros((len(ax_x), system.mesh.n_nodes))
+    axial_nodes[:, ca_cons.free] = ax_x
+    if kind == "displacement":  # the bit follows its prescribed displacement
+        axial_nodes[:, system.bit_node] = axial_rows(0, total_steps + 1)[::every, 0][: len(ax_x)]
     t = np.arange(samples) * every * dt
     # outputs at the probes (the bit always)
     depths = list(sim.probes)
@@ -449,6 +451,7 @@ def simulate(case: Case | dict | str, *, progress=None) -> SimulationResult:
                 np.hypot(av, aw) / G0,
                 np.asarray(speed, float),
                 np.asarray(accel, float),
+                axial_nodes[:n_out, node],
             )
         )
     start = sim.summary_start if sim.summary_start is not None else sim.spin_up

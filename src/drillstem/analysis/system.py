@@ -23,9 +23,6 @@ class AxialForce:
     top: np.ndarray
     bottom: np.ndarray
 
-    def shifted(self, delta: float) -> AxialForce:
-        return AxialForce(self.top + delta, self.bottom + delta)
-
     def at_nodes(self) -> np.ndarray:
         """N at each node (the value just below a node; the bit's own value last), N."""
         return np.append(self.top, self.bottom[-1])

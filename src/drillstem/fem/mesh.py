@@ -40,7 +40,6 @@ class Mesh:
     dashpot_torsion: np.ndarray  # N·m·s/rad across the element
     point_mass: np.ndarray  # per node, kg (IVS)
     point_polar: np.ndarray  # per node, kg·m² (IVS m e²)
-    string_length: float = 0.0  # full string length, m
     tags: dict[str, list[int]] = field(default_factory=dict)  # named node sets
 
     @property
@@ -204,7 +203,6 @@ def build_mesh(
         dashpot_torsion=dash_torsion,
         point_mass=point_mass,
         point_polar=point_polar,
-        string_length=total,
         **prop,
     )
     stab = []

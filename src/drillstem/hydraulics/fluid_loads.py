@@ -45,10 +45,6 @@ class FluidLoads:
     outer_top: float = 0.0  # P_o − ρgx at the mesh's top node, Pa
     bit_pressure_drop: float = 0.0  # Pa
 
-    @property
-    def has_flow_terms(self) -> bool:
-        return bool(np.any(self.softening) or np.any(self.coriolis) or np.any(self.viscous))
-
     def pressure_end_load(self, mesh: Mesh) -> tuple[np.ndarray, np.ndarray]:
         """[(P_i − ρgx) A_i − (P_o − ρgx) A_o] at the upper and lower end of each element, N.
 

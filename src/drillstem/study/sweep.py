@@ -240,8 +240,6 @@ def critical_speeds(
     types = tuple(mode_types or (sweep.mode_types if sweep is not None else MODE_TYPES))
     count = count or case.analysis.modes_per_type
     data = _si_mapping(case)
-    if case.source_dir is not None:
-        data = copy.deepcopy(data)
     keys: list[tuple[float, float]] = []
     if "lateral" in types and case.fluid.bit_pressure_load != "dissertation":
         # the BHA sub-model does not depend on the drill-pipe length: once per (WOB, rpm)
