@@ -54,7 +54,10 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from scipy.integrate import solve_ivp
 
+from .stepping import KnownLoads, two_step_run
+
 __all__ = [
+    "KnownLoads",
     "METHODS",
     "RK_METHODS",
     "Solution",
@@ -73,6 +76,7 @@ AUTO_FRACTION = 0.9  # dt="auto" is this fraction of the central-difference limi
 DENSE_JACOBIAN_LIMIT = 1500  # DOFs: a consistent (non-diagonal) M gives an exact dense Jacobian
 SMALL_DENSE = 32  # DOFs: mat-vecs of smaller systems use dense arrays (less call overhead)
 NEWTON_RTOL = 1e-12  # relative residual of the scalar Newton iteration
+NEWTON_STEP_RTOL = 1e-10  # a Newton step below this (relative) ends the iteration
 NEWTON_MAX_ITER = 100
 PROGRESS_CALLS = 100  # progress() is called about this many times
 
@@ -103,6 +107,7 @@ class Solution:
     dt: float  # time step (central difference, Newmark) or sample spacing / output_every (RK), s
     steps: int  # time steps taken (RK: right-hand-side evaluations of the adaptive solver)
     method: str  # "central-difference", "newmark" or "runge-kutta:<rk_method>"
+    final: tuple[np.ndarray, np.ndarray] | None = None  # full (x, v) at the end, all DOFs
 
 
 # --------------------------------------------------------------------------------------------
@@ -238,6 +243,25 @@ def _law(fn: LawFn, t: float, x: float, v: float) -> tuple[float, float, float]:
 
 
 def _newton(fn: LawFn, t: float, xa: float, cx: float, va: float, cv: float, guess: float) -> float:
+    """Root Δ of r(Δ) = Δ − F(t, xa + cx Δ, va + cv Δ): two plain Newton steps from ``guess``,
+    and the safeguarded iteration of :func:`_newton_safeguarded` when they do not converge."""
+    d = guess
+    for _ in range(2):
+        out = fn(t, xa + cx * d, va + cv * d)
+        val = out[0]
+        slope = 1.0 - out[1] * cv - (out[2] * cx if len(out) > 2 else 0.0)
+        if not slope > 0:  # also NaN
+            break
+        dn = d - (d - val) / slope
+        if abs(dn - d) <= NEWTON_STEP_RTOL * (abs(dn) + abs(val)):
+            return dn  # a Newton step this small leaves an error of its square
+        d = dn
+    return _newton_safeguarded(fn, t, xa, cx, va, cv, guess)
+
+
+def _newton_safeguarded(
+    fn: LawFn, t: float, xa: float, cx: float, va: float, cv: float, guess: float
+) -> float:
     """Root Δ of r(Δ) = Δ − F(t, xa + cx Δ, va + cv Δ), safeguarded Newton with bisection.
 
     For bounded or dissipative laws r is increasing, so r > 0 means the root is below Δ. The
@@ -245,12 +269,14 @@ def _newton(fn: LawFn, t: float, xa: float, cx: float, va: float, cv: float, gue
     does not halve the step before last (Newton cycling on a tanh-like law) is replaced by
     bisection once the root is bracketed, and by the fixed-point step Δ ← F(Δ) before that.
     """
-    lo, hi = -math.inf, math.inf
+    inf = math.inf
+    lo, hi = -inf, inf
     d = guess
-    step_old = math.inf
+    step_old = inf
     r = math.nan
     for _ in range(NEWTON_MAX_ITER):
-        val, sv, sx = _law(fn, t, xa + cx * d, va + cv * d)
+        out = fn(t, xa + cx * d, va + cv * d)  # (value, d/dv[, d/dx]), inlined for speed
+        val = out[0]
         r = d - val
         if not math.isfinite(r):
             raise FloatingPointError(
@@ -259,16 +285,19 @@ def _newton(fn: LawFn, t: float, xa: float, cx: float, va: float, cv: float, gue
         if r == 0.0 or abs(r) <= NEWTON_RTOL * (abs(d) + abs(val)):
             return d
         if r > 0:
-            hi = min(hi, d)
-        else:
-            lo = max(lo, d)
-        bracketed = math.isfinite(lo) and math.isfinite(hi)
+            if d < hi:
+                hi = d
+        elif d > lo:
+            lo = d
+        bracketed = lo > -inf and hi < inf
         if bracketed and hi - lo <= 4e-16 * (abs(lo) + abs(hi)):
             return 0.5 * (lo + hi)
-        slope = 1.0 - sv * cv - sx * cx
+        slope = 1.0 - out[1] * cv - (out[2] * cx if len(out) > 2 else 0.0)
         dn = d - r / slope if slope > 0 else math.nan
         if not (lo < dn < hi) or (bracketed and abs(dn - d) > 0.5 * abs(step_old)):
             dn = 0.5 * (lo + hi) if bracketed else val
+        elif abs(dn - d) <= NEWTON_STEP_RTOL * (abs(dn) + abs(val)):
+            return dn  # a Newton step this small leaves an error of its square
         step_old = dn - d
         d = dn
     raise RuntimeError(
@@ -319,6 +348,9 @@ def integrate(
     force:
         ``force(t, x, v) -> ndarray`` (n,) load vector (N, N·m); a constant vector or None (zero)
         also do. In central difference / Newmark the state it gets lags one step (module docs).
+        Loads known in advance (:class:`~.stepping.KnownLoads`, a constant, None) run central
+        difference and Newmark in their two-step form (:mod:`.stepping`), several times faster
+        per step and equal to the one-step form to round-off.
     x0, v0:
         Initial displacement and velocity (n,).
     duration:
@@ -404,7 +436,13 @@ def integrate(
                 raise StabilityLimitError(_stability_message(dt, limit, w_max))
     steps = max(1, math.ceil(duration / dt - 1e-9))
 
-    fn, fconst = _force_fn(force, n)
+    known = force if isinstance(force, KnownLoads) else None
+    if known is None and not callable(force):  # None or a constant vector: known in advance
+        constant = _force_fn(force, n)[1]
+        known = KnownLoads(lambda i0, i1: np.broadcast_to(constant, (i1 - i0, n)))
+    if known is not None and method == "runge-kutta":
+        force, known = known.callable(dt), None
+    fn, fconst = _force_fn(force if known is None else known.callable(dt), n)
     prog = _Progress(progress, steps)
     common = dict(
         M=M,
@@ -422,6 +460,8 @@ def integrate(
         law=nonlinear_force,
         prog=prog,
     )
+    if known is not None:
+        common["method"] = method
     if method == "runge-kutta" and rk_method not in RK_METHODS:
         raise ValueError(f"unknown rk_method {rk_method!r}; use one of {', '.join(RK_METHODS)}")
     # overflow on the way to inf/NaN is reported as FloatingPointError, not as numpy warnings
@@ -430,9 +470,38 @@ def integrate(
             return _runge_kutta(
                 **common, rk_method=rk_method, rtol=rtol, atol=atol, max_step=max_step
             )
+        if known is not None:
+            return _two_step(known, **common)
         if method == "newmark":
             return _newmark(**common)
         return _central_difference(**common)
+
+
+def _two_step(known, M, D, K, fn, fconst, x0, v0, dt, steps, every, out, j, law, prog, method):
+    """Loads known in advance: the two-step form of :mod:`.stepping`."""
+    f0 = known.at_start(v0)
+    a0, f_nl = _initial_acceleration(M, D, K, None, f0, x0, v0, j, law)
+    t, x, v, a, final = two_step_run(
+        M,
+        D,
+        K,
+        known,
+        x0,
+        v0,
+        a0,
+        f_nl,
+        dt=dt,
+        steps=steps,
+        every=every,
+        out=out,
+        method=method,
+        j=j,
+        law=law,
+        newton=_newton,
+        diverged=_diverged,
+        prog=prog,
+    )
+    return Solution(t, x, v, a, dt, steps, method, final)
 
 
 def _initial_acceleration(
@@ -502,8 +571,9 @@ def _central_difference(M, D, K, fn, fconst, x0, v0, dt, steps, every, out, j, l
     xs_out[0], vs_out[0], as_out[0] = x0[out], v0[out], a0[out]
     x_prev = x0 - dt * v0 + 0.5 * dt * dt * a0
     x_cur = x0.copy()
-    # x_{n+1} is needed for the velocity of sample n: one extra solve when the last step is stored
-    last = steps if steps % every == 0 else steps - 1
+    # x_{n+1} is needed for the velocity of step n: one extra solve at the end
+    last = steps
+    final = None
     delta = f_nl
     k = 1
     for step in range(last + 1):
@@ -523,6 +593,8 @@ def _central_difference(M, D, K, fn, fconst, x0, v0, dt, steps, every, out, j, l
             x_new += delta * z
         if not math.isfinite(np.add.reduce(x_new)):
             raise _diverged(t + dt)
+        if step == steps:
+            final = (x_cur.copy(), (x_new - x_prev) * i2dt)
         if step > 0 and step % every == 0:
             ts[k] = t
             xs_out[k] = x_cur[out]
@@ -532,7 +604,7 @@ def _central_difference(M, D, K, fn, fconst, x0, v0, dt, steps, every, out, j, l
         x_prev, x_cur = x_cur, x_new
         prog(step)
     prog.finish()
-    return Solution(ts, xs_out, vs_out, as_out, dt, steps, "central-difference")
+    return Solution(ts, xs_out, vs_out, as_out, dt, steps, "central-difference", final)
 
 
 def _newmark(M, D, K, fn, fconst, x0, v0, dt, steps, every, out, j, law, prog):
@@ -604,7 +676,7 @@ def _newmark(M, D, K, fn, fconst, x0, v0, dt, steps, every, out, j, law, prog):
             k += 1
         prog(step)
     prog.finish()
-    return Solution(ts, xs_out, vs_out, as_out, dt, steps, "newmark")
+    return Solution(ts, xs_out, vs_out, as_out, dt, steps, "newmark", (x_cur.copy(), v_cur.copy()))
 
 
 def _is_diagonal(A: sp.spmatrix) -> bool:
@@ -705,6 +777,7 @@ def _runge_kutta(
         dt,
         nsteps,
         f"runge-kutta:{rk_method}",
+        (X[:, -1].copy(), V[:, -1].copy()),
     )
 
 

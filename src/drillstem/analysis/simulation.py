@@ -20,7 +20,7 @@ from ..case.errors import CaseError
 from ..case.loader import load_case
 from ..case.model import Case
 from .excitation import bit_excitation_kind, unbalance_sources
-from .integrators import AUTO_FRACTION, central_difference_limit, integrate
+from .integrators import AUTO_FRACTION, KnownLoads, central_difference_limit, integrate
 from .modal import RPM_TO_RAD_S
 from .statics import require_stable, static_state
 from .system import StringSystem, full_system
@@ -30,7 +30,7 @@ G0 = 9.80665  # m/s² per g
 LATERAL_PEAK_CLASSES = ((15.0, "normal"), (35.0, "moderate"), (math.inf, "severe"))
 LATERAL_RMS_CLASSES = ((2.5, "normal"), (math.inf, "severe"))
 STICK_SLIP_CLASSES = ((0.5, "low"), (1.0, "moderate"), (math.inf, "severe"))
-RAMP_REFACTOR = 0.1  # refactor when Ω moves by more than this fraction of Ω_f
+RAMP_REFACTOR = 0.1  # refactor before Ω is more than this fraction of Ω_f off the factorised Ω
 
 
 def classify(value: float, classes) -> str:
@@ -141,6 +141,8 @@ def _speed_profile(rpm: float, spin_up: float):
     final = rpm * RPM_TO_RAD_S
 
     def omega(t):
+        if isinstance(t, float):  # the bit law's scalar calls
+            return final * min(t / spin_up, 1.0) if spin_up > 0 else final
         return final * np.minimum(np.asarray(t) / spin_up, 1.0) if spin_up > 0 else final + 0 * t
 
     def omega_dot(t):
@@ -222,7 +224,7 @@ def simulate(case: Case | dict | str, *, progress=None) -> SimulationResult:
     if sim is None:
         raise CaseError("simulation: the case has no simulation section (CASEFILE.md)")
     system = full_system(case)
-    state = static_state(system)
+    state = static_state(system, find_buckling_wob=False)  # only a buckled case is refused
     require_stable(state, "a time run")
     warnings = list(state.warnings)
     force = system.axial_force()
@@ -262,14 +264,12 @@ def simulate(case: Case | dict | str, *, progress=None) -> SimulationResult:
             "a torque on a fixed DOF does nothing"
         )
 
-    def torsion_force(t, x, v):
-        return inertia * float(omega_dot(t))
-
+    torsion_load = KnownLoads(lambda i0, i1: omega_dot(np.arange(i0, i1) * dt), inertia[:, None])
     tors = integrate(
         Mt,
         Ct,
         Kt,
-        torsion_force,
+        torsion_load,
         np.zeros(n_t),
         np.zeros(n_t),
         duration=duration,
@@ -291,7 +291,7 @@ def simulate(case: Case | dict | str, *, progress=None) -> SimulationResult:
     )
 
     # 2. lateral: unbalance following each node's rotation, gyroscopic at the final speed with
-    # the ramp's difference on the right-hand side (refactored in steps of 10 % of Ω_f)
+    # the ramp's difference on the right-hand side (refactored before Ω is 10 % of Ω_f off)
     me_elem, phase, node_me = unbalance_sources(system)
     pattern = system.fe.plane_load_pattern
     ne = system.mesh.n_elements
@@ -322,35 +322,41 @@ def simulate(case: Case | dict | str, *, progress=None) -> SimulationResult:
     active = np.concatenate([me_elem != 0, node_amp != 0])
     lateral_map = sp.hstack([load_maps[0][:, active], load_maps[1][:, active]]).tocsr()
 
+    loaded_e = np.nonzero(me_elem)[0]
+    loaded_n = np.nonzero(node_amp)[0]
+    me_on, phase_on = me_elem[loaded_e], phase[loaded_e]
+    amp_on, node_phase_on = node_amp[loaded_n], node_phase[loaded_n]
+
     def unbalance_rows(i0: int, i1: int) -> np.ndarray:
         """Unbalance load amplitudes of steps i0…i1−1 (columns of ``lateral_map``)."""
         tt = t_all[i0:i1]
         base = angle(tt)[:, None]
         w0, a0 = omega(tt)[:, None], omega_dot(tt)[:, None]
-        th, dth, ddth = theta[i0:i1], theta_v[i0:i1], theta_a[i0:i1]
-        psi_n = base + th + node_phase
-        dpsi_n, ddpsi_n = w0 + dth, a0 + ddth
-        psi_e = base + 0.5 * (th[:, :-1] + th[:, 1:]) + phase
-        dpsi_e = w0 + 0.5 * (dth[:, :-1] + dth[:, 1:])
-        ddpsi_e = a0 + 0.5 * (ddth[:, :-1] + ddth[:, 1:])
-        cos_n, sin_n, cos_e, sin_e = np.cos(psi_n), np.sin(psi_n), np.cos(psi_e), np.sin(psi_e)
-        load_v = np.hstack(
-            [
-                me_elem * (dpsi_e**2 * cos_e + ddpsi_e * sin_e),
-                node_amp * (dpsi_n**2 * cos_n + ddpsi_n * sin_n),
-            ]
+
+        def at_elements(q):  # element-mean of a nodal quantity, loaded elements only
+            return 0.5 * (q[i0:i1, loaded_e] + q[i0:i1, loaded_e + 1])
+
+        psi = np.hstack(
+            [base + at_elements(theta) + phase_on, base + theta[i0:i1, loaded_n] + node_phase_on]
         )
-        load_w = np.hstack(
-            [
-                me_elem * (dpsi_e**2 * sin_e - ddpsi_e * cos_e),
-                node_amp * (dpsi_n**2 * sin_n - ddpsi_n * cos_n),
-            ]
-        )
-        return np.hstack([load_v[:, active], load_w[:, active]])
+        dpsi = w0 + np.hstack([at_elements(theta_v), theta_v[i0:i1, loaded_n]])
+        ddpsi = a0 + np.hstack([at_elements(theta_a), theta_a[i0:i1, loaded_n]])
+        amp = np.concatenate([me_on, amp_on])
+        cos, sin = np.cos(psi), np.sin(psi)
+        load_v = amp * (dpsi**2 * cos + ddpsi * sin)
+        load_w = amp * (dpsi**2 * sin - ddpsi * cos)
+        return np.hstack([load_v, load_w])
 
     has_lateral_load = bool(np.any(active))
     final = rpm * RPM_TO_RAD_S
     n_free = Kl.shape[0]
+    # outputs at the probes (the bit always): the lateral run keeps only their v, w DOFs
+    depths = list(sim.probes)
+    if not any(abs(d - case.total_length) < 1e-6 for d in depths):
+        depths.append(case.total_length)
+    nodes = _probe_nodes(system, depths)
+    probe_dofs = position[[4 * node + plane for node in nodes for plane in (0, 2)]]
+    lateral_out = np.unique(probe_dofs[probe_dofs >= 0])
     if has_lateral_load:
         lat_x, lat_a = _lateral_run(
             Ml,
@@ -367,10 +373,11 @@ def simulate(case: Case | dict | str, *, progress=None) -> SimulationResult:
             method,
             every,
             progress,
+            lateral_out,
         )
     else:
         warnings.append("no lateral excitation (no eccentricity, no IVS): lateral response is zero")
-        lat_x = lat_a = np.zeros((total_steps // every + 1, n_free))
+        lat_x = lat_a = np.zeros((total_steps // every + 1, lateral_out.size))
     # 3. axial: bit excitation, the axial block driven through the fixed bit's columns (or a
     # force on the rock spring)
     kind = bit_excitation_kind(system)
@@ -425,18 +432,13 @@ def simulate(case: Case | dict | str, *, progress=None) -> SimulationResult:
     if kind == "displacement":  # the bit follows its prescribed displacement
         axial_nodes[:, system.bit_node] = axial_rows(0, total_steps + 1)[::every, 0][: len(ax_x)]
     t = np.arange(samples) * every * dt
-    # outputs at the probes (the bit always)
-    depths = list(sim.probes)
-    if not any(abs(d - case.total_length) < 1e-6 for d in depths):
-        depths.append(case.total_length)
-    nodes = _probe_nodes(system, depths)
     n_out = min(samples, len(lat_x), len(t_all[::every]))
     t = t[:n_out]
     pick = np.minimum(np.arange(len(t)) * every, len(t_all) - 1)
     lat_full = {}
     for name, arr in (("x", lat_x), ("a", lat_a)):
         full = np.zeros((len(t), 4 * n_nodes))
-        full[:, free_l] = arr[:n_out]
+        full[:, free_l[lateral_out]] = arr[:n_out]
         lat_full[name] = full
     probes = []
     for depth, node in zip(depths, nodes, strict=True):
@@ -490,26 +492,13 @@ def _linear_run(
 ):
     """A linear block over ``steps`` steps from ``first_step`` with loads known in advance
     (rows of ``load_rows`` mapped by ``load_map``). Returns (x, a) every ``every`` steps at
-    ``output_dofs`` (default all) and the final velocity row."""
-    cache = {"start": -1, "rows": None}
-    block = 2000  # steps of load rows computed at once (vectorised)
-
-    def force(t, x, vel):
-        i = first_step + int(round(t / dt))
-        if (
-            not cache["start"]
-            <= i
-            < cache["start"] + len(cache["rows"] if cache["rows"] is not None else ())
-        ):
-            cache["rows"] = load_rows(i, i + block)
-            cache["start"] = i
-        return load_map @ cache["rows"][i - cache["start"]]
-
+    ``output_dofs`` (default all) and the full final (x, v)."""
+    loads = KnownLoads(lambda i0, i1: load_rows(first_step + i0, first_step + i1), load_map)
     sol = integrate(
         M,
         D,
         K,
-        force,
+        loads,
         x0,
         v0,
         duration=steps * dt,
@@ -519,7 +508,7 @@ def _linear_run(
         output_dofs=output_dofs,
         progress=progress,
     )
-    return (sol.x, sol.a), sol.v
+    return (sol.x, sol.a), sol.final
 
 
 def _lateral_run(
@@ -537,6 +526,7 @@ def _lateral_run(
     method,
     every,
     progress,
+    output_dofs,
 ):
     """The lateral block: during the ramp G is refactorised whenever Ω moves by 10 % of Ω_f and
     the difference −(Ω(t) − Ω_seg) G₁ ẋ goes on the right-hand side (MODEL.md §10); at the final
@@ -546,7 +536,8 @@ def _lateral_run(
     ramp_steps = 0
     if has_g and spin_up > 0:
         ramp_steps = min(total_steps, every * math.ceil(round(spin_up / dt) / every))
-    pieces = max(1, math.ceil(1.0 / RAMP_REFACTOR))
+    # each factorisation at the middle speed of its piece: Ω stays within RAMP_REFACTOR·Ω_f of it
+    pieces = max(1, math.ceil(0.5 / RAMP_REFACTOR))
     edges = sorted({every * round(k * ramp_steps / pieces / every) for k in range(pieces + 1)})
     xs, as_ = [], []
     x0 = np.zeros(n)
@@ -556,29 +547,29 @@ def _lateral_run(
             continue
         spin = float(omega(0.5 * (s0 + s1) * dt))
 
-        rows = load_rows(s0, s1 + 1)
-
-        def force(t, x, v, s0=s0, spin=spin, rows=rows):
-            i = int(round(t / dt))
-            return load_map @ rows[i] - (float(omega((s0 + i) * dt)) - spin) * (G1 @ v)
-
+        loads = KnownLoads(
+            lambda i0, i1, s0=s0: load_rows(s0 + i0, s0 + i1),
+            load_map,
+            velocity_term=(G1, lambda i, s0=s0, spin=spin: omega((s0 + i) * dt) - spin),
+        )
         seg = integrate(
             M,
             C + spin * G1,
             K,
-            force,
+            loads,
             x0,
             v0,
             duration=(s1 - s0) * dt,
             dt=dt,
             method=method,
             output_every=every,
+            output_dofs=output_dofs,
             progress=_scaled(progress, 0.4 + 0.4 * s0 / total_steps, 0.4 + 0.4 * s1 / total_steps),
         )
         start = 0 if not xs else 1
         xs.append(seg.x[start:])
         as_.append(seg.a[start:])
-        x0, v0 = seg.x[-1].copy(), seg.v[-1].copy()
+        x0, v0 = seg.final
     if ramp_steps < total_steps:
         (x, a), _ = _linear_run(
             M,
@@ -594,6 +585,7 @@ def _lateral_run(
             method,
             every,
             _scaled(progress, 0.4 + 0.4 * ramp_steps / total_steps, 0.8),
+            output_dofs,
         )
         start = 0 if not xs else 1
         xs.append(x[start:])

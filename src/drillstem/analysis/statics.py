@@ -68,8 +68,12 @@ class BucklingCheck:
     mode_shape: np.ndarray | None = None
 
 
-def buckling_check(system: StringSystem, wob: float) -> BucklingCheck:
-    """Is K + K_G + K_f positive definite at ``wob``; the buckling WOB by bisection on WOB."""
+def buckling_check(system: StringSystem, wob: float, find_wob: bool = True) -> BucklingCheck:
+    """Is K + K_G + K_f positive definite at ``wob``; the buckling WOB by bisection on WOB.
+
+    ``find_wob=False`` skips the bisection (and the buckling mode) when the string is stable at
+    ``wob``: ``buckling_wob`` is then None without meaning that no WOB buckles it.
+    """
     cons = system.lateral_constraints(planes=1)
     base = system.axial_force(0.0)
     k_zero = cons.reduce(system.plane_block(base)[0])
@@ -79,6 +83,8 @@ def buckling_check(system: StringSystem, wob: float) -> BucklingCheck:
         return (k_zero - w * k_unit).tocsr()
 
     buckled = not is_positive_definite(stiffness(wob))
+    if not (buckled or find_wob):
+        return BucklingCheck(False, None, None)
     gravity = system.case.analysis.gravity
     upper = system.buoyed_weight() if gravity else 1e9
     critical: float | None
@@ -189,14 +195,20 @@ def neutral_point(depths: np.ndarray, force: np.ndarray) -> float | None:
     return None
 
 
-def static_state(system: StringSystem, force: AxialForce | None = None) -> StaticsResult:
-    """The static state of ``system`` (a full string) at the case's WOB."""
+def static_state(
+    system: StringSystem, force: AxialForce | None = None, find_buckling_wob: bool = True
+) -> StaticsResult:
+    """The static state of ``system`` (a full string) at the case's WOB.
+
+    ``find_buckling_wob=False`` leaves ``buckling_wob_n`` None (not computed) for a string that is
+    stable at its WOB, for callers that only need to refuse a buckled one.
+    """
     case = system.case
     wob = case.operation.wob
     force = system.axial_force(wob) if force is None else force
     depth = system.mesh.x
     values = force.at_nodes()
-    check = buckling_check(system, wob)
+    check = buckling_check(system, wob, find_buckling_wob)
     np_depth = neutral_point(depth, values)
     warnings = []
     bha_top = case.bha_top_depth
