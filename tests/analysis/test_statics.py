@@ -91,6 +91,19 @@ def test_buckling_wob_bisection_equals_generalised_eigenvalue():
     assert check.buckling_wob == pytest.approx(1 / mu.max(), rel=1e-6)  # bisection bracket 1e-7
 
 
+def test_check_without_the_buckling_wob():
+    """find_buckling_wob=False: a stable string is reported stable with the WOB not computed;
+    a buckled one still gets the buckling WOB of the full check (the refusal names it)."""
+    from drillstem.analysis.statics import static_state
+
+    for wob, buckled in ((100e3, False), (300e3, True)):
+        system = full_system(load_case(_simple(wob=wob, fluid={"density": 1200})))
+        quick = static_state(system, find_buckling_wob=False)
+        full = static_state(system)
+        assert quick.buckled is full.buckled is buckled
+        assert quick.buckling_wob_n == (full.buckling_wob_n if buckled else None)
+
+
 def test_buckled_string_reported_with_span_and_no_nan():
     data = _simple(wob=300e3, fluid={"density": 1200})
     result = ds.statics(data)
