@@ -52,7 +52,7 @@ def _friction(t: float, x: float, v: float) -> tuple[float, float]:
 
 def _one_step(loads: KnownLoads, dt: float):
     """The same loads as a plain callable: integrate() then takes the one-step form."""
-    fn = loads.callable(dt)
+    fn = loads.as_function(dt)
     return lambda t, x, v: fn(t, x, v)
 
 

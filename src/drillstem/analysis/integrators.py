@@ -437,12 +437,12 @@ def integrate(
     steps = max(1, math.ceil(duration / dt - 1e-9))
 
     known = force if isinstance(force, KnownLoads) else None
-    if known is None and not callable(force):  # None or a constant vector: known in advance
-        constant = _force_fn(force, n)[1]
-        known = KnownLoads(lambda i0, i1: np.broadcast_to(constant, (i1 - i0, n)))
     if known is not None and method == "runge-kutta":
-        force, known = known.callable(dt), None
-    fn, fconst = _force_fn(force if known is None else known.callable(dt), n)
+        force, known = known.as_function(dt), None
+    if known is None and method != "runge-kutta" and not callable(force):
+        constant = _force_fn(force, n)[1]  # None or a constant vector: known in advance
+        known = KnownLoads(lambda i0, i1: np.broadcast_to(constant, (i1 - i0, n)))
+    fn, fconst = _force_fn(None if known is not None else force, n)
     prog = _Progress(progress, steps)
     common = dict(
         M=M,

@@ -11,13 +11,14 @@ central difference (implicit-velocity form) with ``A₂ = M/Δt² + D/(2Δt)``, 
 them; exact, not an approximation of the one-step form). A step is one product with the fixed
 ``[A₀ A₁]`` and one solve with A₂; the loads, velocities and accelerations are computed per block
 of steps with whole-array operations. Newmark's velocities follow from
-``v_{n+1} + v_n = 2(x_{n+1} − x_n)/Δt`` and its accelerations from
-``a_{n+1} + a_n = 2(v_{n+1} − v_n)/Δt``; central difference's are the central differences.
+``v_{n+1} + v_n = 2(x_{n+1} − x_n)/Δt`` and its accelerations from the equilibrium at the sampled
+steps (the recursion ``a_{n+1} + a_n = 2(v_{n+1} − v_n)/Δt`` would gather rounding); central
+difference's are the central differences.
 
 The scalar law at one DOF enters with the same weights, its newest value solved by the Newton
 iteration of :mod:`.integrators` (Newmark: F_{n+1} at x_{n+1}, v_{n+1}; central difference: F_n at
-x_n and the central velocity). An explicit term ``−c(t_{n+1}) V ẋ`` with ẋ from the last two steps
-(the ramp correction of MODEL.md §10) may be added to the right-hand side.
+x_n and the central velocity). An explicit term ``−c(t_n) V ẋ`` with ẋ = (x_n − x_{n−1})/Δt (the
+ramp correction of MODEL.md §10) may be added to the right-hand side.
 """
 
 from __future__ import annotations
@@ -80,7 +81,7 @@ class KnownLoads:
             f = f - float(self.velocity_term[1](np.array([0]))[0]) * (self.velocity_term[0] @ v0)
         return f
 
-    def callable(self, dt: float) -> Callable[[float, np.ndarray, np.ndarray], np.ndarray]:
+    def as_function(self, dt: float) -> Callable[[float, np.ndarray, np.ndarray], np.ndarray]:
         """f(t, x, v) at the nearest step, for integrators that want a function of time."""
         cache: dict[str, Any] = {"start": 0, "stop": 0, "rows": None}
         term = self.velocity_term
