@@ -477,7 +477,7 @@ def integrate(
         return _central_difference(**common)
 
 
-def _two_step(known, M, D, K, fn, fconst, x0, v0, dt, steps, every, out, j, law, prog, method):
+def _two_step(known, M, D, K, x0, v0, dt, steps, every, out, j, law, prog, method, **_):
     """Loads known in advance: the two-step form of :mod:`.stepping`."""
     f0 = known.at_start(v0)
     a0, f_nl = _initial_acceleration(M, D, K, None, f0, x0, v0, j, law)
@@ -572,11 +572,10 @@ def _central_difference(M, D, K, fn, fconst, x0, v0, dt, steps, every, out, j, l
     x_prev = x0 - dt * v0 + 0.5 * dt * dt * a0
     x_cur = x0.copy()
     # x_{n+1} is needed for the velocity of step n: one extra solve at the end
-    last = steps
     final = None
     delta = f_nl
     k = 1
-    for step in range(last + 1):
+    for step in range(steps + 1):
         t = step * dt
         if fn is None:
             f = fconst
