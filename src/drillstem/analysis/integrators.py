@@ -480,7 +480,8 @@ def integrate(
 def _two_step(known, M, D, K, x0, v0, dt, steps, every, out, j, law, prog, method, **_):
     """Loads known in advance: the two-step form of :mod:`.stepping`."""
     f0 = known.at_start(v0)
-    a0, f_nl = _initial_acceleration(M, D, K, None, f0, x0, v0, j, law)
+    lu_M = spla.splu(M)  # for a0 here and the sampled accelerations of Newmark
+    a0, f_nl = _initial_acceleration(M, D, K, None, f0, x0, v0, j, law, lu_M)
     t, x, v, a, final = two_step_run(
         M,
         D,
@@ -500,6 +501,7 @@ def _two_step(known, M, D, K, x0, v0, dt, steps, every, out, j, law, prog, metho
         newton=_newton,
         diverged=_diverged,
         prog=prog,
+        mass=lu_M,
     )
     return Solution(t, x, v, a, dt, steps, method, final)
 

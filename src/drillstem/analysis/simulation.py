@@ -349,7 +349,6 @@ def simulate(case: Case | dict | str, *, progress=None) -> SimulationResult:
 
     has_lateral_load = bool(np.any(active))
     final = rpm * RPM_TO_RAD_S
-    n_free = Kl.shape[0]
     # outputs at the probes (the bit always): the lateral run keeps only their v, w DOFs
     depths = list(sim.probes)
     if not any(abs(d - case.total_length) < 1e-6 for d in depths):

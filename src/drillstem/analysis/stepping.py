@@ -148,14 +148,15 @@ def two_step_run(
     newton,
     diverged,
     prog,
+    mass=None,
 ):
     """Integrate from (x0, v0, a0) over ``steps`` steps.
 
     Returns (t, x, v, a) sampled every ``every`` steps at the DOFs ``out`` (t = 0 first) and the
     full final (x, v). ``f_nl0`` is the law's value at t = 0; ``newton`` and ``diverged`` are the
-    scalar solver and the error of :mod:`.integrators`.
+    scalar solver and the error of :mod:`.integrators`; ``mass`` an LU of M if one is at hand.
     """
-    run = _Run(M, D, K, loads, dt, method, j, law, newton)
+    run = _Run(M, D, K, loads, dt, method, j, law, newton, mass)
     ns = steps // every + 1
     samples = _Samples(ns, every, out)
     samples.store(0, x0, v0, a0)
@@ -220,13 +221,15 @@ class _Samples:
 class _Run:
     """The fixed matrices of one two-step run and its step loop."""
 
-    def __init__(self, M, D, K, loads: KnownLoads, dt, method, j, law, newton) -> None:
+    def __init__(self, M, D, K, loads: KnownLoads, dt, method, j, law, newton, mass=None) -> None:
         self.M, self.D, self.K, self.loads, self.dt = M, D, K, loads, dt
         self.newmark = method == "newmark"
         A2, A1, A0, self.w = _coefficients(M, D, K, dt, method)
         self.solver = Factor(A2)
         self.step_terms = accumulator(-sp.hstack([A0, A1]).tocsr())  # −A₀ x_{n−1} − A₁ x_n
-        self.mass = spla.splu(sp.csc_matrix(M)) if self.newmark else None
+        self.mass = None
+        if self.newmark:  # the sampled accelerations solve with M
+            self.mass = mass if mass is not None else spla.splu(sp.csc_matrix(M))
         self.velocity = None
         if loads.velocity_term is not None:
             V, coefficient = loads.velocity_term
