@@ -9,11 +9,17 @@ import numpy as np
 import scipy.sparse as sp
 
 from ..case.model import AxialSpring, Case
+from ..case.units import GRAVITY
 from ..fem.assembly import FEModel
 from ..fem.constraints import Constraints, nodal_constraints, plane_constraints
 from ..fem.mesh import Mesh, build_mesh
-from ..fem.sections import GRAVITY
 from ..hydraulics.fluid_loads import FluidLoads, fluid_loads
+
+
+def _node_cos(mesh: Mesh) -> np.ndarray:
+    """cos(inclination) at each node: the mean of the elements on either side."""
+    cos = mesh.axial_gravity
+    return np.concatenate([[cos[0]], 0.5 * (cos[:-1] + cos[1:]), [cos[-1]]])
 
 
 @dataclass
@@ -79,13 +85,22 @@ class StringSystem:
         a_o = np.pi / 4 * mesh.od**2
         a_i = np.pi / 4 * mesh.id**2
         g = GRAVITY if case.analysis.gravity else 0.0
-        q = g * (mesh.rho * mesh.area - rho_f * a_o + rho_f * a_i)
+        # buoyed weight per length by the pressure-area method; its axial share follows the
+        # inclination (hydrostatics along TVD); flow drag acts along MD
+        buoyed = mesh.rho * mesh.area - rho_f * a_o + rho_f * a_i
+        if mesh.tool_joint_area is not None:
+            buoyed = buoyed - rho_f * mesh.tool_joint_area
+        q = g * buoyed
+        if mesh.cos_inclination is not None:
+            q = q * mesh.cos_inclination
         q = q - fluid.annular_shear - a_o * fluid.annular_gradient
         element_load = q * mesh.length
         node_weight = mesh.point_mass * g
         if rho_f > 0:
             rho_node = np.append(mesh.rho, mesh.rho[-1])
             node_weight = node_weight * (1 - rho_f / rho_node)
+        if mesh.tvd is not None:
+            node_weight = node_weight * _node_cos(mesh)
         # load hanging below element e: elements e+1.. and node weights at nodes e+1..
         below_elements = np.concatenate([np.cumsum(element_load[::-1])[::-1][1:], [0.0]])
         below_nodes = np.cumsum(node_weight[::-1])[::-1][1:]

@@ -7,6 +7,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import (
     BaseModel,
+    BeforeValidator,
     ConfigDict,
     Field,
     PrivateAttr,
@@ -101,6 +102,26 @@ class Material(Strict):
     shear_coefficient: ShearCoefficient = 6.0 / 7.0
 
 
+#: default spacing of tool joints (one joint of range-2 pipe), m
+DEFAULT_TOOL_JOINT_SPACING = 9.14
+
+
+class ToolJoint(Strict):
+    """Tool joints of a pipe: outer diameter, length of each and joint spacing (m)."""
+
+    od: PositiveLength
+    length: PositiveLength
+    spacing: PositiveLength = DEFAULT_TOOL_JOINT_SPACING
+
+    @model_validator(mode="after")
+    def _shorter(self) -> ToolJoint:
+        if self.length >= self.spacing:
+            raise ValueError(
+                f"length: {self.length:g} m is not shorter than the spacing {self.spacing:g} m"
+            )
+        return self
+
+
 class Component(Strict):
     """One string component, top to bit; tool fields only on their own kinds."""
 
@@ -125,11 +146,22 @@ class Component(Strict):
     unbalance_mass: Annotated[Mass, Field(ge=0)] | None = None
     offset_y: Length = 0.0
     offset_z: Length = 0.0
+    tool_joint: ToolJoint | None = None
 
     @model_validator(mode="after")
     def _check(self) -> Component:
         if self.id >= self.od:
             raise ValueError(f"id: {self.id:g} m is not smaller than od {self.od:g} m")
+        if self.tool_joint is not None:
+            if self.kind not in ("drill_pipe", "heavy_weight_drill_pipe"):
+                raise ValueError(
+                    f"tool_joint belongs to drill_pipe or heavy_weight_drill_pipe, not {self.kind}"
+                )
+            if self.tool_joint.od <= self.od:
+                raise ValueError(
+                    f"tool_joint.od: {self.tool_joint.od:g} m is not larger than the pipe od "
+                    f"{self.od:g} m"
+                )
         if self.linear_weight is not None and self.density is not None:
             raise ValueError("give either density or linear_weight, not both")
         tool_fields = {
@@ -153,6 +185,19 @@ class Component(Strict):
         if self.kind != "imbalance_vibration_sub" and (self.offset_y or self.offset_z):
             raise ValueError("offset_y and offset_z belong to an imbalance_vibration_sub")
         return self
+
+    @property
+    def contact_od(self) -> float:
+        """Outer diameter that touches the wall: the tool joints' where given, else the OD, m."""
+        return self.tool_joint.od if self.tool_joint is not None else self.od
+
+    @property
+    def tool_joint_area(self) -> float:
+        """Tool-joint steel beyond the pipe body, smeared over the joint spacing, m²."""
+        if self.tool_joint is None:
+            return 0.0
+        joint = self.tool_joint
+        return 0.7853981633974483 * (joint.od**2 - self.od**2) * joint.length / joint.spacing
 
     @property
     def mesh_length(self) -> float:
@@ -183,14 +228,125 @@ class Bit(Strict):
     blades: Annotated[int, Field(ge=1)] | None = None
 
 
+FrictionFactor = Annotated[Number, Field(ge=0, le=2)]
+
+
 class Casing(Strict):
     shoe_depth: PositiveLength
     id: PositiveLength
+    friction: FrictionFactor | None = None  # None: wellbore.contact.friction.cased
+
+
+class HoleInterval(Strict):
+    """Open-hole diameter from the interval above down to ``md_bottom`` (MD, m)."""
+
+    md_bottom: PositiveLength
+    diameter: PositiveLength
+
+
+class Caliper(Strict):
+    """Open-hole diameter from a caliper curve of a log (LAS or CSV)."""
+
+    log: str
+    curve: str
+
+
+class ContactFriction(Strict):
+    cased: FrictionFactor = 0.25
+    open: FrictionFactor = 0.30
+
+
+class Contact(Strict):
+    """The borehole wall, one block for torque and drag, contact statics and time runs."""
+
+    friction: ContactFriction = ContactFriction()
+    stiffness: Annotated[Stiffness, Field(gt=0)] | Literal["rigid"] = 1.0e8
+    damping_ratio: Annotated[Number, Field(ge=0, lt=1)] = 0.1
+    friction_regularisation: Annotated[Velocity, Field(gt=0)] = 0.01
+
+
+def _survey_angle(value: Any) -> float:
+    """An angle in degrees: a plain number is degrees, a string may carry a unit."""
+    if isinstance(value, bool):
+        raise ValueError(f"{value!r} is not an angle; expected degrees (e.g. 30 or '0.5 rad')")
+    if isinstance(value, int | float):
+        number = float(value)
+    else:
+        from .units import to_si
+
+        if isinstance(value, str):
+            text = value.strip()
+            try:
+                number = float(text)
+            except ValueError:
+                number = to_si(text, "angle") * 180.0 / 3.141592653589793
+        else:
+            raise ValueError(f"{value!r} is not an angle; expected degrees (e.g. 30 or '0.5 rad')")
+    if number != number or number in (float("inf"), float("-inf")):
+        raise ValueError(f"{value!r} is not finite; expected an angle in degrees")
+    return number
+
+
+SurveyAngle = Annotated[float, BeforeValidator(_survey_angle)]
+
+
+class SurveyStation(Strict):
+    """One survey station: measured depth (m), inclination and azimuth (degrees)."""
+
+    md: NonNegativeLength
+    inclination: SurveyAngle
+    azimuth: SurveyAngle
+
+    @model_validator(mode="before")
+    @classmethod
+    def _from_triple(cls, value: Any) -> Any:
+        if isinstance(value, list | tuple):
+            if len(value) != 3:
+                raise ValueError(
+                    f"{list(value)!r}: a station is [md, inclination, azimuth] (3 values)"
+                )
+            return {"md": value[0], "inclination": value[1], "azimuth": value[2]}
+        return value
+
+    @model_validator(mode="after")
+    def _range(self) -> SurveyStation:
+        if not 0.0 <= self.inclination <= 180.0:
+            raise ValueError(
+                f"inclination: {self.inclination:g}° is outside 0–180° (md {self.md:g} m)"
+            )
+        return self
 
 
 class Wellbore(Strict):
     diameter: PositiveLength | None = None
     casing: list[Casing] = []
+    hole: list[HoleInterval] = []
+    caliper: Caliper | None = None
+    survey: list[SurveyStation] | None = None
+    survey_file: str | None = None
+    contact: Contact = Contact()
+
+    @model_validator(mode="after")
+    def _check(self) -> Wellbore:
+        if self.survey is not None and self.survey_file is not None:
+            raise ValueError("give either survey or survey_file, not both")
+        if self.survey is not None:
+            if len(self.survey) == 0:
+                raise ValueError("survey: expected at least one station [md, inc, azi]")
+            for i in range(1, len(self.survey)):
+                if self.survey[i].md <= self.survey[i - 1].md:
+                    raise ValueError(
+                        f"survey[{i}].md: {self.survey[i].md:g} m does not increase (station "
+                        f"{i - 1} is at {self.survey[i - 1].md:g} m)"
+                    )
+        for i in range(1, len(self.hole)):
+            if self.hole[i].md_bottom <= self.hole[i - 1].md_bottom:
+                raise ValueError(
+                    f"hole[{i}].md_bottom: {self.hole[i].md_bottom:g} m does not increase"
+                )
+        if self.hole and self.caliper is not None:
+            raise ValueError("give either hole intervals or a caliper log, not both")
+        return self
 
 
 class HerschelBulkley(Strict):
@@ -284,6 +440,7 @@ class Fluid(Strict):
 class Operation(Strict):
     wob: Annotated[Force, Field(ge=0)] = 0.0
     rpm: Annotated[RotarySpeed, Field(ge=0)] = 0.0
+    bit_torque: Annotated[Torque, Field(ge=0)] | None = None
 
 
 class AxialSpring(Strict):
@@ -463,6 +620,7 @@ class Case(Strict):
     window: Window | None = None
 
     _source_dir: Path | None = PrivateAttr(default=None)
+    _derived: dict = PrivateAttr(default_factory=dict)  # caches of derived objects (trajectory)
 
     @property
     def total_length(self) -> float:
@@ -527,4 +685,10 @@ class Case(Strict):
                         f"simulation.probes[{i}]: {probe:g} m lies outside the string "
                         f"(expected 0 to {total:g} m)"
                     )
+        survey = self.wellbore.survey
+        if survey is not None and survey[-1].md < total - 1e-6:
+            raise ValueError(
+                f"wellbore.survey: the last station is at md {survey[-1].md:g} m, above the bit "
+                f"at {total:g} m (the survey must reach the bit)"
+            )
         return self

@@ -8,6 +8,8 @@ from typing import Annotated, Any
 import pint
 from pydantic import BeforeValidator
 
+GRAVITY = 9.80665  # standard gravity, m/s²
+
 
 @lru_cache(maxsize=1)
 def registry() -> pint.UnitRegistry:

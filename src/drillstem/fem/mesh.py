@@ -9,6 +9,7 @@ import numpy as np
 
 from ..case.errors import CaseError
 from ..case.model import Case
+from ..well.survey_io import trajectory
 from .sections import case_sections
 
 _TOL = 1e-6  # m: points closer than this are one node
@@ -41,6 +42,21 @@ class Mesh:
     point_mass: np.ndarray  # per node, kg (IVS)
     point_polar: np.ndarray  # per node, kg·m² (IVS m e²)
     tags: dict[str, list[int]] = field(default_factory=dict)  # named node sets
+    tvd: np.ndarray | None = None  # per node, m (None: vertical, TVD = MD)
+    cos_inclination: np.ndarray | None = None  # per element ΔTVD/ΔMD (None: vertical, 1)
+    tool_joint_area: np.ndarray | None = None  # per element, smeared tool-joint steel, m²
+
+    @property
+    def node_tvd(self) -> np.ndarray:
+        """True vertical depth of each node, m."""
+        return self.x if self.tvd is None else self.tvd
+
+    @property
+    def axial_gravity(self) -> np.ndarray:
+        """Axial share of gravity per element: the mean cos(inclination) along it."""
+        if self.cos_inclination is None:
+            return np.ones(self.n_elements)
+        return self.cos_inclination
 
     @property
     def n_nodes(self) -> int:
@@ -163,10 +179,16 @@ def build_mesh(
     def per_element(values) -> np.ndarray:
         return np.asarray(values, dtype=float)[comp_arr]
 
+    # a given linear_weight is taken as the adjusted weight, tool joints included
+    joint_area = per_element(
+        [0.0 if c.linear_weight is not None else c.tool_joint_area for c in case.string]
+    )
+    steel = per_element([s.area for s in sections])
     prop = {
         "E": per_element([s.youngs_modulus for s in sections]),
         "G": per_element([s.shear_modulus for s in sections]),
-        "rho": per_element([s.density for s in sections]),
+        # tool joints add their steel to the pipe's mass, smeared over the joint spacing
+        "rho": per_element([s.density for s in sections]) * (1 + joint_area / steel),
         "ks": per_element([s.shear_coefficient for s in sections]),
         "od": per_element([s.od for s in sections]),
         "id": per_element([s.id for s in sections]),
@@ -205,6 +227,12 @@ def build_mesh(
         point_polar=point_polar,
         **prop,
     )
+    if np.any(joint_area > 0):
+        mesh.tool_joint_area = joint_area
+    path = trajectory(case)
+    if path is not None and not path.is_vertical:
+        mesh.tvd = path.tvd(x)
+        mesh.cos_inclination = np.diff(mesh.tvd) / np.diff(x)
     stab = []
     for depth in case.stabilizer_depths():
         if depth >= top - _TOL:

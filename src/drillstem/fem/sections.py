@@ -7,8 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..case.model import Case, Component, Material
-
-GRAVITY = 9.80665  # m/s²
+from ..case.units import GRAVITY
 
 
 def cowper_shear_coefficient(poisson_ratio: float, inner_outer_ratio: float) -> float:

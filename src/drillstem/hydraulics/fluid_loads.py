@@ -15,16 +15,7 @@ import numpy as np
 from ..case.errors import CaseError
 from ..case.model import Case
 from ..fem.mesh import Mesh, build_mesh
-
-
-def hole_diameter(case: Case, depth: np.ndarray) -> np.ndarray:
-    """Hole or casing inner diameter at each depth, m (NaN where neither is given)."""
-    open_hole = case.wellbore.diameter or case.bit.diameter
-    out = np.full(np.shape(depth), np.nan if open_hole is None else open_hole, dtype=float)
-    for casing in case.wellbore.casing:
-        # a casing runs from surface to its shoe; where several cover a depth, the smallest ID rules
-        out = np.where(depth < casing.shoe_depth, np.fmin(out, casing.id), out)
-    return out
+from ..well.hole import hole_diameter
 
 
 @dataclass(frozen=True)

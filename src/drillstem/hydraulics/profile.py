@@ -3,15 +3,21 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ..case.errors import CaseError
 from ..case.model import Case
-from ..fem.sections import GRAVITY
+from ..case.units import GRAVITY
+from ..well.hole import hole_diameter
+from ..well.survey_io import trajectory
 from .bit import BitHydraulics, bit_hydraulics, nozzle_area
 from .losses import FlowSection, annulus_flow, pipe_flow
 from .rheology import Rheology, rheology_from_parameters, rheology_from_readings
+
+if TYPE_CHECKING:
+    from ..well.trajectory import Trajectory
 
 
 def case_rheology(case: Case) -> tuple[Rheology, str]:
@@ -47,19 +53,29 @@ def case_rheology(case: Case) -> tuple[Rheology, str]:
     raise CaseError("fluid: hydraulics need fluid.viscometer readings or fluid.rheology parameters")
 
 
+CALIPER_INTERVAL = 30.0  # m: annulus sections along a caliper log are at most this long
+
+
 def hole_intervals(case: Case) -> list[tuple[float, float, float]]:
-    """(top, bottom, hole diameter) intervals from surface to the bit, m; error where none."""
-    open_hole = case.wellbore.diameter or case.bit.diameter
+    """(top, bottom, hole diameter) intervals from surface to the bit (MD, m); error where none.
+
+    Cut at casing shoes and hole-interval bottoms; along a caliper log every 30 m (the diameter
+    at each interval's middle).
+    """
     total = case.total_length
-    cuts = sorted(
-        {0.0, total, *[c.shoe_depth for c in case.wellbore.casing if c.shoe_depth < total]}
-    )
+    wellbore = case.wellbore
+    points = {0.0, total}
+    points |= {c.shoe_depth for c in wellbore.casing if c.shoe_depth < total}
+    points |= {h.md_bottom for h in wellbore.hole if h.md_bottom < total}
+    if wellbore.caliper is not None:
+        count = int(np.ceil(total / CALIPER_INTERVAL))
+        points |= set(np.linspace(0.0, total, count + 1).tolist())
+    cuts = sorted(points)
+    mids = 0.5 * (np.array(cuts[:-1]) + np.array(cuts[1:]))
+    diameters = hole_diameter(case, mids)
     out = []
-    for top, bottom in zip(cuts[:-1], cuts[1:], strict=True):
-        mid = 0.5 * (top + bottom)
-        covering = [c.id for c in case.wellbore.casing if c.shoe_depth > mid]
-        diameter = min(covering) if covering else open_hole
-        if diameter is None:
+    for top, bottom, diameter in zip(cuts[:-1], cuts[1:], diameters, strict=True):
+        if not np.isfinite(diameter):
             raise CaseError(
                 f"wellbore: no hole diameter between {top:g} and {bottom:g} m (give "
                 "wellbore.diameter, bit.diameter or a casing that reaches that depth)"
@@ -124,6 +140,12 @@ class HydraulicsResult:
     surface_loss_pa: float
     depth_m: float
     notes: list[str] = field(default_factory=list)
+    path: Trajectory | None = None  # the well path (None: vertical, TVD = MD)
+
+    def tvd(self, depth) -> np.ndarray:
+        """True vertical depth at MD ``depth`` (m): hydrostatics follow TVD, losses MD."""
+        x = np.asarray(depth, float)
+        return x if self.path is None else self.path.tvd(x).reshape(x.shape)
 
     @property
     def string_loss_pa(self) -> float:
@@ -155,17 +177,17 @@ class HydraulicsResult:
         """P_i(x) = P_i(0) + ρ g x − ΔP_string(0→x), Pa (gauge)."""
         x = np.asarray(depth, float)
         top = self.pump_pressure_pa - self.surface_loss_pa
-        return top + self.density * GRAVITY * x - self.string_loss_to(x)
+        return top + self.density * GRAVITY * self.tvd(x) - self.string_loss_to(x)
 
     def outside_pressure(self, depth) -> np.ndarray:
         """P_o(x) = ρ g x + ΔP_annulus(x→surface), Pa (gauge)."""
         x = np.asarray(depth, float)
-        return self.density * GRAVITY * x + self.annulus_loss_above(x)
+        return self.density * GRAVITY * self.tvd(x) + self.annulus_loss_above(x)
 
     def ecd(self, depth) -> np.ndarray:
-        """Equivalent circulating density ρ + ΔP_annulus(x→surface)/(g x), kg/m³."""
+        """Equivalent circulating density ρ + ΔP_annulus(x→surface)/(g TVD(x)), kg/m³."""
         x = np.maximum(np.asarray(depth, float), 1e-9)
-        return self.density + self.annulus_loss_above(x) / (GRAVITY * x)
+        return self.density + self.annulus_loss_above(x) / (GRAVITY * np.maximum(self.tvd(x), 1e-9))
 
     def to_dict(self) -> dict:
         return {
@@ -259,6 +281,7 @@ def hydraulics(case: Case) -> HydraulicsResult:
         fluid.surface_pressure_loss,
         case.total_length,
         notes,
+        trajectory(case),
     )
 
 

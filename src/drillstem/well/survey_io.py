@@ -1,0 +1,186 @@
+"""Reading survey files (CSV or LAS) and the trajectory of a case."""
+
+from __future__ import annotations
+
+import csv
+import io
+import re
+from pathlib import Path
+
+import numpy as np
+
+from ..case.errors import CaseError
+from ..case.model import Case
+from ..case.units import to_si
+from .trajectory import Trajectory
+
+#: accepted column names (lower case, without units) for each survey quantity
+MNEMONICS = {
+    "md": ("md", "dept", "depth", "measured_depth", "measured depth", "md_m", "depth_m"),
+    "inclination": ("inc", "incl", "inclination", "devi", "dev", "inc_deg"),
+    "azimuth": ("azi", "azim", "azimuth", "hazi", "azi_deg", "azimuth_deg"),
+}
+_UNIT_IN_NAME = re.compile(r"^\s*(?P<name>[^\[\(]+?)\s*[\[\(](?P<unit>[^\]\)]*)[\]\)]\s*$")
+FIELD = "wellbore.survey_file"
+
+
+def _split_name(header: str) -> tuple[str, str | None]:
+    """``'MD (ft)'`` or ``'MD [ft]'`` → ('md', 'ft'); a plain name has no unit."""
+    match = _UNIT_IN_NAME.match(header)
+    if match:
+        return match["name"].strip().lower(), match["unit"].strip() or None
+    return header.strip().lower(), None
+
+
+def _column(names: list[str], quantity: str, source: str) -> int:
+    for i, name in enumerate(names):
+        if name in MNEMONICS[quantity]:
+            return i
+    raise CaseError(
+        f"{FIELD}: {source} has no {quantity} column (expected one of "
+        f"{', '.join(MNEMONICS[quantity])})"
+    )
+
+
+def _convert(values: np.ndarray, unit: str | None, quantity: str, source: str) -> np.ndarray:
+    """Lengths to m (default m), angles to degrees (default degrees)."""
+    if unit is None or unit.lower() in ("deg", "degree", "degrees", "°", "dega", "m"):
+        return values
+    dimension = "length" if quantity == "md" else "angle"
+    try:
+        factor = to_si(f"1 {unit}", dimension)
+    except ValueError:
+        raise CaseError(
+            f"{FIELD}: {source}: the unit {unit!r} of the {quantity} column is not "
+            f"{'a length' if quantity == 'md' else 'an angle'}"
+        ) from None
+    if quantity != "md":
+        factor *= 180.0 / np.pi
+    return values * factor
+
+
+def _rows_from_csv(text: str) -> tuple[list[str], list[str] | None, list[list[str]]]:
+    rows = [r for r in csv.reader(io.StringIO(text)) if r and any(c.strip() for c in r)]
+    if not rows:
+        raise CaseError(f"{FIELD}: the file holds no rows")
+    header = rows[0]
+    units = None
+    body = rows[1:]
+    if body:
+        try:
+            [float(c) for c in body[0] if c.strip()]
+        except ValueError:
+            units, body = body[0], body[1:]  # a units row under the header
+    return header, units, body
+
+
+def read_survey_file(path: str | Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """MD (m), inclination and azimuth (degrees) from a CSV or LAS survey file."""
+    file = Path(path)
+    source = file.name
+    if not file.is_file():
+        raise CaseError(f"{FIELD}: {str(file)!r} does not exist")
+    if file.suffix.lower() == ".las":
+        import lasio
+
+        try:
+            las = lasio.read(str(file))
+        except Exception as exc:  # lasio raises many kinds for malformed files
+            raise CaseError(f"{FIELD}: {source} could not be read as LAS ({exc})") from None
+        names = [c.mnemonic.lower() for c in las.curves]
+        units = [c.unit or None for c in las.curves]
+        data = np.column_stack([np.asarray(c.data, float) for c in las.curves])
+    else:
+        try:
+            text = file.read_text(encoding="utf-8-sig")
+        except UnicodeDecodeError:
+            raise CaseError(f"{FIELD}: {source} is not a UTF-8 text file") from None
+        header, unit_row, body = _rows_from_csv(text)
+        split = [_split_name(h) for h in header]
+        names = [n for n, _ in split]
+        units = [u for _, u in split]
+        if unit_row is not None:
+            units = [
+                u or (unit_row[i].strip() or None if i < len(unit_row) else None)
+                for i, u in enumerate(units)
+            ]
+        columns = [_column(names, q, source) for q in ("md", "inclination", "azimuth")]
+        data = np.full((len(body), len(header)), np.nan)
+        for r, row in enumerate(body):
+            for c in columns:
+                cell = row[c].strip() if c < len(row) else ""
+                try:
+                    data[r, c] = float(cell)
+                except ValueError:
+                    raise CaseError(
+                        f"{FIELD}: {source} row {r + 1} column {header[c]!r}: {cell!r} is not a "
+                        "number"
+                    ) from None
+    columns = [_column(names, q, source) for q in ("md", "inclination", "azimuth")]
+    values = []
+    for quantity, c in zip(("md", "inclination", "azimuth"), columns, strict=True):
+        values.append(_convert(data[:, c], units[c], quantity, source))
+    md, inc, azi = values
+    keep = np.isfinite(md) & np.isfinite(inc) & np.isfinite(azi)
+    md, inc, azi = md[keep], inc[keep], azi[keep]
+    if len(md) == 0:
+        raise CaseError(f"{FIELD}: {source} holds no complete station")
+    check_stations(md, inc, FIELD)
+    return md, inc, azi
+
+
+def check_stations(md: np.ndarray, inc_deg: np.ndarray, field: str) -> None:
+    """Refuse stations whose MD does not increase or whose inclination is outside 0–180°."""
+    for i in range(1, len(md)):
+        if md[i] <= md[i - 1]:
+            raise CaseError(
+                f"{field}: station {i} md {md[i]:g} m does not increase (station {i - 1} is at "
+                f"{md[i - 1]:g} m)"
+            )
+    bad = np.flatnonzero((inc_deg < 0) | (inc_deg > 180))
+    if len(bad):
+        i = int(bad[0])
+        raise CaseError(f"{field}: station {i} inclination {inc_deg[i]:g}° is outside 0–180°")
+
+
+def survey_stations(case: Case) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """The case's stations (MD m, inclination and azimuth in degrees), or None for vertical."""
+    wellbore = case.wellbore
+    if wellbore.survey is not None:
+        rows = wellbore.survey
+        return (
+            np.array([r.md for r in rows]),
+            np.array([r.inclination for r in rows]),
+            np.array([r.azimuth for r in rows]),
+        )
+    if wellbore.survey_file is None:
+        return None
+    path = Path(wellbore.survey_file)
+    if not path.is_absolute() and case.source_dir is not None:
+        path = case.source_dir / path
+    md, inc, azi = read_survey_file(path)
+    if md[-1] < case.total_length - 1e-6:
+        raise CaseError(
+            f"{FIELD}: the last station is at md {md[-1]:g} m, above the bit at "
+            f"{case.total_length:g} m (the survey must reach the bit)"
+        )
+    return md, inc, azi
+
+
+def trajectory(case: Case) -> Trajectory | None:
+    """The case's well path, or None for a vertical well (no survey): cached on the case."""
+    wellbore = case.wellbore
+    key = ("trajectory", id(wellbore), id(wellbore.survey), wellbore.survey_file)
+    cache = case._derived
+    if key not in cache:
+        stations = survey_stations(case)
+        for old in [k for k in cache if k[0] == "trajectory"]:
+            del cache[old]
+        cache[key] = None if stations is None else Trajectory.from_degrees(*stations)
+    return cache[key]
+
+
+def path_or_vertical(case: Case) -> Trajectory:
+    """The case's well path; a vertical hole to the bit when it has no survey."""
+    path = trajectory(case)
+    return Trajectory.vertical(case.total_length) if path is None else path
