@@ -81,7 +81,7 @@ def test_results_export_and_plot(tmp_path):
     result.plot(tmp_path / "modes.png")
     assert (tmp_path / "modes.png").stat().st_size > 1000
     state = ds.statics(_small())
-    assert list(state.to_frame().columns) == ["depth_m", "axial_force_n"]
+    assert list(state.to_frame().columns) == ["depth_m", "tvd_m", "axial_force_n"]
     state.plot(tmp_path / "n.svg")
     assert (tmp_path / "n.svg").read_text().startswith("<?xml")
     assert not list(tmp_path.glob(".*"))  # no temporary files left behind

@@ -34,6 +34,7 @@ STATICS_KEYS = {
     "buckled",
     "buckled_span",
     "buckling_wob_n",
+    "buckling",
 }
 
 

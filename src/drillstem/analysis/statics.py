@@ -143,6 +143,13 @@ class StaticsResult:
     warnings: list[str] = field(default_factory=list)
     buckling_mode: tuple[np.ndarray, np.ndarray] | None = None
     effective_tension_n: np.ndarray | None = None  # N when axial_force_n is N_diss
+    tvd_m: np.ndarray | None = None  # TVD of each node (None: vertical, TVD = depth)
+    buckling_sections: list = field(default_factory=list)  # well.buckling.BucklingSection
+
+    @property
+    def node_tvd_m(self) -> np.ndarray:
+        """TVD of each node, m."""
+        return self.depth_m if self.tvd_m is None else self.tvd_m
 
     def to_dict(self, profile: bool = False) -> dict:
         """The ``statics`` object of the JSON output (``profile`` adds N against depth)."""
@@ -157,11 +164,12 @@ class StaticsResult:
             if self.buckled_span is None
             else {"top_m": self.buckled_span[0], "bottom_m": self.buckled_span[1]},
             "buckling_wob_n": self.buckling_wob_n,
+            "buckling": [s.to_dict() for s in self.buckling_sections],
         }
         if profile:
             out["profile"] = [
-                {"depth_m": float(d), "axial_force_n": float(n)}
-                for d, n in zip(self.depth_m, self.axial_force_n, strict=True)
+                {"depth_m": float(d), "tvd_m": float(t), "axial_force_n": float(n)}
+                for d, t, n in zip(self.depth_m, self.node_tvd_m, self.axial_force_n, strict=True)
             ]
             if self.effective_tension_n is not None:
                 for row, n in zip(out["profile"], self.effective_tension_n, strict=True):
@@ -172,7 +180,9 @@ class StaticsResult:
         """The axial-force profile as a pandas DataFrame (depth_m, axial_force_n)."""
         import pandas as pd
 
-        frame = pd.DataFrame({"depth_m": self.depth_m, "axial_force_n": self.axial_force_n})
+        frame = pd.DataFrame(
+            {"depth_m": self.depth_m, "tvd_m": self.node_tvd_m, "axial_force_n": self.axial_force_n}
+        )
         if self.effective_tension_n is not None:
             frame["effective_tension_n"] = self.effective_tension_n
         return frame
@@ -254,7 +264,29 @@ def static_state(
         warnings=warnings,
         buckling_mode=None if check.mode_shape is None else (check.mode_depths, check.mode_shape),
         effective_tension_n=tension if dissertation else None,
+        tvd_m=system.mesh.tvd,
+        buckling_sections=_sections(system, depth, tension, warnings),
     )
+
+
+def _sections(system: StringSystem, depth, tension, warnings: list[str]) -> list:
+    """Per-section buckling limits in the hole (WELLBORE.md §3) against the effective tension."""
+    from ..well.buckling import buckling_sections
+    from ..well.grid import string_grid
+
+    if system.top > 0:
+        return []
+    case = system.case
+    sections = buckling_sections(case, string_grid(case), lambda md: np.interp(md, depth, tension))
+    for s in sections:
+        if s.state not in (None, "none") and s.applies:
+            limit = s.helical_n if s.state == "helical" else s.sinusoidal_n
+            warnings.append(
+                f"{s.section} ({s.md_top_m:.0f}–{s.md_bottom_m:.0f} m): {s.state} buckling in "
+                f"the hole — compression {s.max_compression_n:.0f} N above the {s.criterion} "
+                f"limit {limit:.0f} N"
+            )
+    return sections
 
 
 def _bore_pressure_at_top(system: StringSystem, warnings: list[str]) -> float:

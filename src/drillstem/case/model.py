@@ -16,6 +16,7 @@ from pydantic import (
 )
 
 from .units import (
+    GRAVITY,
     Angle,
     Area,
     AxialDamping,
@@ -185,6 +186,31 @@ class Component(Strict):
         if self.kind != "imbalance_vibration_sub" and (self.offset_y or self.offset_z):
             raise ValueError("offset_y and offset_z belong to an imbalance_vibration_sub")
         return self
+
+    @property
+    def steel_area(self) -> float:
+        """Cross-section of the body, m²."""
+        return 0.7853981633974483 * (self.od**2 - self.id**2)
+
+    def steel_density(self, material: Material) -> float:
+        """Density of the body, kg/m³ (from ``linear_weight`` where it is given)."""
+        if self.linear_weight is not None:
+            return self.linear_weight / (GRAVITY * self.steel_area)
+        return self.density or material.density
+
+    def bending_stiffness(self, material: Material) -> float:
+        """E I of the body, N·m²."""
+        young = self.youngs_modulus or material.youngs_modulus
+        return young * 0.04908738521234052 * (self.od**4 - self.id**4)
+
+    def buoyed_weight_per_length(self, material: Material, fluid_density: float) -> float:
+        """Weight per length in the fluid (pressure-area method), tool joints included, N/m.
+
+        A given ``linear_weight`` counts as the adjusted weight (tool joints included).
+        """
+        joints = 0.0 if self.linear_weight is not None else self.tool_joint_area
+        rho = self.steel_density(material)
+        return GRAVITY * (rho - fluid_density) * (self.steel_area + joints)
 
     @property
     def contact_od(self) -> float:

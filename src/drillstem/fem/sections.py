@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..case.model import Case, Component, Material
-from ..case.units import GRAVITY
+from ..case.units import GRAVITY  # noqa: F401  (re-exported)
 
 
 def cowper_shear_coefficient(poisson_ratio: float, inner_outer_ratio: float) -> float:
@@ -64,11 +64,7 @@ def component_section(component: Component, material: Material) -> Section:
     """Resolve a component's section with the case's default material where it gives none."""
     young = component.youngs_modulus or material.youngs_modulus
     nu = component.poisson_ratio if component.poisson_ratio is not None else material.poisson_ratio
-    area = np.pi / 4 * (component.od**2 - component.id**2)
-    if component.linear_weight is not None:
-        density = component.linear_weight / (GRAVITY * area)
-    else:
-        density = component.density or material.density
+    density = component.steel_density(material)
     ks = component.shear_coefficient or material.shear_coefficient
     if ks == "cowper":
         ks = cowper_shear_coefficient(nu, component.id / component.od)

@@ -5,7 +5,8 @@ from __future__ import annotations
 from rich.table import Table
 
 from ..case.model import Case
-from ..fem.sections import GRAVITY, case_sections
+from ..case.units import GRAVITY
+from ..fem.sections import case_sections
 
 
 def string_rows(case: Case) -> list[dict]:

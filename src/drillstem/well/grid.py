@@ -1,0 +1,106 @@
+"""The string laid along the well path on a soft-string grid (per-element properties, SI)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..case.model import Case
+from ..case.units import GRAVITY
+from .hole import hole_diameter, wall_friction
+from .survey_io import path_or_vertical
+from .trajectory import PathPoints, Trajectory
+
+DEFAULT_STEP = 10.0  # m: longest soft-string element
+_INSIDE = 1e-9  # m: a lower end is evaluated this far above the node, on its element's arc
+
+
+@dataclass(frozen=True)
+class StringGrid:
+    """Elements from the top (index 0) to the bit; ``md`` has one more entry (the nodes)."""
+
+    md: np.ndarray  # node MD, m
+    component: np.ndarray  # component index per element
+    weight: np.ndarray  # buoyed weight per length, N/m
+    bending_stiffness: np.ndarray  # E I, N·m²
+    contact_radius: np.ndarray  # m: tool-joint OD / 2, else OD / 2
+    clearance: np.ndarray  # (hole − pipe OD) / 2, m (NaN where no hole diameter is known)
+    friction: np.ndarray  # wall friction factor
+    point_weight: np.ndarray  # per node, buoyed weight of point masses, N
+    path: Trajectory
+    nodes: PathPoints  # the path at the nodes
+    middles: PathPoints  # the path at the element middles
+    lower_ends: PathPoints  # the path at each element's lower end, on that element's arc
+
+    @property
+    def length(self) -> np.ndarray:
+        return np.diff(self.md)
+
+    @property
+    def cos_inclination(self) -> np.ndarray:
+        """ΔTVD / ΔMD of each element: the exact mean axial share of gravity."""
+        return np.diff(self.nodes.tvd) / self.length
+
+
+def _breakpoints(case: Case, path: Trajectory, total: float) -> list[float]:
+    points = {0.0, total}
+    depth = 0.0
+    for component in case.string:
+        depth += component.length
+        points.add(depth)
+    points |= {float(m) for m in path.md}
+    points |= {c.shoe_depth for c in case.wellbore.casing}
+    points |= {h.md_bottom for h in case.wellbore.hole}
+    return sorted(p for p in points if 0.0 <= p <= total)
+
+
+def string_grid(case: Case, step: float = DEFAULT_STEP) -> StringGrid:
+    """Cut the string into elements of at most ``step`` m, with nodes at every component end,
+    survey station, casing shoe and hole-interval bottom (so each element lies on one arc)."""
+    total = case.total_length
+    path = path_or_vertical(case)
+    cuts = _breakpoints(case, path, total)
+    nodes = [0.0]
+    for a, b in zip(cuts[:-1], cuts[1:], strict=True):
+        if b - a < 1e-9:
+            continue
+        count = max(1, int(np.ceil((b - a) / step - 1e-9)))
+        nodes += list(np.linspace(a, b, count + 1)[1:])
+    md = np.array(nodes)
+    mid = 0.5 * (md[:-1] + md[1:])
+    ends = np.cumsum([c.length for c in case.string])
+    component = np.minimum(np.searchsorted(ends, mid), len(case.string) - 1)
+    material, rho_f = case.material, case.fluid.effective_density
+    comps = case.string
+    weight = np.array([c.buoyed_weight_per_length(material, rho_f) for c in comps])[component]
+    ei = np.array([c.bending_stiffness(material) for c in comps])[component]
+    contact = np.array([c.contact_od / 2 for c in comps])[component]
+    od = np.array([c.od for c in comps])[component]
+    if not case.analysis.gravity:
+        weight = np.zeros_like(weight)
+    point_weight = np.zeros(len(md))
+    top = 0.0
+    for c in comps:
+        if c.kind == "imbalance_vibration_sub" and c.unbalance_mass and case.analysis.gravity:
+            node = int(np.argmin(np.abs(md - (top + c.length / 2))))
+            rho = c.steel_density(material)
+            point_weight[node] += c.unbalance_mass * GRAVITY * (1 - rho_f / rho)
+        top += c.length
+    hole = hole_diameter(case, mid)
+    with np.errstate(invalid="ignore"):
+        clearance = np.where(np.isfinite(hole), (hole - od) / 2, np.nan)
+    return StringGrid(
+        md=md,
+        component=component,
+        weight=weight,
+        bending_stiffness=ei,
+        contact_radius=contact,
+        clearance=clearance,
+        friction=wall_friction(case, mid),
+        point_weight=point_weight,
+        path=path,
+        nodes=path.at(md),
+        middles=path.at(mid),
+        lower_ends=path.at(md[1:] - _INSIDE),
+    )

@@ -1,0 +1,312 @@
+"""Soft-string torque and drag (Johancsik, Friesen and Dawson 1984, vector form; WELLBORE.md §2).
+
+Along MD s (down): dT/ds = −w ĝ·t̂ ∓ μ N with N = |T κ n̂ + w ĝ⊥| (+ Mitchell's r F²/(4 EI)
+where the pipe is helically buckled), upper sign pulling out; rotating, the axial friction
+vanishes and dM/ds = −μ N r_c. T is the effective tension (N, tension > 0), M the torque (N·m).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..case.model import Case
+from .buckling import mitchell_wall_force, point_limits
+from .grid import DEFAULT_STEP, StringGrid, string_grid
+
+OPERATIONS = ("trip_out", "trip_in", "rotating_off_bottom", "drilling")
+_SIGN = {"trip_out": 1.0, "trip_in": -1.0, "rotating_off_bottom": 0.0, "drilling": 0.0}
+LOCKUP_FACTOR = 50.0  # compression beyond this × the string's buoyed weight counts as lock-up
+
+
+@dataclass
+class OperationResult:
+    """Hook load (N), surface torque (N·m) and the profiles along MD of one operation."""
+
+    operation: str
+    md_m: np.ndarray
+    tension_n: np.ndarray
+    torque_nm: np.ndarray
+    side_force_n_per_m: np.ndarray
+    locked_up: bool = False
+    lockup_md_m: float | None = None
+
+    @property
+    def hook_load_n(self) -> float | None:
+        return None if self.locked_up else float(self.tension_n[0])
+
+    @property
+    def surface_torque_nm(self) -> float | None:
+        return None if self.locked_up else float(self.torque_nm[0])
+
+    def to_dict(self, profile: bool = True) -> dict:
+        out = {"hook_load_n": self.hook_load_n, "surface_torque_nm": self.surface_torque_nm}
+        if self.locked_up:
+            out["lock_up"] = {"md_m": self.lockup_md_m}
+        if profile:
+            keep = np.isfinite(self.tension_n)
+            out["profile"] = [
+                {
+                    "md_m": float(m),
+                    "tension_n": float(t),
+                    "torque_nm": float(q),
+                    "side_force_n_per_m": float(n),
+                }
+                for m, t, q, n in zip(
+                    self.md_m[keep],
+                    self.tension_n[keep],
+                    self.torque_nm[keep],
+                    self.side_force_n_per_m[keep],
+                    strict=True,
+                )
+            ]
+        return out
+
+
+@dataclass
+class TorqueDragResult:
+    """Torque and drag of every operation at one bit depth."""
+
+    case_name: str
+    bit_md_m: float
+    bit_tvd_m: float
+    wob_n: float
+    bit_torque_nm: float
+    operations: dict[str, OperationResult]
+    notes: list[str] = field(default_factory=list)
+
+    def to_dict(self, profile: bool = True) -> dict:
+        return {
+            "bit_md_m": self.bit_md_m,
+            "bit_tvd_m": self.bit_tvd_m,
+            "wob_n": self.wob_n,
+            "bit_torque_nm": self.bit_torque_nm,
+            "operations": {k: v.to_dict(profile) for k, v in self.operations.items()},
+            "notes": list(self.notes),
+        }
+
+    def to_frame(self):
+        """One row per node and operation: operation, md_m, tension_n, torque_nm, side force."""
+        import pandas as pd
+
+        frames = []
+        for name, op in self.operations.items():
+            frames.append(
+                pd.DataFrame(
+                    {
+                        "operation": name,
+                        "md_m": op.md_m,
+                        "tension_n": op.tension_n,
+                        "torque_nm": op.torque_nm,
+                        "side_force_n_per_m": op.side_force_n_per_m,
+                    }
+                )
+            )
+        return pd.concat(frames, ignore_index=True)
+
+    def plot(self, path=None):
+        from .plots import plot_torque_drag
+
+        return plot_torque_drag(self, path=path)
+
+
+def _stage_vectors(grid: StringGrid):
+    """κ n̂ and ĝ⊥ at each element's upper end, middle and lower end, (n_elements, 3) each.
+
+    Each on the element's own arc: κ and n̂ jump at survey stations, the tangent does not.
+    """
+    down = np.array([1.0, 0.0, 0.0])
+
+    def parts(points):
+        kn = points.curvature[:, None] * points.normal
+        return kn, down - points.tangent[:, 0:1] * points.tangent
+
+    n = len(grid.length)
+    kn_up, g_up = parts(grid.nodes)
+    kn_mid, g_mid = parts(grid.middles)
+    kn_low, g_low = parts(grid.lower_ends)
+    return (kn_up[:n], g_up[:n]), (kn_mid, g_mid), (kn_low, g_low)
+
+
+def _side_force(t: float, kn, wg) -> float:
+    x = t * kn[0] + wg[0]
+    y = t * kn[1] + wg[1]
+    z = t * kn[2] + wg[2]
+    return math.sqrt(x * x + y * y + z * z)
+
+
+def _trip_rate(t, kn, wg, wcos, signed_mu, helical, clearance, ei) -> float:
+    """dT/du going up the string (u = −s): w cos α ± μ N, with Mitchell's force when buckled."""
+    n = _side_force(t, kn, wg)
+    if t < 0 and -t > helical and clearance > 0:
+        n += clearance * t * t / (4.0 * ei)
+    return wcos + signed_mu * n
+
+
+def _integrate_trip(grid: StringGrid, sign: float, t_bit: float, helical, weight_scale):
+    """Tension from the bit up with friction (RK4 per element); returns T at nodes, lock-up."""
+    (kn_up_all, g_up_all), (kn_mid_all, g_mid_all), (kn_low_all, g_low_all) = _stage_vectors(grid)
+    n_el = len(grid.length)
+    tension = np.full(n_el + 1, np.nan)
+    tension[-1] = t_bit
+    ds_all = grid.length
+    wcos_all = grid.weight * grid.cos_inclination
+    mu_all = grid.friction
+    r_all = np.nan_to_num(grid.clearance, nan=0.0)
+    ei_all = grid.bending_stiffness
+    limit = LOCKUP_FACTOR * weight_scale
+    t = t_bit
+    for e in range(n_el - 1, -1, -1):
+        t += grid.point_weight[e + 1]
+        ds, w, mu = ds_all[e], grid.weight[e], mu_all[e]
+        wcos = wcos_all[e]
+        kn_low, kn_up, kn_m = kn_low_all[e], kn_up_all[e], kn_mid_all[e]
+        wg_low, wg_up, wg_m = w * g_low_all[e], w * g_up_all[e], w * g_mid_all[e]
+        h_lim, r, ei = helical[e], r_all[e], ei_all[e]
+
+        args = (wcos, sign * mu, h_lim, r, ei)
+        k1 = _trip_rate(t, kn_low, wg_low, *args)
+        k2 = _trip_rate(t + 0.5 * ds * k1, kn_m, wg_m, *args)
+        k3 = _trip_rate(t + 0.5 * ds * k2, kn_m, wg_m, *args)
+        k4 = _trip_rate(t + ds * k3, kn_up, wg_up, *args)
+        t = t + ds / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+        if not math.isfinite(t) or t < -limit:
+            return tension, float(grid.md[e])
+        tension[e] = t
+    return tension, None
+
+
+def _rotating_tension(grid: StringGrid, t_bit: float) -> np.ndarray:
+    """Tension without axial friction: T_bit plus the axial weight below each node (exact)."""
+    increments = grid.weight * grid.length * grid.cos_inclination
+    below = np.concatenate([np.cumsum(increments[::-1])[::-1], [0.0]])
+    points = np.cumsum(grid.point_weight[::-1])[::-1]
+    points = np.concatenate([points[1:], [0.0]])
+    return t_bit + below + points
+
+
+def _side_forces(grid: StringGrid, tension: np.ndarray, helical: np.ndarray):
+    """Side force per length (N/m) at each element's upper end, middle and lower end."""
+    ups, mids, lows = _stage_vectors(grid)
+    w = grid.weight[:, None]
+    r = np.nan_to_num(grid.clearance, nan=0.0)
+    ei = grid.bending_stiffness
+    out = []
+    for t, (kn, g) in (
+        (tension[:-1], ups),
+        (0.5 * (tension[:-1] + tension[1:]), mids),
+        (tension[1:], lows),
+    ):
+        n = np.linalg.norm(t[:, None] * kn + w * g, axis=1)
+        buckled = (-t > helical) & (r > 0)
+        out.append(n + np.where(buckled, mitchell_wall_force(ei, r, t), 0.0))
+    return out
+
+
+def _node_values(upper: np.ndarray, lower: np.ndarray) -> np.ndarray:
+    """A value per node from per-element ends: the element above's lower end (top: upper)."""
+    return np.concatenate([upper[:1], lower])
+
+
+def _torque(grid: StringGrid, n_up, n_mid, n_low, m_bit: float) -> np.ndarray:
+    """M = M_bit + ∫ μ N r_c ds (Simpson on each element), N·m at the nodes."""
+    scale = grid.friction * grid.contact_radius
+    increments = grid.length * scale * (n_low + 4 * n_mid + n_up) / 6.0
+    return m_bit + np.concatenate([np.cumsum(increments[::-1])[::-1], [0.0]])
+
+
+def trip_tension(grid: StringGrid, operation: str, bit_tension: float) -> np.ndarray:
+    """Tension at the nodes (N) pulling out or running in, from a given tension at the bit.
+
+    Raises ``ValueError`` for a rotating operation (no axial friction: see ``torque_drag``).
+    """
+    sign = _SIGN[operation]
+    if sign == 0.0:
+        raise ValueError(f"{operation}: rotating operations have no axial friction")
+    helical = point_limits(grid).helical
+    scale = float(np.sum(np.abs(grid.weight) * grid.length)) + abs(bit_tension) + 1.0
+    tension, lock = _integrate_trip(grid, sign, bit_tension, helical, scale)
+    if lock is not None:
+        raise ValueError(f"{operation}: lock-up at md {lock:.0f} m")
+    return tension
+
+
+def bit_torque(case: Case) -> tuple[float, str | None]:
+    """Torque on bit while drilling (N·m), with a note where it is not known."""
+    if case.operation.bit_torque is not None:
+        return case.operation.bit_torque, None
+    sim = case.simulation
+    tob = sim.torque_on_bit if sim is not None else None
+    if tob is not None and tob.model == "constant" and tob.value is not None:
+        return tob.value, None
+    if tob is not None and tob.model == "velocity-weakening" and case.operation.wob > 0:
+        radius = tob.bit_radius or (case.bit.diameter or 0.0) / 2
+        if radius > 0:
+            # the law's steady torque at the operating rpm (MODEL.md §10), R_eff = 2R/3
+            rpm = case.operation.rpm
+            mu = tob.dynamic_friction + (tob.static_friction - tob.dynamic_friction) * math.exp(
+                -rpm / tob.decay_rpm
+            )
+            smooth = math.tanh(rpm / tob.regularization_rpm)
+            return mu * case.operation.wob * 2 * radius / 3 * smooth, None
+    return 0.0, (
+        "drilling: no bit torque known (operation.bit_torque or a torque-on-bit law): "
+        "the bit torque is taken as 0"
+    )
+
+
+def torque_drag(
+    case: Case, operations=OPERATIONS, step: float = DEFAULT_STEP, grid: StringGrid | None = None
+) -> TorqueDragResult:
+    """Hook load, surface torque and profiles of each operation at the case's bit depth."""
+    grid = string_grid(case, step) if grid is None else grid
+    helical = point_limits(grid).helical
+    wob = case.operation.wob
+    m_drill, note = bit_torque(case)
+    notes = [] if note is None or "drilling" not in operations else [note]
+    weight_scale = float(np.sum(grid.weight * grid.length)) + wob + 1.0
+    results = {}
+    for name in operations:
+        on_bottom = name == "drilling"
+        t_bit = -wob if on_bottom else 0.0
+        sign = _SIGN[name]
+        lock = None
+        if sign == 0.0:
+            tension = _rotating_tension(grid, t_bit)
+        else:
+            tension, lock = _integrate_trip(grid, sign, t_bit, helical, weight_scale)
+        if lock is not None:
+            zeros = np.zeros_like(tension)
+            results[name] = OperationResult(
+                name, grid.md, tension, zeros, zeros, locked_up=True, lockup_md_m=lock
+            )
+            notes.append(
+                f"{name}: lock-up at md {lock:.0f} m — the helically buckled string's wall "
+                "friction outgrows its weight; the string cannot be slacked off further"
+            )
+            continue
+        n_up, n_mid, n_low = _side_forces(grid, tension, helical)
+        n_nodes = _node_values(n_up, n_low)
+        if sign == 0.0:
+            torque = _torque(grid, n_up, n_mid, n_low, m_drill if on_bottom else 0.0)
+        else:
+            torque = np.zeros_like(tension)
+        results[name] = OperationResult(name, grid.md, tension, torque, n_nodes)
+        if sign < 0 and tension[0] <= 0:
+            results[name].locked_up = True
+            results[name].lockup_md_m = 0.0
+            notes.append(
+                f"{name}: the hook load would be {tension[0]:.0f} N ≤ 0 — the string does not "
+                "go in under its own weight (slack-off lock-up)"
+            )
+    return TorqueDragResult(
+        case_name=case.name,
+        bit_md_m=float(grid.md[-1]),
+        bit_tvd_m=float(grid.nodes.tvd[-1]),
+        wob_n=wob,
+        bit_torque_nm=m_drill,
+        operations=results,
+        notes=notes,
+    )
