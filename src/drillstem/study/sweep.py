@@ -3,53 +3,27 @@
 from __future__ import annotations
 
 import copy
+
 from dataclasses import dataclass, field
 
 from ..analysis.modal import RPM_TO_RAD_S, bar_modes, bha_lateral_modes
 from ..analysis.statics import static_state
 from ..analysis.system import full_system
 from ..case.errors import CaseError
+from ..case.depth import case_at_depth
 from ..case.loader import load_case
 from ..case.model import Case
+from ..well.survey_io import portable_mapping
 from .schedule import schedule_values, sweep_depths
+
+__all__ = ["case_at_depth", "critical_speeds"]
 
 MODE_TYPES = ("axial", "torsional", "lateral")
 
 
-def case_at_depth(data: dict, depth: float, wob: float, rpm: float) -> dict:
-    """The case mapping with its top-most drill pipe stretched to put the bit at ``depth``."""
-    out = copy.deepcopy(data)
-    string = out["string"]
-    total = sum(float(c["length"]) for c in string)
-    first = next((i for i, c in enumerate(string) if c["kind"] == "drill_pipe"), None)
-    if first is None:
-        if abs(depth - total) > 1e-6:
-            raise CaseError("sweep.depths: a string with no drill pipe cannot change its depth")
-    else:
-        length = float(string[first]["length"]) + depth - total
-        if length <= 0:
-            raise CaseError(
-                f"depth {depth:g} m is shallower than the BHA (the drill pipe would "
-                f"be {length:g} m)"
-            )
-        # stabilizers below the top-most drill pipe belong to the deeper string: they keep their
-        # distance from the bit (MODEL.md §1); those given in the drill pipe keep their depth
-        top_pipe_end = float(data["string"][first]["length"]) + sum(
-            float(c["length"]) for c in data["string"][:first]
-        )
-        for stab in out.get("stabilizers", []):
-            if stab.get("depth") is not None and stab["depth"] > top_pipe_end:
-                stab["distance_from_bit"] = total - stab.pop("depth")
-        string[first]["length"] = length
-    out.setdefault("operation", {})
-    out["operation"]["wob"] = float(wob)
-    out["operation"]["rpm"] = float(rpm)
-    return out
-
-
 def _si_mapping(case: Case) -> dict:
     """The validated case as a plain mapping of SI numbers (the sweep changes lengths in it)."""
-    data = case.model_dump(exclude_none=True)
+    data = portable_mapping(case)
     data.pop("sweep", None)
     data.pop("window", None)
     data.pop("simulation", None)
@@ -63,9 +37,17 @@ def _mode_dicts(modes) -> list[dict]:
     ]
 
 
-def bha_modes(data: dict, wob: float, rpm: float, count: int) -> list[dict] | str:
-    """Lateral BHA critical-speed modes at (WOB, rpm), or the reason there are none."""
-    case = load_case(case_at_depth(data, sum(float(c["length"]) for c in data["string"]), wob, rpm))
+def bha_modes(
+    data: dict, wob: float, rpm: float, count: int, depth: float | None = None
+) -> list[dict] | str:
+    """Lateral BHA critical-speed modes at (WOB, rpm), or the reason there are none.
+
+    ``depth`` puts the bit there first (in a directional well the BHA's inclination, and so its
+    axial force, depends on it); None keeps the case's own depth.
+    """
+    if depth is None:
+        depth = sum(float(c["length"]) for c in data["string"])
+    case = load_case(case_at_depth(data, depth, wob, rpm))
     if case.bha_top_depth >= case.total_length - 1e-9:
         return "no BHA below the drill pipe"
     return _mode_dicts(bha_lateral_modes(case, count, rpm * RPM_TO_RAD_S))
@@ -95,6 +77,7 @@ def _string_point(data, depth, wob, rpm, mode_types, count) -> dict:
     """The full-string part of a row: axial and torsional modes, buckling."""
     row = {
         "depth_m": float(depth),
+        "tvd_m": None,
         "wob_n": float(wob),
         "rpm": float(rpm),
         "error": None,
@@ -110,12 +93,15 @@ def _string_point(data, depth, wob, rpm, mode_types, count) -> dict:
         for kind in ("axial", "torsional"):
             if kind in mode_types:
                 row["modes"] += _mode_dicts(bar_modes(system, kind, count, orders[kind]))
+        row["tvd_m"] = float(state.node_tvd_m[-1])
         if state.buckled and "lateral" in mode_types:
             row["buckled"] = True
             row["error"] = (
                 f"buckled: buckling WOB {state.buckling_wob_n:.0f} N, span "
                 f"{state.buckled_span[0]:.1f}–{state.buckled_span[1]:.1f} m"
             )
+        elif "lateral" in mode_types and _depth_dependent_bha(data):
+            row["lateral"] = _bha_or_reason(data, wob, rpm, count, depth)
     except (CaseError, ValueError) as exc:
         row["error"] = str(exc)
     return row
@@ -129,6 +115,7 @@ def _finish(row: dict, lateral, mode_types, margin) -> dict:
     """Add the BHA's lateral modes (unless buckled or failed), sort, flag unsafe speeds."""
     row = dict(row)
     buckled = row.pop("buckled", False)
+    lateral = row.pop("lateral", lateral)
     failed = row["error"] is not None and not buckled
     modes = list(row["modes"])
     if "lateral" in mode_types and not buckled and not failed and isinstance(lateral, list):
@@ -169,6 +156,7 @@ class CriticalSpeedTable:
                 records.append(
                     {
                         "depth_m": r["depth_m"],
+                        "tvd_m": r.get("tvd_m"),
                         "wob_n": r["wob_n"],
                         "rpm": r["rpm"],
                         "type": None,
@@ -186,6 +174,7 @@ class CriticalSpeedTable:
                     records.append(
                         {
                             "depth_m": r["depth_m"],
+                            "tvd_m": r.get("tvd_m"),
                             "wob_n": r["wob_n"],
                             "rpm": r["rpm"],
                             "type": m["type"],
@@ -241,7 +230,7 @@ def critical_speeds(
     count = count or case.analysis.modes_per_type
     data = _si_mapping(case)
     keys: list[tuple[float, float]] = []
-    if "lateral" in types and case.fluid.bit_pressure_load != "dissertation":
+    if "lateral" in types and not _depth_dependent_bha(data):
         # the BHA sub-model does not depend on the drill-pipe length: once per (WOB, rpm)
         # (with the dissertation's pressure load it does, and each point computes its own)
         keys = sorted(set(zip(wobs.tolist(), rpms.tolist(), strict=True)))
@@ -257,9 +246,25 @@ def critical_speeds(
     return CriticalSpeedTable(case.name, rows, margin, types, warnings)
 
 
-def _bha_or_reason(data, wob, rpm, count):
+def _depth_dependent_bha(data: dict) -> bool:
+    """True when the BHA sub-model changes with bit depth, so each point computes its own:
+    the dissertation's pressure load, or an inclined well (the BHA's axial force follows it)."""
+    if data.get("fluid", {}).get("bit_pressure_load") == "dissertation":
+        return True
+    survey = data.get("wellbore", {}).get("survey")
+    return bool(survey) and any(float(station[1]) != 0.0 for station in _triples(survey))
+
+
+def _triples(survey) -> list:
+    return [
+        (s["md"], s["inclination"], s["azimuth"]) if isinstance(s, dict) else tuple(s)
+        for s in survey
+    ]
+
+
+def _bha_or_reason(data, wob, rpm, count, depth=None):
     try:
-        return bha_modes(data, wob, rpm, count)
+        return bha_modes(data, wob, rpm, count, depth)
     except (CaseError, ValueError) as exc:
         return str(exc)
 
@@ -331,6 +336,7 @@ def _run(data, points, keys, types, count, margin, workers, scheduler, threads, 
             rows.append(
                 {
                     "depth_m": d,
+                    "tvd_m": None,
                     "wob_n": w,
                     "rpm": rpm,
                     "error": "interrupted",

@@ -184,3 +184,22 @@ def path_or_vertical(case: Case) -> Trajectory:
     """The case's well path; a vertical hole to the bit when it has no survey."""
     path = trajectory(case)
     return Trajectory.vertical(case.total_length) if path is None else path
+
+
+def portable_mapping(case: Case) -> dict:
+    """The validated case as a plain SI mapping that loads anywhere: a survey file becomes its
+    stations and relative log paths become absolute (sweeps rebuild the case at each depth)."""
+    data = case.model_dump(exclude_none=True)
+    wellbore = data.setdefault("wellbore", {})
+    if case.wellbore.survey_file is not None:
+        md, inc, azi = survey_stations(case)
+        wellbore.pop("survey_file", None)
+        wellbore["survey"] = [
+            [float(m), float(i), float(a)] for m, i, a in zip(md, inc, azi, strict=True)
+        ]
+    caliper = wellbore.get("caliper")
+    if caliper is not None and case.source_dir is not None:
+        path = Path(caliper["log"])
+        if not path.is_absolute():
+            caliper["log"] = str(case.source_dir / path)
+    return data

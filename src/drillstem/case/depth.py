@@ -1,0 +1,38 @@
+"""The case with its bit at another depth: the top-most drill pipe grows or shrinks."""
+
+from __future__ import annotations
+
+import copy
+
+from .errors import CaseError
+
+
+def case_at_depth(data: dict, depth: float, wob: float, rpm: float) -> dict:
+    """The case mapping with its top-most drill pipe stretched to put the bit at ``depth``."""
+    out = copy.deepcopy(data)
+    string = out["string"]
+    total = sum(float(c["length"]) for c in string)
+    first = next((i for i, c in enumerate(string) if c["kind"] == "drill_pipe"), None)
+    if first is None:
+        if abs(depth - total) > 1e-6:
+            raise CaseError("sweep.depths: a string with no drill pipe cannot change its depth")
+    else:
+        length = float(string[first]["length"]) + depth - total
+        if length <= 0:
+            raise CaseError(
+                f"depth {depth:g} m is shallower than the BHA (the drill pipe would "
+                f"be {length:g} m)"
+            )
+        # stabilizers below the top-most drill pipe belong to the deeper string: they keep their
+        # distance from the bit (MODEL.md §1); those given in the drill pipe keep their depth
+        top_pipe_end = float(data["string"][first]["length"]) + sum(
+            float(c["length"]) for c in data["string"][:first]
+        )
+        for stab in out.get("stabilizers", []):
+            if stab.get("depth") is not None and stab["depth"] > top_pipe_end:
+                stab["distance_from_bit"] = total - stab.pop("depth")
+        string[first]["length"] = length
+    out.setdefault("operation", {})
+    out["operation"]["wob"] = float(wob)
+    out["operation"]["rpm"] = float(rpm)
+    return out
