@@ -460,3 +460,6 @@ def examples_copy(
 
 def main() -> None:  # pragma: no cover - entry point
     app()
+
+
+from . import well_commands as _well_commands  # noqa: E402,F401  (registers survey, torque-drag)

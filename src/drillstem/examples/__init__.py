@@ -17,6 +17,7 @@ EXAMPLES = {
     "C4-compliant-TVS": "c4_compliant_tvs.yaml",
     "C4-printed": "c4_printed.yaml",
     "C5-A": "c5_well_a.yaml",
+    "C5-A-15deg": "c5_well_a_15deg.yaml",
     "C5-B": "c5_well_b.yaml",
     "C5-C": "c5_well_c.yaml",
     "C5-C-20kN": "c5_well_c_20kn.yaml",
@@ -26,6 +27,7 @@ EXAMPLES = {
     "C8-shock-sub": "c8_shock_sub.yaml",
     "C8-V-stab": "c8_v_stab.yaml",
     "C8-printed": "c8_printed.yaml",
+    "J-well": "jwell_directional.yaml",
 }
 
 

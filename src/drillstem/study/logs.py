@@ -35,6 +35,7 @@ QUANTITIES = (
     "lateral_rms",
     "lateral_peak",
     "flow_rate",
+    "hook_load",
 )
 
 #: units of the columns of ``DrillingLog.frame`` (sonic stays in µs/ft, gamma ray in API units)
@@ -51,6 +52,7 @@ SI_UNITS = {
     "lateral_rms": "g",
     "lateral_peak": "g",
     "flow_rate": "m**3/s",
+    "hook_load": "N",
 }
 
 #: common mnemonics per quantity, tried in this order (case-insensitive)
@@ -67,6 +69,7 @@ DEFAULT_MNEMONICS: dict[str, tuple[str, ...]] = {
     "lateral_rms": ("LATRMS", "LAT_RMS"),
     "lateral_peak": ("LATPK", "LAT_PEAK"),
     "flow_rate": ("FLOW", "FLWI", "GPM"),
+    "hook_load": ("HKLD", "HKLA", "HOOKLOAD", "HKL", "HKLX"),
 }
 
 #: mnemonics of the index curve of a time-based log (seconds)
@@ -89,6 +92,7 @@ _TARGETS = {
     "lateral_rms": ("standard_gravity", "an acceleration (g, m/s**2)"),
     "lateral_peak": ("standard_gravity", "an acceleration (g, m/s**2)"),
     "flow_rate": ("m**3/s", "a flow rate (gal/min, L/min, m**3/s)"),
+    "hook_load": ("N", "a force (klbf, kN, tf, N)"),
 }
 
 

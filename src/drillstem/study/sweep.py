@@ -3,14 +3,13 @@
 from __future__ import annotations
 
 import copy
-
 from dataclasses import dataclass, field
 
 from ..analysis.modal import RPM_TO_RAD_S, bar_modes, bha_lateral_modes
 from ..analysis.statics import static_state
 from ..analysis.system import full_system
-from ..case.errors import CaseError
 from ..case.depth import case_at_depth
+from ..case.errors import CaseError
 from ..case.loader import load_case
 from ..case.model import Case
 from ..well.survey_io import portable_mapping

@@ -217,3 +217,18 @@ class Trajectory:
             }
             for i in range(len(self.md))
         ]
+
+    def to_dict(self) -> dict:
+        """The JSON of ``drillstem survey``: one object per station."""
+        return {"stations": self.stations_table()}
+
+    def to_frame(self):
+        import pandas as pd
+
+        return pd.DataFrame(self.stations_table())
+
+    def plot(self, path=None):
+        """Vertical section and plan view."""
+        from .plots import plot_survey
+
+        return plot_survey(self, path=path)

@@ -1,0 +1,189 @@
+"""The well commands: ``survey`` and ``torque-drag`` (registered on the main app)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+from rich.table import Table
+
+from .main import CaseArg, JsonOpt, PlotOpt, _deliver, _load, _run, app, fail, out, parse_range
+
+OPERATION_NAMES = ("trip_out", "trip_in", "rotating_off_bottom", "drilling")
+
+
+def _survey_table(path) -> Table:
+    table = Table(title="Survey (minimum curvature)")
+    for header in (
+        "MD (m)",
+        "inc (°)",
+        "azi (°)",
+        "TVD (m)",
+        "north (m)",
+        "east (m)",
+        "DLS (°/30 m)",
+    ):
+        table.add_column(header, justify="right")
+    for row in path.stations_table():
+        table.add_row(
+            f"{row['md_m']:.1f}",
+            f"{row['inclination_deg']:.2f}",
+            f"{row['azimuth_deg']:.2f}",
+            f"{row['tvd_m']:.1f}",
+            f"{row['north_m']:.1f}",
+            f"{row['east_m']:.1f}",
+            f"{row['dls_deg_per_30m']:.2f}",
+        )
+    return table
+
+
+@app.command("survey")
+def survey_command(case_file: CaseArg, json_out: JsonOpt = False, plot: PlotOpt = None) -> None:
+    """The well path: stations with TVD, north, east and dogleg severity; section and plan."""
+    from ..well.survey_io import path_or_vertical, trajectory
+
+    case = _load(case_file)
+    path = _run(lambda: path_or_vertical(case))
+    notes = []
+    if _run(lambda: trajectory(case)) is None:
+        notes.append("no survey: a vertical hole to the bit")
+    if _deliver(path, notes, plot, json_out):
+        return
+    out.print(_survey_table(path))
+    if plot is not None:
+        out.print(f"vertical section and plan view written to {plot}")
+
+
+def _operations_table(result) -> Table:
+    table = Table(
+        title=f"Torque and drag, bit at {result.bit_md_m:.1f} m MD ({result.bit_tvd_m:.1f} m TVD)"
+    )
+    for header in ("operation", "hook load (kN)", "surface torque (kN·m)", "max side force (N/m)"):
+        table.add_column(header, justify="right")
+    for name, op in result.operations.items():
+        hook = "locked up" if op.hook_load_n is None else f"{op.hook_load_n / 1e3:.1f}"
+        torque = "—" if op.surface_torque_nm is None else f"{op.surface_torque_nm / 1e3:.2f}"
+        side = f"{float(op.side_force_n_per_m.max()):.0f}" if not op.locked_up else "—"
+        table.add_row(name, hook, torque, side)
+    return table
+
+
+def _broomstick_table(broom) -> Table:
+    table = Table(title="Broomstick: hook load (kN) and surface torque (kN·m) against bit depth")
+    table.add_column("MD (m)", justify="right")
+    table.add_column("TVD (m)", justify="right")
+    for op in broom.operations:
+        table.add_column(f"{op} hook", justify="right")
+    for op in broom.operations:
+        if op in ("rotating_off_bottom", "drilling"):
+            table.add_column(f"{op} torque", justify="right")
+    for i, md in enumerate(broom.md_m):
+        cells = [f"{md:.0f}", f"{broom.tvd_m[i]:.0f}"]
+        for op in broom.operations:
+            v = broom.hook_load_n(op)[i]
+            cells.append("locked" if v != v else f"{v / 1e3:.1f}")
+        for op in broom.operations:
+            if op in ("rotating_off_bottom", "drilling"):
+                cells.append(f"{broom.surface_torque_nm(op)[i] / 1e3:.2f}")
+        table.add_row(*cells)
+    return table
+
+
+def _read_measurements(log: Path, map_file: Path | None):
+    from ..study.logs import read_log
+
+    data = read_log(log, map_file)
+    frame = data.frame
+    md = data.depths()
+    hook = frame["hook_load"].to_numpy(float) if "hook_load" in frame.columns else None
+    torque = frame["torque"].to_numpy(float) if "torque" in frame.columns else None
+    if hook is None and torque is None:
+        fail(
+            f"--log: {log} has neither a hook-load curve (HKLD, HKLA, …) nor a torque curve "
+            "(TORQ, …); map them with --map"
+        )
+    return {"md_m": md, "hook_load_n": hook, "torque_nm": torque}
+
+
+@app.command("torque-drag")
+def torque_drag_command(
+    case_file: CaseArg,
+    depths: Annotated[
+        str | None, typer.Option(help="Bit depths START:STOP:STEP, m MD: the broomstick.")
+    ] = None,
+    log: Annotated[
+        Path | None, typer.Option(help="Log with measured hook load and surface torque.")
+    ] = None,
+    map_file: Annotated[
+        Path | None, typer.Option("--map", help="Mnemonic map for --log (YAML).")
+    ] = None,
+    log_operation: Annotated[
+        str, typer.Option(help="Operation of the logged rows: " + ", ".join(OPERATION_NAMES))
+    ] = "drilling",
+    calibrate: Annotated[
+        bool, typer.Option("--calibrate", help="Fit cased and open-hole friction to --log.")
+    ] = False,
+    json_out: JsonOpt = False,
+    plot: PlotOpt = None,
+) -> None:
+    """Soft-string torque and drag: hook load, surface torque, tension and side force."""
+    import numpy as np
+
+    from ..well.broomstick import broomstick
+    from ..well.torque_drag import torque_drag
+
+    if log_operation not in OPERATION_NAMES:
+        fail(f"--log-operation: {log_operation!r} — expected one of {', '.join(OPERATION_NAMES)}")
+    if calibrate and log is None:
+        fail("--calibrate needs --log (the measured hook loads and torques)")
+    case = _load(case_file)
+    measured = _run(lambda: _read_measurements(log, map_file)) if log is not None else None
+    if depths is None and measured is not None:
+        md = measured["md_m"]
+        lo, hi = float(np.nanmin(md)), min(float(np.nanmax(md)), case.total_length * 10)
+        depth_values = np.linspace(lo, hi, 40) if hi > lo else np.array([lo])
+    elif depths is not None:
+        depth_values = parse_range(depths, "--depths")
+    else:
+        depth_values = None
+    if depth_values is None:
+        result = _run(lambda: torque_drag(case))
+        if _deliver(result, result.notes, plot, json_out):
+            return
+        out.print(_operations_table(result))
+        if plot is not None:
+            out.print(f"torque and drag profiles written to {plot}")
+        return
+    broom = _run(lambda: broomstick(case, depth_values))
+    broom.measured = measured
+    if calibrate:
+        from ..well.calibration import calibrate_friction
+
+        fit = _run(
+            lambda: calibrate_friction(
+                case,
+                measured["md_m"],
+                measured["hook_load_n"],
+                measured["torque_nm"],
+                log_operation,
+            )
+        )
+        broom.calibration = fit
+        broom.notes.extend(fit.notes)
+    if _deliver(broom, broom.notes, plot, json_out):
+        return
+    out.print(_broomstick_table(broom))
+    if broom.calibration is not None:
+        fit = broom.calibration
+        for name, value, ci in (
+            ("cased", fit.cased, fit.cased_interval),
+            ("open hole", fit.open, fit.open_interval),
+        ):
+            if value is None:
+                out.print(f"friction {name}: not determined by the log")
+            else:
+                band = "" if ci is None else f" (95 %: {ci[0]:.3f}–{ci[1]:.3f})"
+                out.print(f"friction {name}: {value:.3f}{band}")
+    if plot is not None:
+        out.print(f"broomstick written to {plot}")

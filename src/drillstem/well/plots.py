@@ -1,0 +1,99 @@
+"""Figures of the well: survey (vertical section, plan view), torque and drag, broomstick."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .._plotting import new_figure, save_figure
+
+_STYLE = {
+    "trip_out": ("C3", "pick-up (trip out)"),
+    "trip_in": ("C0", "slack-off (trip in)"),
+    "rotating_off_bottom": ("C2", "rotating off bottom"),
+    "drilling": ("C1", "drilling"),
+}
+
+
+def plot_survey(path_result, path=None, points: int = 400):
+    """Vertical section along the closure azimuth (TVD down) and plan view (north up), m."""
+    trajectory = path_result
+    fig, (section, plan) = new_figure(2, width=11, height=5.5)
+    md = np.linspace(0.0, trajectory.last_md, points)
+    pos = trajectory.at(md).position
+    end = pos[-1]
+    closure = np.arctan2(end[2], end[1]) if np.hypot(end[1], end[2]) > 1e-9 else 0.0
+    along = pos[:, 1] * np.cos(closure) + pos[:, 2] * np.sin(closure)
+    stations = trajectory.station_position
+    st_along = stations[:, 1] * np.cos(closure) + stations[:, 2] * np.sin(closure)
+    section.plot(along, pos[:, 0], color="C0")
+    section.plot(st_along, stations[:, 0], "o", ms=3, color="C0", label="stations")
+    section.invert_yaxis()
+    section.set_xlabel(f"vertical section along {np.degrees(closure) % 360:.0f}° (m)")
+    section.set_ylabel("TVD (m)")
+    section.set_title("Vertical section")
+    section.grid(alpha=0.3)
+    section.legend(loc="best")
+    plan.plot(pos[:, 2], pos[:, 1], color="C0")
+    plan.plot(stations[:, 2], stations[:, 1], "o", ms=3, color="C0")
+    plan.set_xlabel("east (m)")
+    plan.set_ylabel("north (m)")
+    plan.set_title("Plan view")
+    plan.set_aspect("equal", adjustable="datalim")
+    plan.grid(alpha=0.3)
+    fig.tight_layout()
+    return save_figure(fig, path)
+
+
+def plot_torque_drag(result, path=None):
+    """Tension, torque and side force against MD for each operation."""
+    fig, axes = new_figure(3, width=13, height=6, sharey=True)
+    for name, op in result.operations.items():
+        color, label = _STYLE[name]
+        if op.locked_up:
+            label += " (locked up)"
+        axes[0].plot(op.tension_n / 1e3, op.md_m, color=color, label=label)
+        if np.any(op.torque_nm):
+            axes[1].plot(op.torque_nm / 1e3, op.md_m, color=color, label=label)
+        axes[2].plot(op.side_force_n_per_m, op.md_m, color=color, label=label)
+    axes[0].axvline(0.0, color="0.5", lw=0.8)
+    axes[0].set_xlabel("effective tension (kN)")
+    axes[1].set_xlabel("torque (kN·m)")
+    axes[2].set_xlabel("side force (N/m)")
+    axes[0].set_ylabel("MD (m)")
+    axes[0].invert_yaxis()
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    axes[0].legend(loc="best", fontsize=8)
+    fig.suptitle(f"{result.case_name}: torque and drag, bit at {result.bit_md_m:.0f} m MD")
+    fig.tight_layout()
+    return save_figure(fig, path)
+
+
+def plot_broomstick(broom, path=None):
+    """Hook load and surface torque against bit depth, one curve per operation (and the log)."""
+    fig, (hook_ax, torque_ax) = new_figure(2, width=11, height=6, sharey=True)
+    for name in broom.operations:
+        color, label = _STYLE[name]
+        hook_ax.plot(broom.hook_load_n(name) / 1e3, broom.md_m, color=color, label=label)
+        torque = broom.surface_torque_nm(name)
+        if np.any(np.nan_to_num(torque)):
+            torque_ax.plot(torque / 1e3, broom.md_m, color=color, label=label)
+    if broom.measured is not None:
+        m = broom.measured
+        if m.get("hook_load_n") is not None:
+            hook_ax.plot(m["hook_load_n"] / 1e3, m["md_m"], ".", ms=3, color="k", label="log")
+        if m.get("torque_nm") is not None:
+            torque_ax.plot(m["torque_nm"] / 1e3, m["md_m"], ".", ms=3, color="k", label="log")
+    hook_ax.set_xlabel("hook load (kN)")
+    torque_ax.set_xlabel("surface torque (kN·m)")
+    hook_ax.set_ylabel("bit depth, MD (m)")
+    hook_ax.invert_yaxis()
+    for ax in (hook_ax, torque_ax):
+        ax.grid(alpha=0.3)
+        ax.legend(loc="best", fontsize=8)
+    title = f"{broom.case_name}: broomstick"
+    if broom.calibration is not None and broom.calibration.open is not None:
+        title += f" (fitted μ open {broom.calibration.open:.3f})"
+    fig.suptitle(title)
+    fig.tight_layout()
+    return save_figure(fig, path)
