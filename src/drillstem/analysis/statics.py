@@ -146,6 +146,28 @@ class StaticsResult:
     tvd_m: np.ndarray | None = None  # TVD of each node (None: vertical, TVD = depth)
     buckling_sections: list = field(default_factory=list)  # well.buckling.BucklingSection
 
+    def hole_buckling_wob_n(self) -> float | None:
+        """The lowest WOB (N) at which a section's compression reaches its sinusoidal limit in
+        the hole (WELLBORE.md §3), over the sections where the limit applies; None without any.
+
+        The effective tension is linear in WOB (T = T₀ − WOB), so no further solve is needed.
+        """
+        tension = (
+            self.axial_force_n if self.effective_tension_n is None else (self.effective_tension_n)
+        )
+        best = None
+        for section in self.buckling_sections:
+            if not section.applies:
+                continue
+            inside = (self.depth_m >= section.md_top_m - 1e-9) & (
+                self.depth_m <= section.md_bottom_m + 1e-9
+            )
+            if not inside.any():
+                continue
+            wob = section.sinusoidal_n + float(np.min(tension[inside])) + self.wob_n
+            best = wob if best is None else min(best, wob)
+        return best
+
     @property
     def node_tvd_m(self) -> np.ndarray:
         """TVD of each node, m."""

@@ -12,7 +12,7 @@ from ..case.depth import case_at_depth
 from ..case.errors import CaseError
 from ..case.loader import load_case
 from ..case.model import Case
-from ..well.survey_io import portable_mapping
+from ..well.survey_io import check_depths_within_survey, portable_mapping
 from .schedule import schedule_values, sweep_depths
 
 __all__ = ["case_at_depth", "critical_speeds"]
@@ -221,6 +221,7 @@ def critical_speeds(
     """
     case = load_case(case)
     depth_values = sweep_depths(case, depths)
+    check_depths_within_survey(case, depth_values, "sweep.depths")
     wobs = schedule_values(case, "wob", depth_values)
     rpms = schedule_values(case, "rpm", depth_values)
     sweep = case.sweep

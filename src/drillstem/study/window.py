@@ -351,6 +351,9 @@ def operating_window(case, log=None, zone=None, wob=None, rpm=None, margin=None)
                 raise CaseError(f"window.zone: {point['error']}")
             for m in point["modes"]:
                 criticals[m["type"]].update(m["critical_rpm"])
+            if isinstance(point.get("lateral"), list):  # an inclined well: the BHA at this depth
+                for m in point["lateral"]:
+                    criticals["lateral"].update(m["critical_rpm"])
         if isinstance(lateral, list):
             for m in lateral:
                 criticals["lateral"].update(m["critical_rpm"])
@@ -373,11 +376,16 @@ def operating_window(case, log=None, zone=None, wob=None, rpm=None, margin=None)
     # the buckling WOB of the string with the bit at either end of the zone
     from ..analysis.statics import static_state
     from ..analysis.system import full_system
-    from .sweep import case_at_depth
+    from ..case.depth import case_at_depth
 
     for depth in (top, bottom):
         state = static_state(full_system(load_case(case_at_depth(data, depth, 0.0, rotary))))
-        if state.buckling_wob_n is not None:
+        if state.tvd_m is not None:
+            # an inclined well: the hole's own limits (the wall supports the string)
+            limit = state.hole_buckling_wob_n()
+            if limit is not None:
+                buckling.append(limit)
+        elif state.buckling_wob_n is not None:
             buckling.append(state.buckling_wob_n)
     buckling_wob = min(buckling) if buckling else None
     if buckling_wob is not None:

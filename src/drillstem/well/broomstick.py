@@ -10,7 +10,7 @@ from ..case.depth import case_at_depth
 from ..case.loader import load_case
 from ..case.model import Case
 from .grid import DEFAULT_STEP
-from .survey_io import portable_mapping
+from .survey_io import check_depths_within_survey, portable_mapping
 from .torque_drag import OPERATIONS, TorqueDragResult, torque_drag
 
 
@@ -77,6 +77,7 @@ def broomstick(case: Case, depths, operations=OPERATIONS, step: float = DEFAULT_
 
     A depth below the survey's last station is refused (CaseError naming the survey).
     """
+    check_depths_within_survey(case, depths, "--depths")
     data = portable_mapping(case)
     results = []
     notes: list[str] = []

@@ -9,6 +9,7 @@ import numpy as np
 from ..case.errors import CaseError
 from ..case.model import Case
 from ..case.units import to_si
+from .survey_io import log_unit
 
 FIELD_CALIPER = "wellbore.caliper"
 
@@ -65,7 +66,7 @@ def _caliper(case: Case) -> tuple[np.ndarray, np.ndarray]:
 def _factor(unit: str | None, dimension: str, default: str) -> float:
     text = (unit or "").strip() or default
     try:
-        return to_si(f"1 {text}", dimension)
+        return to_si(f"1 {log_unit(text)}", dimension)
     except ValueError:
         raise CaseError(f"{FIELD_CALIPER}: unit {text!r} is not a length") from None
 

@@ -42,13 +42,34 @@ def _column(names: list[str], quantity: str, source: str) -> int:
     )
 
 
+#: spellings of LAS and CSV headers (lower case) → pint units
+LOG_UNITS = {
+    "m": "m",
+    "ft": "ft",
+    "f": "ft",
+    "feet": "ft",
+    "in": "in",
+    "inch": "in",
+    "mm": "mm",
+    "cm": "cm",
+    "deg": "degree",
+    "dega": "degree",
+    "rad": "radian",
+}
+
+
+def log_unit(text: str) -> str:
+    """A unit as logs write it (``M``, ``FT``, ``IN``, ``DEG``) in pint's spelling."""
+    return LOG_UNITS.get(text.strip().lower(), text.strip())
+
+
 def _convert(values: np.ndarray, unit: str | None, quantity: str, source: str) -> np.ndarray:
     """Lengths to m (default m), angles to degrees (default degrees)."""
     if unit is None or unit.lower() in ("deg", "degree", "degrees", "°", "dega", "m"):
         return values
     dimension = "length" if quantity == "md" else "angle"
     try:
-        factor = to_si(f"1 {unit}", dimension)
+        factor = to_si(f"1 {log_unit(unit)}", dimension)
     except ValueError:
         raise CaseError(
             f"{FIELD}: {source}: the unit {unit!r} of the {quantity} column is not "
@@ -203,3 +224,16 @@ def portable_mapping(case: Case) -> dict:
         if not path.is_absolute():
             caliper["log"] = str(case.source_dir / path)
     return data
+
+
+def check_depths_within_survey(case: Case, depths, field: str) -> None:
+    """Refuse bit depths (m MD) below the survey's last station, naming it."""
+    path = trajectory(case)
+    if path is None:
+        return
+    deepest = float(np.max(np.asarray(depths, float))) if np.size(depths) else 0.0
+    if deepest > path.last_md + 1e-6:
+        raise CaseError(
+            f"{field}: bit depth {deepest:g} m lies below the survey, whose last station is at "
+            f"md {path.last_md:g} m"
+        )

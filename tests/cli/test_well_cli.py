@@ -1,0 +1,128 @@
+"""The survey and torque-drag commands on the bundled J-well, with a real LAS log."""
+
+import json
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+import drillstem as ds
+from drillstem.cli.main import app
+from drillstem.examples import copy_example
+
+runner = CliRunner()
+
+
+def run(*args):
+    return runner.invoke(app, [str(a) for a in args])
+
+
+@pytest.fixture(scope="module")
+def jwell(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("jwell")
+    return copy_example("J-well", folder)
+
+
+def test_survey_json_and_plot(jwell, tmp_path):
+    result = run("survey", jwell, "--json", "--plot", tmp_path / "s.png")
+    assert result.exit_code == 0, result.output
+    stations = json.loads(result.stdout)["stations"]
+    keys = {
+        "md_m",
+        "inclination_deg",
+        "azimuth_deg",
+        "tvd_m",
+        "north_m",
+        "east_m",
+        "dls_deg_per_30m",
+    }
+    assert all(set(s) == keys for s in stations)
+    build = [s for s in stations if 601 < s["md_m"] < 1051]
+    assert len(build) == 15
+    assert all(s["dls_deg_per_30m"] == pytest.approx(3.0, rel=1e-3) for s in build)
+    assert stations[-1]["md_m"] == pytest.approx(3000.0, abs=1e-3)
+    assert (tmp_path / "s.png").stat().st_size > 10_000
+    table = run("survey", jwell)
+    assert table.exit_code == 0 and "DLS" in table.output
+
+
+def test_torque_drag_json_schema(jwell, tmp_path):
+    result = run("torque-drag", jwell, "--json", "--plot", tmp_path / "td.png")
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert set(data["operations"]) == {"trip_out", "trip_in", "rotating_off_bottom", "drilling"}
+    for op in data["operations"].values():
+        assert {"hook_load_n", "surface_torque_nm", "profile"} <= set(op)
+        assert set(op["profile"][0]) == {"md_m", "tension_n", "torque_nm", "side_force_n_per_m"}
+    ops = data["operations"]
+    assert ops["trip_out"]["hook_load_n"] > ops["rotating_off_bottom"]["hook_load_n"]
+    assert ops["rotating_off_bottom"]["hook_load_n"] > ops["trip_in"]["hook_load_n"]
+    assert ops["drilling"]["profile"][-1]["torque_nm"] == pytest.approx(6000.0)
+    assert (tmp_path / "td.png").stat().st_size > 10_000
+
+
+def test_broomstick_and_depth_beyond_the_survey(jwell, tmp_path):
+    result = run("torque-drag", jwell, "--depths", "1000:3000:500", "--json")
+    assert result.exit_code == 0, result.output
+    rows = json.loads(result.stdout)["depths"]
+    assert [r["md_m"] for r in rows] == [1000, 1500, 2000, 2500, 3000]
+    hooks = [r["operations"]["trip_out"]["hook_load_n"] for r in rows]
+    assert np.all(np.diff(hooks) > 0)
+    assert rows[-1]["tvd_m"] < rows[-1]["md_m"]
+    beyond = run("torque-drag", jwell, "--depths", "2000:3500:500")
+    assert beyond.exit_code == 2
+    assert "last station is at md 3000 m" in beyond.output and "Traceback" not in beyond.output
+
+
+def test_critical_speeds_refuses_depths_beyond_the_survey(tmp_path):
+    case = copy_example("C5-A-15deg", tmp_path)
+    result = run("critical-speeds", case, "--depths", "485:1600:555", "--json")
+    assert result.exit_code == 2
+    assert "below the survey, whose last station is at md 1400 m" in result.output
+    ok = run("critical-speeds", case, "--json")
+    data = json.loads(ok.stdout)
+    assert all(r["tvd_m"] < r["depth_m"] for r in data["rows"])
+
+
+def _write_log(path, md, hook, torque):
+    import lasio
+
+    las = lasio.LASFile()
+    las.well.WELL.value = "J-well synthetic"
+    las.append_curve("DEPT", md, unit="M")
+    las.append_curve("HKLD", hook / 1e3, unit="KN", descr="hook load")
+    las.append_curve("TORQ", torque / 1e3, unit="KN.M", descr="surface torque")
+    las.write(str(path), version=2.0)
+
+
+def test_friction_calibration_recovers_the_factors(jwell, tmp_path):
+    # the model's own drilling torques at μ = 0.17 cased / 0.36 open, with 1 % noise
+    case = ds.load_case(jwell)
+    truth = case.model_copy(deep=True)
+    truth.wellbore.contact.friction.cased = 0.17
+    truth.wellbore.contact.friction.open = 0.36
+    truth._source_dir = case.source_dir
+    from drillstem.well.broomstick import broomstick
+
+    md = np.arange(1100.0, 3001.0, 50.0)
+    broom = broomstick(truth, md)
+    rng = np.random.default_rng(3)
+    torque = broom.surface_torque_nm("drilling") * (1 + 0.01 * rng.standard_normal(len(md)))
+    hook = broom.hook_load_n("drilling")
+    log = tmp_path / "jwell_drilling.las"
+    _write_log(log, md, hook, torque)
+    result = run(
+        "torque-drag", jwell, "--log", log, "--calibrate", "--json", "--plot", tmp_path / "b.png"
+    )
+    assert result.exit_code == 0, result.output
+    fit = json.loads(result.stdout)["calibration"]
+    assert fit["friction_open"] == pytest.approx(0.36, abs=0.01)
+    assert fit["friction_cased"] == pytest.approx(0.17, abs=0.03)
+    low, high = fit["friction_open_95"]
+    assert low < 0.36 < high
+    assert (tmp_path / "b.png").stat().st_size > 10_000
+
+
+def test_calibration_without_a_log_is_refused(jwell):
+    result = run("torque-drag", jwell, "--calibrate")
+    assert result.exit_code == 2 and "--calibrate needs --log" in result.output
