@@ -60,14 +60,14 @@ def string_grid(case: Case, step: float = DEFAULT_STEP) -> StringGrid:
     survey station, casing shoe and hole-interval bottom (so each element lies on one arc)."""
     total = case.total_length
     path = path_or_vertical(case)
-    cuts = _breakpoints(case, path, total)
-    nodes = [0.0]
-    for a, b in zip(cuts[:-1], cuts[1:], strict=True):
-        if b - a < 1e-9:
-            continue
-        count = max(1, int(np.ceil((b - a) / step - 1e-9)))
-        nodes += list(np.linspace(a, b, count + 1)[1:])
-    md = np.array(nodes)
+    cuts = np.array(_breakpoints(case, path, total))
+    start, span = cuts[:-1], np.diff(cuts)
+    keep = span >= 1e-9
+    start, span = start[keep], span[keep]
+    count = np.maximum(1, np.ceil(span / step - 1e-9)).astype(int)
+    piece = np.repeat(np.arange(len(count)), count)
+    index = np.arange(count.sum()) - np.repeat(np.cumsum(count) - count, count) + 1
+    md = np.concatenate([[0.0], start[piece] + span[piece] * index / count[piece]])
     mid = 0.5 * (md[:-1] + md[1:])
     ends = np.cumsum([c.length for c in case.string])
     component = np.minimum(np.searchsorted(ends, mid), len(case.string) - 1)

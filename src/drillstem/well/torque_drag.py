@@ -145,28 +145,57 @@ def _trip_rate(t, kn, wg, wcos, signed_mu, helical, clearance, ei) -> float:
     return wcos + signed_mu * n
 
 
-def _integrate_trip(grid: StringGrid, sign: float, t_bit: float, helical, weight_scale):
-    """Tension from the bit up with friction (RK4 per element); returns T at nodes, lock-up."""
-    (kn_up_all, g_up_all), (kn_mid_all, g_mid_all), (kn_low_all, g_low_all) = _stage_vectors(grid)
+def _integrate_trip(
+    grid: StringGrid, sign: float, t_bit: float, helical, weight_scale, stages=None
+):
+    """Tension from the bit up with friction; returns T at the nodes and the lock-up MD or None.
+
+    A run of straight elements whose pipe stays below its helical limit has the exact linear
+    solution (N = w sin α is constant there) and is summed at once; curved or buckled elements
+    take one RK4 step each.
+    """
+    stages = _stage_vectors(grid) if stages is None else stages
+    (kn_up_all, g_up_all), (kn_mid_all, g_mid_all), (kn_low_all, g_low_all) = stages
     n_el = len(grid.length)
     tension = np.full(n_el + 1, np.nan)
     tension[-1] = t_bit
-    ds_all = grid.length
     wcos_all = grid.weight * grid.cos_inclination
     mu_all = grid.friction
-    r_all = np.nan_to_num(grid.clearance, nan=0.0)
-    ei_all = grid.bending_stiffness
     limit = LOCKUP_FACTOR * weight_scale
+    straight = grid.middles.curvature == 0.0
+    side = grid.weight * np.linalg.norm(g_mid_all, axis=1)  # w sin α of a straight element
+    # plain floats for the element loop (numpy scalars are slow one at a time)
+    ds_all, w_all = grid.length.tolist(), grid.weight.tolist()
+    r_all = np.nan_to_num(grid.clearance, nan=0.0).tolist()
+    ei_all, h_all = grid.bending_stiffness.tolist(), np.asarray(helical).tolist()
+    wcos_l, mu_l, pw_l = wcos_all.tolist(), mu_all.tolist(), grid.point_weight.tolist()
+    vectors = (kn_low_all, kn_up_all, kn_mid_all, g_low_all, g_up_all, g_mid_all)
+    steps = (wcos_all + sign * mu_all * side) * grid.length + grid.point_weight[1:]
+    run_start = np.arange(n_el)
+    for e in range(1, n_el):
+        if straight[e] and straight[e - 1]:
+            run_start[e] = run_start[e - 1]
     t = t_bit
-    for e in range(n_el - 1, -1, -1):
-        t += grid.point_weight[e + 1]
-        ds, w, mu = ds_all[e], grid.weight[e], mu_all[e]
-        wcos = wcos_all[e]
-        kn_low, kn_up, kn_m = kn_low_all[e], kn_up_all[e], kn_mid_all[e]
-        wg_low, wg_up, wg_m = w * g_low_all[e], w * g_up_all[e], w * g_mid_all[e]
-        h_lim, r, ei = helical[e], r_all[e], ei_all[e]
-
-        args = (wcos, sign * mu, h_lim, r, ei)
+    e = n_el - 1
+    while e >= 0:
+        if straight[e]:
+            a = int(run_start[e])
+            ends = t + np.cumsum(steps[a : e + 1][::-1])  # T at nodes e, e − 1, …, a
+            lowest = min(t, float(ends.min()))
+            if lowest >= 0.0 or -lowest <= float(helical[a : e + 1].min()):
+                if lowest < -limit:
+                    return tension, float(grid.md[a])
+                tension[a : e + 1] = ends[::-1]
+                t = float(ends[-1])
+                e = a - 1
+                continue
+        t += pw_l[e + 1]
+        ds, w = ds_all[e], w_all[e]
+        kn_low, kn_up, kn_m, g_low, g_up, g_m = (v[e].tolist() for v in vectors)
+        wg_low = [w * c for c in g_low]
+        wg_up = [w * c for c in g_up]
+        wg_m = [w * c for c in g_m]
+        args = (wcos_l[e], sign * mu_l[e], h_all[e], r_all[e], ei_all[e])
         k1 = _trip_rate(t, kn_low, wg_low, *args)
         k2 = _trip_rate(t + 0.5 * ds * k1, kn_m, wg_m, *args)
         k3 = _trip_rate(t + 0.5 * ds * k2, kn_m, wg_m, *args)
@@ -175,6 +204,7 @@ def _integrate_trip(grid: StringGrid, sign: float, t_bit: float, helical, weight
         if not math.isfinite(t) or t < -limit:
             return tension, float(grid.md[e])
         tension[e] = t
+        e -= 1
     return tension, None
 
 
@@ -187,9 +217,9 @@ def _rotating_tension(grid: StringGrid, t_bit: float) -> np.ndarray:
     return t_bit + below + points
 
 
-def _side_forces(grid: StringGrid, tension: np.ndarray, helical: np.ndarray):
+def _side_forces(grid: StringGrid, tension: np.ndarray, helical: np.ndarray, stages=None):
     """Side force per length (N/m) at each element's upper end, middle and lower end."""
-    ups, mids, lows = _stage_vectors(grid)
+    ups, mids, lows = _stage_vectors(grid) if stages is None else stages
     w = grid.weight[:, None]
     r = np.nan_to_num(grid.clearance, nan=0.0)
     ei = grid.bending_stiffness
@@ -263,6 +293,7 @@ def torque_drag(
     """Hook load, surface torque and profiles of each operation at the case's bit depth."""
     grid = string_grid(case, step) if grid is None else grid
     helical = point_limits(grid).helical
+    stages = _stage_vectors(grid)
     wob = case.operation.wob
     m_drill, note = bit_torque(case)
     notes = [] if note is None or "drilling" not in operations else [note]
@@ -276,7 +307,7 @@ def torque_drag(
         if sign == 0.0:
             tension = _rotating_tension(grid, t_bit)
         else:
-            tension, lock = _integrate_trip(grid, sign, t_bit, helical, weight_scale)
+            tension, lock = _integrate_trip(grid, sign, t_bit, helical, weight_scale, stages)
         if lock is not None:
             zeros = np.zeros_like(tension)
             results[name] = OperationResult(
@@ -287,7 +318,7 @@ def torque_drag(
                 "friction outgrows its weight; the string cannot be slacked off further"
             )
             continue
-        n_up, n_mid, n_low = _side_forces(grid, tension, helical)
+        n_up, n_mid, n_low = _side_forces(grid, tension, helical, stages)
         n_nodes = _node_values(n_up, n_low)
         if sign == 0.0:
             torque = _torque(grid, n_up, n_mid, n_low, m_drill if on_bottom else 0.0)
