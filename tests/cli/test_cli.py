@@ -23,6 +23,7 @@ MODE_KEYS = {
     "boundary_sensitive",
     "bha_energy_share",
     "peak_depth_m",
+    "peak_tvd_m",
     "energy_share",
 }
 STATICS_KEYS = {
@@ -35,6 +36,7 @@ STATICS_KEYS = {
     "buckled_span",
     "buckling_wob_n",
     "buckling",
+    "neutral_point_tvd_m",
 }
 
 

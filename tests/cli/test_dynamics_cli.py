@@ -12,6 +12,7 @@ from drillstem.examples import example_path
 runner = CliRunner()
 SUMMARY_KEYS = {
     "depth_m",
+    "tvd_m",
     "lateral_rms_g",
     "lateral_peak_g",
     "rpm_min",
@@ -54,7 +55,7 @@ def test_response_json_schema(tmp_path):
     assert data["rpm"] == [20.0, 40.0, 60.0, 80.0, 100.0, 120.0]
     assert [p["depth_m"] for p in data["probes"]] == [540.0, 1250.0, 1280.0]  # the bit added
     for p in data["probes"]:
-        assert set(p) == {"depth_m", "lateral_m", "axial_m", "torsional_rad"}
+        assert set(p) == {"depth_m", "tvd_m", "lateral_m", "axial_m", "torsional_rad"}
         assert len(p["lateral_m"]) == 6
     assert (tmp_path / "bode.png").exists()
 

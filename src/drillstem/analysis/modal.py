@@ -43,6 +43,7 @@ class Mode:
     shape: np.ndarray
     boundary_sensitive: bool = False
     index: int = 0
+    peak_tvd_m: float | None = None  # None: a vertical well (TVD = MD)
 
     @property
     def energy_share(self) -> dict[str, float]:
@@ -63,6 +64,7 @@ class Mode:
             "boundary_sensitive": self.boundary_sensitive,
             "bha_energy_share": self.bha_energy_share,
             "peak_depth_m": self.peak_depth_m,
+            "peak_tvd_m": self.peak_depth_m if self.peak_tvd_m is None else self.peak_tvd_m,
             "energy_share": self.energy_share,
         }
 
@@ -197,6 +199,7 @@ def bar_modes(system: StringSystem, kind: str, count: int, orders: list[float]) 
                 growth_rate_1_s=float(max(sigma, 0.0)),
                 bha_energy_share=_bha_share(system, energy),
                 peak_depth_m=float(mesh.x[np.argmax(np.abs(shape[:, column]))]),
+                peak_tvd_m=float(mesh.node_tvd[np.argmax(np.abs(shape[:, column]))]),
                 depth_m=mesh.x,
                 shape=shape,
             )
@@ -280,6 +283,7 @@ def _lateral_mode(system, lam, shape, energy, multiplicity, whirl, scope, orders
         growth_rate_1_s=float(max(sigma, 0.0)),
         bha_energy_share=_bha_share(system, energy),
         peak_depth_m=float(system.mesh.x[np.argmax(amplitude)]),
+        peak_tvd_m=float(system.mesh.node_tvd[np.argmax(amplitude)]),
         depth_m=system.mesh.x,
         shape=shape,
     )

@@ -24,6 +24,7 @@ class ProbeResponse:
     lateral_m: np.ndarray
     axial_m: np.ndarray
     torsional_rad: np.ndarray
+    tvd_m: float | None = None  # None: a vertical well (TVD = MD)
 
 
 @dataclass
@@ -56,6 +57,7 @@ class ResponseResult:
             "probes": [
                 {
                     "depth_m": p.depth_m,
+                    "tvd_m": p.depth_m if p.tvd_m is None else p.tvd_m,
                     "lateral_m": [float(v) for v in p.lateral_m],
                     "axial_m": [float(v) for v in p.axial_m],
                     "torsional_rad": [float(v) for v in p.torsional_rad],
@@ -205,5 +207,9 @@ def harmonic_response(case: Case | dict | str, rpm, probes=None) -> ResponseResu
             "or simulation.bit_torque_excitation (a linear model has no response "
             "without one)"
         )
-    probes_out = [ProbeResponse(float(d), lateral[d], axial[d], torsion[d]) for d in depths]
+    tvd = np.interp(depths, full.mesh.x, full.mesh.node_tvd)
+    probes_out = [
+        ProbeResponse(float(d), lateral[d], axial[d], torsion[d], float(t))
+        for d, t in zip(depths, tvd, strict=True)
+    ]
     return ResponseResult(case.name, rpm, probes_out, sources, warnings + state.warnings)

@@ -52,6 +52,7 @@ class ProbeSeries:
     rpm: np.ndarray
     torsional_acceleration: np.ndarray
     axial_m: np.ndarray  # axial displacement about the static state, m
+    tvd_m: float | None = None  # None: a vertical well (TVD = MD)
 
     def summary(self, mask: np.ndarray, surface_rpm: float) -> dict:
         lat = self.lateral_g[mask]
@@ -61,6 +62,7 @@ class ProbeSeries:
         ss = float((rpm.max() - rpm.min()) / surface_rpm) if rpm.size and surface_rpm else 0.0
         return {
             "depth_m": self.depth_m,
+            "tvd_m": self.depth_m if self.tvd_m is None else self.tvd_m,
             "lateral_rms_g": rms,
             "lateral_peak_g": peak,
             "rpm_min": float(rpm.min()) if rpm.size else 0.0,
@@ -440,6 +442,7 @@ def simulate(case: Case | dict | str, *, progress=None) -> SimulationResult:
         full[:, free_l[lateral_out]] = arr[:n_out]
         lat_full[name] = full
     probes = []
+    full_tvd = system.mesh.node_tvd
     for depth, node in zip(depths, nodes, strict=True):
         v, w = lat_full["x"][:, 4 * node], lat_full["x"][:, 4 * node + 2]
         av, aw = lat_full["a"][:, 4 * node], lat_full["a"][:, 4 * node + 2]
@@ -453,6 +456,7 @@ def simulate(case: Case | dict | str, *, progress=None) -> SimulationResult:
                 np.asarray(speed, float),
                 np.asarray(accel, float),
                 axial_nodes[:n_out, node],
+                tvd_m=float(full_tvd[node]),
             )
         )
     start = sim.summary_start if sim.summary_start is not None else sim.spin_up

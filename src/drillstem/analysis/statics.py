@@ -169,6 +169,13 @@ class StaticsResult:
         return best
 
     @property
+    def neutral_point_tvd_m(self) -> float | None:
+        """TVD of the neutral point, m."""
+        if self.neutral_point_depth_m is None:
+            return None
+        return float(np.interp(self.neutral_point_depth_m, self.depth_m, self.node_tvd_m))
+
+    @property
     def node_tvd_m(self) -> np.ndarray:
         """TVD of each node, m."""
         return self.depth_m if self.tvd_m is None else self.tvd_m
@@ -177,6 +184,7 @@ class StaticsResult:
         """The ``statics`` object of the JSON output (``profile`` adds N against depth)."""
         out = {
             "neutral_point_depth_m": self.neutral_point_depth_m,
+            "neutral_point_tvd_m": self.neutral_point_tvd_m,
             "hook_load_n": self.hook_load_n,
             "true_tension_top_n": self.true_tension_top_n,
             "axial_force_top_n": self.axial_force_top_n,
