@@ -1,9 +1,9 @@
 """Drilling performance: rock strength, MSE, ROP models and their calibration.
 
-A short name for ``drillstem.study.performance``; see that module for units and details.
+A short name for ``drillstem.field_data.performance``; see that module for units and details.
 """
 
-from .study.performance import (
+from .field_data.performance import (
     BY_NAMES,
     BY_TERMS,
     FT_PER_H,

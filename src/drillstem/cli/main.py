@@ -361,8 +361,9 @@ def field_command(
     ] = None,
 ) -> None:
     """Field analysis of a log: stick-slip, severity classes, formations, t-test, ROP fit."""
-    from ..study.field import analyse_field
-    from ..study.logs import read_log, read_tops
+    from ..field_data.field import analyse_field
+    from ..field_data.logs import read_log
+    from ..field_data.tops import read_tops
 
     intervals = tuple(_interval(c, "--compare") for c in compare) if compare else None
     fit = _interval(rop_interval, "--rop-fit") if rop_interval else None

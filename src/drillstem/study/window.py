@@ -110,7 +110,7 @@ def _warren_model(
     constants, calibration_frame, frame, ucs, ucs_zone, bit, wear, f_hyd, correlation, ucs_spec
 ):
     """Warren / Hareland–Nygaard: (rows → m/s, grid → m/s, calibration dict or None)."""
-    from .performance import calibrate_warren, ucs_from_sonic, warren_rop
+    from ..field_data.performance import calibrate_warren, ucs_from_sonic, warren_rop
 
     calibration = None
     if "calibrate" in constants:
@@ -167,8 +167,8 @@ def _bourgoyne_young_model(case, constants, calibration_frame, frame, bit, wear,
     the jet impact force come from the case's hydraulics (the fluid density and 0 without it);
     the tooth wear is ``bit_wear`` / 8.
     """
+    from ..field_data.performance import bourgoyne_young_rop, calibrate_bourgoyne_young
     from ..hydraulics.profile import hydraulics
-    from .performance import bourgoyne_young_rop, calibrate_bourgoyne_young
 
     notes = []
     pore = float(constants.get("pore_gradient", 1030.0))
@@ -256,8 +256,8 @@ def operating_window(case, log=None, zone=None, wob=None, rpm=None, margin=None)
     ``log``: a log path (LAS or CSV); ``zone``: (top, bottom) in m; ``wob``/``rpm``: grid values
     (N, rev/min); ``margin``: ± fraction around each critical rpm.
     """
-    from .logs import read_log
-    from .performance import ucs_from_sonic
+    from ..field_data.logs import read_log
+    from ..field_data.performance import ucs_from_sonic
 
     case = load_case(case)
     win = case.window

@@ -9,16 +9,10 @@ import pytest
 
 from drillstem.case.errors import CaseError
 from drillstem.examples import make_c7_logs
-from drillstem.study.logs import (
-    DEFAULT_MNEMONICS,
-    QUANTITIES,
-    SI_UNITS,
-    Formation,
-    read_log,
-    read_mnemonic_map,
-    read_tops,
-    unit_factor,
-)
+from drillstem.field_data.log_units import unit_factor
+from drillstem.field_data.logs import Formation, read_log, read_mnemonic_map
+from drillstem.field_data.quantities import DEFAULT_MNEMONICS, QUANTITIES, SI_UNITS
+from drillstem.field_data.tops import read_tops
 
 KLBF = 4448.2216152605  # N
 FT = 0.3048

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -17,134 +17,25 @@ import numpy as np
 import pandas as pd
 
 from .._atomic import write_atomically, write_text_atomically
-from .._plotting import new_figure, save_figure
 from ..case.errors import CaseError
-from .logs import QUANTITIES, SI_UNITS, DrillingLog, Formation, read_tops
-
-Classes = tuple[tuple[float, str], ...]
-
-#: (upper bound, label) per measure, diss. Table 3.1; a value on a bound is in the higher class
-SEVERITY: dict[str, Classes] = {
-    "lateral_peak": ((15.0, "normal"), (35.0, "moderate"), (math.inf, "severe")),  # g
-    "lateral_rms": ((2.5, "normal"), (math.inf, "severe")),  # g
-    "stick_slip": ((0.5, "low"), (1.0, "moderate"), (math.inf, "severe")),  # ratio
-}
-
-M_PER_H = 1.0 / 3600.0  # m/s in one m/h
-
-#: inputs of the vibration measures; a row missing one of those present is counted as missing
-VIBRATION_INPUTS = (
-    "rpm_surface",
-    "rpm_downhole_min",
-    "rpm_downhole_max",
-    "lateral_rms",
-    "lateral_peak",
+from .field_plots import M_PER_H
+from .logs import DrillingLog, Formation
+from .quantities import QUANTITIES, SI_UNITS
+from .severity import (
+    _RPM,
+    SEVERITY,
+    VIBRATION_INPUTS,
+    Classes,
+    _need,
+    classify_series,
+    delta_rpm,
+    resolve_thresholds,
+    stick_slip_severity,
 )
-_RPM = ("rpm_surface", "rpm_downhole_min", "rpm_downhole_max")
+from .tops import read_tops
 
 #: quantities summarised per formation (SI_UNITS; stick_slip a ratio, delta_rpm in rpm)
 _STAT_QUANTITIES = (*[q for q in QUANTITIES if q != "depth"], "stick_slip", "delta_rpm")
-
-#: display factor and unit of the plots (SI value × factor)
-_DISPLAY = {
-    "wob": (1e-3, "kN"),
-    "torque": (1e-3, "kN·m"),
-    "rop": (3600.0, "m/h"),
-    "flow_rate": (60000.0, "L/min"),
-    "rpm_surface": (1.0, "rpm"),
-    "gamma_ray": (1.0, "API"),
-    "sonic": (1.0, "µs/ft"),
-    "lateral_rms": (1.0, "g"),
-    "lateral_peak": (1.0, "g"),
-    "stick_slip": (1.0, "–"),
-    "delta_rpm": (1.0, "rpm"),
-}
-
-_CLASS_COLOURS = {"normal": "C2", "low": "C2", "moderate": "C1", "severe": "C3"}
-
-
-# ---------------------------------------------------------------- per-row measures
-
-
-def _frame(log: DrillingLog | pd.DataFrame) -> pd.DataFrame:
-    return log.frame if isinstance(log, DrillingLog) else log
-
-
-def _need(frame: pd.DataFrame, quantities: Iterable[str], what: str) -> None:
-    absent = [q for q in quantities if q not in frame.columns]
-    if absent:
-        raise CaseError(f"{what}: the log has no {', '.join(absent)} curve; it needs them")
-
-
-def stick_slip_severity(log: DrillingLog | pd.DataFrame) -> pd.Series:
-    """Stick-slip severity per row, (max − min downhole rpm) / surface rpm (a ratio; × 100 for
-    %), MODEL.md §12, diss. Eq. 51.
-
-    NaN where an input is missing, the surface rpm is not positive, or max < min downhole.
-    """
-    frame = _frame(log)
-    _need(frame, _RPM, "stick-slip severity")
-    surface = frame["rpm_surface"].where(frame["rpm_surface"] > 0)
-    spread = frame["rpm_downhole_max"] - frame["rpm_downhole_min"]
-    return (spread.where(spread >= 0) / surface).rename("stick_slip")
-
-
-def delta_rpm(log: DrillingLog | pd.DataFrame) -> pd.Series:
-    """Downhole rpm fluctuation per row, max − min downhole rpm (rpm); NaN where max < min."""
-    frame = _frame(log)
-    _need(frame, _RPM[1:], "downhole delta rpm")
-    spread = frame["rpm_downhole_max"] - frame["rpm_downhole_min"]
-    return spread.where(spread >= 0).rename("delta_rpm")
-
-
-def check_classes(classes: Sequence[tuple[float, str]], name: str = "classes") -> Classes:
-    """``classes`` as a tuple of (upper bound, label), bounds rising, the last +inf."""
-    try:
-        spec = tuple((float(upper), str(label)) for upper, label in classes)
-    except (TypeError, ValueError):
-        raise CaseError(f"{name}: {classes!r} — expected (upper bound, label) pairs") from None
-    uppers = [u for u, _ in spec]
-    if not spec or any(math.isnan(u) for u in uppers):
-        raise CaseError(f"{name}: {classes!r} — expected (upper bound, label) pairs")
-    if any(b <= a for a, b in zip(uppers, uppers[1:], strict=False)):
-        raise CaseError(f"{name}: bounds {uppers} — expected strictly increasing bounds")
-    if uppers[-1] != math.inf:
-        raise CaseError(f"{name}: last bound {uppers[-1]} — expected inf (the top class is open)")
-    return spec
-
-
-def classify_series(values, classes: Sequence[tuple[float, str]]) -> pd.Series:
-    """The class label of each value (ordered categorical); a value equal to a bound is in the
-    higher class; NaN stays missing. ``classes``: (upper bound, label) pairs, as in SEVERITY."""
-    spec = check_classes(classes)
-    series = values if isinstance(values, pd.Series) else pd.Series(np.asarray(values, float))
-    numbers = series.to_numpy(dtype=float)
-    uppers = np.array([u for u, _ in spec])
-    codes = np.searchsorted(uppers, numbers, side="right").clip(max=len(spec) - 1)
-    codes = np.where(np.isnan(numbers), -1, codes)
-    labels = [label for _, label in spec]
-    categorical = pd.Categorical.from_codes(codes, categories=labels, ordered=True)
-    return pd.Series(categorical, index=series.index, name=series.name)
-
-
-def resolve_thresholds(thresholds: Mapping | None) -> dict[str, Classes]:
-    """SEVERITY with overrides: per measure (upper, label) pairs, or the bounds alone (a list
-    of numbers, one fewer than the classes), which keep the default labels."""
-    result = dict(SEVERITY)
-    for name, spec in (thresholds or {}).items():
-        if name not in SEVERITY:
-            raise CaseError(f"thresholds: {name!r} — expected one of {', '.join(SEVERITY)}")
-        items = list(spec)
-        if items and all(isinstance(v, int | float) for v in items):
-            labels = [label for _, label in SEVERITY[name]]
-            if len(items) != len(labels) - 1:
-                raise CaseError(
-                    f"thresholds.{name}: {items} — expected {len(labels) - 1} bound(s) "
-                    f"between the classes {', '.join(labels)}"
-                )
-            items = [*zip([*items, math.inf], labels, strict=True)]
-        result[name] = check_classes(items, f"thresholds.{name}")
-    return result
 
 
 # ---------------------------------------------------------------- the analysis
@@ -234,146 +125,25 @@ class FieldAnalysis:
             written.append(out / "rop_vs_lateral_rms.png")
         return written
 
-    # ------------------------------------------------------------ plots
+    # ------------------------------------------------------------ plots (field_plots)
 
     def plot_boxplot(self, quantity: str = "lateral_rms", path=None):
-        """Box plot of ``quantity`` per formation (diss. Fig. 3.1: lateral RMS; Fig. 3.2:
-        delta rpm); the whole log as one box without tops."""
-        if quantity not in self.data.columns:
-            raise CaseError(f"box plot: the analysis has no {quantity}")
-        factor, unit = _DISPLAY.get(quantity, (1.0, SI_UNITS.get(quantity, "")))
-        groups, names = [], []
-        for formation in self.tops or [Formation("whole log", -math.inf, math.inf)]:
-            values = self._in_formation(formation)[quantity].dropna().to_numpy() * factor
-            if values.size:
-                groups.append(values)
-                names.append(formation.name)
-        fig, (ax,) = new_figure(1, max(4.0, 1.2 * len(names) + 2), 4.5)
-        if groups:
-            ax.boxplot(groups, tick_labels=names)
-        ax.set_ylabel(f"{_label(quantity)}, {unit}")
-        ax.set_title(f"{_label(quantity)} per formation — {Path(self.source).name}")
-        if quantity in self.classes:
-            self._threshold_lines(ax, quantity, horizontal=True)
-        return save_figure(fig, path)
+        """Box plot of ``quantity`` per formation (see ``field_plots.plot_boxplot``)."""
+        from .field_plots import plot_boxplot
+
+        return plot_boxplot(self, quantity, path)
 
     def plot_depth_tracks(self, path=None):
-        """Depth tracks of the inputs, stick-slip and the severity classes (depth down)."""
-        tracks = self._tracks()
-        fig, axes = new_figure(len(tracks) + 1, 2.0 * (len(tracks) + 1), 9.0, sharey=True)
-        y = self.data.index.to_numpy(dtype=float)
-        for ax, (title, quantities) in zip(axes, tracks, strict=False):
-            for q in quantities:
-                factor, unit = _DISPLAY.get(q, (1.0, "rpm"))
-                ax.plot(self.data[q].to_numpy() * factor, y, lw=0.7, label=_label(q))
-                if q in self.classes:
-                    self._threshold_lines(ax, q, horizontal=False)
-            ax.set_xlabel(f"{title}, {unit}", fontsize=8)
-            if len(quantities) > 1:
-                ax.legend(fontsize=6)
-        self._class_track(axes[-1], y)
-        finite = y[np.isfinite(y)]
-        if finite.size:
-            axes[0].set_ylim(finite.max(), finite.min())
-        axes[0].set_ylabel("depth, m" if self.index == "depth" else "time, s")
-        for ax in axes:
-            ax.tick_params(labelsize=7)
-            self._top_lines(ax)
-        fig.suptitle(f"Field log — {Path(self.source).name}")
-        return save_figure(fig, path)
+        """Depth tracks of the inputs, stick-slip and the classes (``field_plots``)."""
+        from .field_plots import plot_depth_tracks
+
+        return plot_depth_tracks(self, path)
 
     def plot_rop_vs_lateral(self, path=None):
-        """ROP (m/h) against lateral RMS (g), in the fit interval when one was given, with the
-        linear fit (diss. Fig. 3.3b)."""
-        data = self.data
-        if self.rop_interval is not None:
-            depth = self._depth()
-            data = data[(depth >= self.rop_interval[0]) & (depth <= self.rop_interval[1])]
-        fig, (ax,) = new_figure(1, 6.0, 4.5)
-        ax.plot(data["lateral_rms"], data["rop"] / M_PER_H, "o", ms=3, alpha=0.6)
-        if self.rop_fit is not None:
-            x = np.linspace(np.nanmin(data["lateral_rms"]), np.nanmax(data["lateral_rms"]), 2)
-            fit = self.rop_fit
-            label = f"ROP = {fit['slope']:.2f} × RMS + {fit['intercept']:.2f}, R² = {fit['r2']:.2f}"
-            ax.plot(x, fit["slope"] * x + fit["intercept"], "k-", label=label)
-            ax.legend(fontsize=8)
-        where = ""
-        if self.rop_interval is not None:
-            where = f" {self.rop_interval[0]:g}–{self.rop_interval[1]:g} m"
-        ax.set_xlabel("lateral RMS acceleration, g")
-        ax.set_ylabel("ROP, m/h")
-        ax.set_title(f"ROP against lateral vibration{where}")
-        return save_figure(fig, path)
+        """ROP against lateral RMS with the fit (see ``field_plots.plot_rop_vs_lateral``)."""
+        from .field_plots import plot_rop_vs_lateral
 
-    # ------------------------------------------------------------ plot helpers
-
-    def _depth(self) -> np.ndarray:
-        return self.data["depth_m"].to_numpy(dtype=float)
-
-    def _in_formation(self, formation: Formation) -> pd.DataFrame:
-        if not math.isfinite(formation.top_m) and not math.isfinite(formation.bottom_m):
-            return self.data
-        depth = self._depth()
-        return self.data[(depth >= formation.top_m) & (depth < formation.bottom_m)]
-
-    def _tracks(self) -> list[tuple[str, tuple[str, ...]]]:
-        candidates = [
-            ("WOB", ("wob",)),
-            ("rotary speed", ("rpm_surface", "rpm_downhole_min", "rpm_downhole_max")),
-            ("torque", ("torque",)),
-            ("ROP", ("rop",)),
-            ("gamma ray", ("gamma_ray",)),
-            ("sonic", ("sonic",)),
-            ("lateral RMS", ("lateral_rms",)),
-            ("lateral peak", ("lateral_peak",)),
-            ("stick-slip", ("stick_slip",)),
-        ]
-        present = set(self.data.columns)
-        tracks = []
-        for title, quantities in candidates:
-            shown = tuple(q for q in quantities if q in present and self.data[q].notna().any())
-            if shown:
-                tracks.append((title, shown))
-        return tracks
-
-    def _class_track(self, ax, y: np.ndarray) -> None:
-        names = [n for n in self.classes if f"{n}_class" in self.data.columns]
-        for k, name in enumerate(names):
-            labels = self.data[f"{name}_class"]
-            for label in labels.cat.categories:
-                rows = (labels == label).to_numpy()
-                colour = _CLASS_COLOURS.get(label, "C7")
-                ax.scatter(np.full(rows.sum(), k), y[rows], s=4, marker="s", lw=0, color=colour)
-        ax.set_xticks(range(len(names)), [_label(n) for n in names], rotation=90, fontsize=7)
-        ax.set_xlim(-0.5, max(len(names), 1) - 0.5)
-        ax.set_xlabel("classes (green/orange/red)", fontsize=8)
-
-    def _threshold_lines(self, ax, quantity: str, horizontal: bool) -> None:
-        for upper, _ in self.classes[quantity][:-1]:
-            line = ax.axhline if horizontal else ax.axvline
-            line(upper, color="C3", lw=0.6, ls="--")
-
-    def _top_lines(self, ax) -> None:
-        if self.index != "depth":
-            return
-        for formation in self.tops:
-            ax.axhline(formation.top_m, color="0.5", lw=0.5, ls=":")
-
-
-_LABELS = {
-    "wob": "WOB",
-    "rpm_surface": "surface rpm",
-    "rpm_downhole_min": "downhole rpm min",
-    "rpm_downhole_max": "downhole rpm max",
-    "rop": "ROP",
-    "lateral_rms": "lateral RMS",
-    "stick_slip": "stick-slip",
-    "delta_rpm": "downhole ΔRPM (max − min)",
-}
-
-
-def _label(quantity: str) -> str:
-    return _LABELS.get(quantity, quantity.replace("_", " "))
+        return plot_rop_vs_lateral(self, path)
 
 
 def _stat_unit(quantity: str) -> str:

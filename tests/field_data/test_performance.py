@@ -17,6 +17,7 @@ import pandas as pd
 import pytest
 
 from drillstem.case.errors import CaseError
+from drillstem.field_data import performance as perf
 from drillstem.performance import (
     Calibration,
     adjusted_mse,
@@ -33,7 +34,6 @@ from drillstem.performance import (
     warren_rock_strength,
     warren_rop,
 )
-from drillstem.study import performance as perf
 
 # exact definitions, written out here independently of the module
 IN = 0.0254  # m

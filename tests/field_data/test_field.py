@@ -12,14 +12,15 @@ from scipy import stats
 
 from drillstem.case.errors import CaseError
 from drillstem.examples import make_c7_logs
-from drillstem.study.field import (
+from drillstem.field_data.field import analyse_field
+from drillstem.field_data.logs import DrillingLog, Formation, read_log
+from drillstem.field_data.severity import (
     SEVERITY,
-    analyse_field,
     classify_series,
     resolve_thresholds,
     stick_slip_severity,
 )
-from drillstem.study.logs import DrillingLog, Formation, read_log, read_tops
+from drillstem.field_data.tops import read_tops
 
 EXAMPLES = make_c7_logs.HERE
 

@@ -1,0 +1,186 @@
+"""Figures of a field analysis: box plots per formation, depth tracks, ROP against lateral RMS."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+import pandas as pd
+
+from .._plotting import new_figure, save_figure
+from ..case.errors import CaseError
+from .logs import Formation
+from .quantities import SI_UNITS
+
+if TYPE_CHECKING:
+    from .field import FieldAnalysis
+
+M_PER_H = 1.0 / 3600.0  # m/s in one m/h
+
+#: display factor and unit of the plots (SI value × factor)
+_DISPLAY = {
+    "wob": (1e-3, "kN"),
+    "torque": (1e-3, "kN·m"),
+    "rop": (3600.0, "m/h"),
+    "flow_rate": (60000.0, "L/min"),
+    "rpm_surface": (1.0, "rpm"),
+    "gamma_ray": (1.0, "API"),
+    "sonic": (1.0, "µs/ft"),
+    "lateral_rms": (1.0, "g"),
+    "lateral_peak": (1.0, "g"),
+    "stick_slip": (1.0, "–"),
+    "delta_rpm": (1.0, "rpm"),
+}
+
+_CLASS_COLOURS = {"normal": "C2", "low": "C2", "moderate": "C1", "severe": "C3"}
+
+
+def plot_boxplot(analysis: FieldAnalysis, quantity: str = "lateral_rms", path=None):
+    """Box plot of ``quantity`` per formation (diss. Fig. 3.1: lateral RMS; Fig. 3.2:
+    delta rpm); the whole log as one box without tops."""
+    if quantity not in analysis.data.columns:
+        raise CaseError(f"box plot: the analysis has no {quantity}")
+    factor, unit = _DISPLAY.get(quantity, (1.0, SI_UNITS.get(quantity, "")))
+    groups, names = [], []
+    for formation in analysis.tops or [Formation("whole log", -math.inf, math.inf)]:
+        values = _in_formation(analysis, formation)[quantity].dropna().to_numpy() * factor
+        if values.size:
+            groups.append(values)
+            names.append(formation.name)
+    fig, (ax,) = new_figure(1, max(4.0, 1.2 * len(names) + 2), 4.5)
+    if groups:
+        ax.boxplot(groups, tick_labels=names)
+    ax.set_ylabel(f"{_label(quantity)}, {unit}")
+    ax.set_title(f"{_label(quantity)} per formation — {Path(analysis.source).name}")
+    if quantity in analysis.classes:
+        _threshold_lines(analysis, ax, quantity, horizontal=True)
+    return save_figure(fig, path)
+
+
+def plot_depth_tracks(analysis: FieldAnalysis, path=None):
+    """Depth tracks of the inputs, stick-slip and the severity classes (depth down)."""
+    tracks = _tracks(analysis)
+    fig, axes = new_figure(len(tracks) + 1, 2.0 * (len(tracks) + 1), 9.0, sharey=True)
+    y = analysis.data.index.to_numpy(dtype=float)
+    for ax, (title, quantities) in zip(axes, tracks, strict=False):
+        for q in quantities:
+            factor, unit = _DISPLAY.get(q, (1.0, "rpm"))
+            ax.plot(analysis.data[q].to_numpy() * factor, y, lw=0.7, label=_label(q))
+            if q in analysis.classes:
+                _threshold_lines(analysis, ax, q, horizontal=False)
+        ax.set_xlabel(f"{title}, {unit}", fontsize=8)
+        if len(quantities) > 1:
+            ax.legend(fontsize=6)
+    _class_track(analysis, axes[-1], y)
+    finite = y[np.isfinite(y)]
+    if finite.size:
+        axes[0].set_ylim(finite.max(), finite.min())
+    axes[0].set_ylabel("depth, m" if analysis.index == "depth" else "time, s")
+    for ax in axes:
+        ax.tick_params(labelsize=7)
+        _top_lines(analysis, ax)
+    fig.suptitle(f"Field log — {Path(analysis.source).name}")
+    return save_figure(fig, path)
+
+
+def plot_rop_vs_lateral(analysis: FieldAnalysis, path=None):
+    """ROP (m/h) against lateral RMS (g), in the fit interval when one was given, with the
+    linear fit (diss. Fig. 3.3b)."""
+    data = analysis.data
+    if analysis.rop_interval is not None:
+        depth = _depth(analysis)
+        data = data[(depth >= analysis.rop_interval[0]) & (depth <= analysis.rop_interval[1])]
+    fig, (ax,) = new_figure(1, 6.0, 4.5)
+    ax.plot(data["lateral_rms"], data["rop"] / M_PER_H, "o", ms=3, alpha=0.6)
+    if analysis.rop_fit is not None:
+        x = np.linspace(np.nanmin(data["lateral_rms"]), np.nanmax(data["lateral_rms"]), 2)
+        fit = analysis.rop_fit
+        label = f"ROP = {fit['slope']:.2f} × RMS + {fit['intercept']:.2f}, R² = {fit['r2']:.2f}"
+        ax.plot(x, fit["slope"] * x + fit["intercept"], "k-", label=label)
+        ax.legend(fontsize=8)
+    where = ""
+    if analysis.rop_interval is not None:
+        where = f" {analysis.rop_interval[0]:g}–{analysis.rop_interval[1]:g} m"
+    ax.set_xlabel("lateral RMS acceleration, g")
+    ax.set_ylabel("ROP, m/h")
+    ax.set_title(f"ROP against lateral vibration{where}")
+    return save_figure(fig, path)
+
+
+# ------------------------------------------------------------ plot helpers
+
+
+def _depth(analysis: FieldAnalysis) -> np.ndarray:
+    return analysis.data["depth_m"].to_numpy(dtype=float)
+
+
+def _in_formation(analysis: FieldAnalysis, formation: Formation) -> pd.DataFrame:
+    if not math.isfinite(formation.top_m) and not math.isfinite(formation.bottom_m):
+        return analysis.data
+    depth = _depth(analysis)
+    return analysis.data[(depth >= formation.top_m) & (depth < formation.bottom_m)]
+
+
+def _tracks(analysis: FieldAnalysis) -> list[tuple[str, tuple[str, ...]]]:
+    candidates = [
+        ("WOB", ("wob",)),
+        ("rotary speed", ("rpm_surface", "rpm_downhole_min", "rpm_downhole_max")),
+        ("torque", ("torque",)),
+        ("ROP", ("rop",)),
+        ("gamma ray", ("gamma_ray",)),
+        ("sonic", ("sonic",)),
+        ("lateral RMS", ("lateral_rms",)),
+        ("lateral peak", ("lateral_peak",)),
+        ("stick-slip", ("stick_slip",)),
+    ]
+    present = set(analysis.data.columns)
+    tracks = []
+    for title, quantities in candidates:
+        shown = tuple(q for q in quantities if q in present and analysis.data[q].notna().any())
+        if shown:
+            tracks.append((title, shown))
+    return tracks
+
+
+def _class_track(analysis: FieldAnalysis, ax, y: np.ndarray) -> None:
+    names = [n for n in analysis.classes if f"{n}_class" in analysis.data.columns]
+    for k, name in enumerate(names):
+        labels = analysis.data[f"{name}_class"]
+        for label in labels.cat.categories:
+            rows = (labels == label).to_numpy()
+            colour = _CLASS_COLOURS.get(label, "C7")
+            ax.scatter(np.full(rows.sum(), k), y[rows], s=4, marker="s", lw=0, color=colour)
+    ax.set_xticks(range(len(names)), [_label(n) for n in names], rotation=90, fontsize=7)
+    ax.set_xlim(-0.5, max(len(names), 1) - 0.5)
+    ax.set_xlabel("classes (green/orange/red)", fontsize=8)
+
+
+def _threshold_lines(analysis: FieldAnalysis, ax, quantity: str, horizontal: bool) -> None:
+    for upper, _ in analysis.classes[quantity][:-1]:
+        line = ax.axhline if horizontal else ax.axvline
+        line(upper, color="C3", lw=0.6, ls="--")
+
+
+def _top_lines(analysis: FieldAnalysis, ax) -> None:
+    if analysis.index != "depth":
+        return
+    for formation in analysis.tops:
+        ax.axhline(formation.top_m, color="0.5", lw=0.5, ls=":")
+
+
+_LABELS = {
+    "wob": "WOB",
+    "rpm_surface": "surface rpm",
+    "rpm_downhole_min": "downhole rpm min",
+    "rpm_downhole_max": "downhole rpm max",
+    "rop": "ROP",
+    "lateral_rms": "lateral RMS",
+    "stick_slip": "stick-slip",
+    "delta_rpm": "downhole ΔRPM (max − min)",
+}
+
+
+def _label(quantity: str) -> str:
+    return _LABELS.get(quantity, quantity.replace("_", " "))

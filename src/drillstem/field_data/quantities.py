@@ -1,0 +1,55 @@
+"""The quantities a drilling log may carry, their SI units and their usual mnemonics."""
+
+from __future__ import annotations
+
+QUANTITIES = (
+    "depth",
+    "wob",
+    "rpm_surface",
+    "rpm_downhole_min",
+    "rpm_downhole_max",
+    "torque",
+    "rop",
+    "gamma_ray",
+    "sonic",
+    "lateral_rms",
+    "lateral_peak",
+    "flow_rate",
+)
+
+#: units of the columns of ``DrillingLog.frame`` (sonic stays in µs/ft, gamma ray in API units)
+SI_UNITS = {
+    "depth": "m",
+    "wob": "N",
+    "rpm_surface": "rpm",
+    "rpm_downhole_min": "rpm",
+    "rpm_downhole_max": "rpm",
+    "torque": "N*m",
+    "rop": "m/s",
+    "gamma_ray": "API",
+    "sonic": "us/ft",
+    "lateral_rms": "g",
+    "lateral_peak": "g",
+    "flow_rate": "m**3/s",
+}
+
+#: common mnemonics per quantity, tried in this order (case-insensitive)
+DEFAULT_MNEMONICS: dict[str, tuple[str, ...]] = {
+    "depth": ("DEPT", "DEPTH", "MD", "BITDEPTH", "DBTM"),
+    "wob": ("WOB", "SWOB", "WOBA"),
+    "rpm_surface": ("RPM", "SRPM", "RPMA", "TOPDRIVE_RPM"),
+    "rpm_downhole_min": ("DHRPM_MIN", "RPMMIN"),
+    "rpm_downhole_max": ("DHRPM_MAX", "RPMMAX"),
+    "torque": ("TORQ", "TQA", "STOR"),
+    "rop": ("ROP", "ROPA", "ROP5"),
+    "gamma_ray": ("GR", "GRC"),
+    "sonic": ("DT", "DTC", "AC"),
+    "lateral_rms": ("LATRMS", "LAT_RMS"),
+    "lateral_peak": ("LATPK", "LAT_PEAK"),
+    "flow_rate": ("FLOW", "FLWI", "GPM"),
+}
+
+#: mnemonics of the index curve of a time-based log (seconds)
+TIME_MNEMONICS = ("TIME", "ETIM", "ETIME")
+
+NULL_VALUE = -999.25
