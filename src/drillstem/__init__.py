@@ -4,10 +4,11 @@ Finite-element statics, modal analysis and critical speeds of drill strings, ver
 exact solutions and published cases. SI units inside; rotary speeds in rpm at the interface.
 """
 
+from . import study  # the subpackage; calling it is the deprecated alias of parameter_study
 from .analysis import assemble, campbell, modal, statics
 from .case import Case, CaseError, load_case
 from .study.sweep import critical_speeds
-from .study.vary import study
+from .study.vary import parameter_study
 
 __version__ = "0.1.0"
 
@@ -19,6 +20,7 @@ __all__ = [
     "critical_speeds",
     "load_case",
     "modal",
+    "parameter_study",
     "statics",
     "study",
 ]

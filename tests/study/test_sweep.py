@@ -11,7 +11,7 @@ from drillstem.case import read_mapping
 from drillstem.cli.main import app
 from drillstem.examples import example_path
 from drillstem.study.sweep import _si_mapping, case_at_depth, critical_speeds
-from drillstem.study.vary import study
+from drillstem.study.vary import parameter_study as study
 
 ROW_KEYS = {"depth_m", "wob_n", "rpm", "error", "modes", "unsafe"}
 

@@ -308,7 +308,7 @@ def study_command(
     plot: PlotOpt = None,
 ) -> None:
     """Parameter study: frequencies and critical speeds over a grid of case fields."""
-    from ..study.vary import study
+    from ..study.vary import parameter_study as study
 
     case = _load(case_file)
     result = _run(lambda: study(case, vary, all_lateral=all_lateral, rpm=rpm))

@@ -116,7 +116,7 @@ class StudyResult:
         return plot_study(self, path=path)
 
 
-def study(
+def parameter_study(
     case: Case | dict | str,
     varies: list[str],
     *,
