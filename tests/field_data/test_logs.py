@@ -302,7 +302,9 @@ def test_bad_tops_are_rejected(tmp_path, text, message):
     [("c7_zone1.las", 401, 7.0, 160.0, 8.0), ("c7_zone2.las", 321, 8.0, 190.0, 5.0)],
 )
 def test_bundled_c7_logs_match_the_zone_statistics(file, rows, wob_t, rpm, rop_m_per_h):
-    log = read_log(EXAMPLES / file, required=QUANTITIES)
+    # every quantity but the collar rpm and a UCS curve, which the C7 logs do not carry
+    carried = [q for q in QUANTITIES if q not in ("rpm_downhole", "ucs")]
+    log = read_log(EXAMPLES / file, required=carried)
     frame = log.frame
     assert len(frame) == rows
     assert np.allclose(np.diff(frame.index), 0.5)

@@ -1,23 +1,77 @@
-"""Reading the curves of a LAS 2.0 or CSV file (names, unit strings, values; nulls as NaN)."""
+"""Reading the curves of a LAS 2.0 or CSV file (names, unit strings, values; nulls as NaN).
+
+A column with text in it (a pass name, a run number written as text, a flag) is kept as text:
+it becomes a number only when an analysis asks for it (``_Curve.numbers``), and then a cell that
+is not a number is an error naming the file, the curve and the data row.
+"""
 
 from __future__ import annotations
 
 import csv
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
 from ..case.errors import CaseError
+from .log_units import is_trailing_unit, is_unitless, parses_as_unit
 from .quantities import NULL_VALUE
+
+_NULL_TEXT = ("", "nan", "null", "na", "n/a")
 
 
 @dataclass
 class _Curve:
+    """A column of a log file: its name, its unit as written, and its cells.
+
+    ``values``: the numbers (nulls as NaN) when every cell is a number or a null; otherwise None
+    and ``cells`` holds the text. ``header``: the whole header cell (name and unit together).
+    """
+
     mnemonic: str
     unit: str
-    values: np.ndarray
+    values: np.ndarray | None
+    cells: np.ndarray | None = None
+    header: str = ""
+    file: str = ""
+    names: tuple[str, ...] = field(default=())
+
+    def __post_init__(self):
+        self.names = tuple(dict.fromkeys(n.strip().upper() for n in (self.mnemonic, self.header)))
+
+    @property
+    def is_text(self) -> bool:
+        return self.values is None
+
+    def numbers(self) -> np.ndarray:
+        """The values as floats; CaseError naming the file, curve and row of a text cell."""
+        if self.values is not None:
+            return self.values
+        assert self.cells is not None
+        values = np.full(len(self.cells), np.nan)
+        for r, cell in enumerate(self.cells):
+            text = str(cell).strip()
+            if text.lower() in _NULL_TEXT:
+                continue
+            try:
+                values[r] = float(text)
+            except ValueError:
+                raise CaseError(
+                    f"{self.file}: curve {self.mnemonic}, data row {r + 1}: {text[:40]!r} — "
+                    "expected a number"
+                ) from None
+        values[_is_null(values, None)] = np.nan
+        return values
+
+    def labels(self) -> np.ndarray:
+        """The cells as text (nulls as empty strings)."""
+        if self.cells is None:
+            return np.array(["" if np.isnan(v) else f"{v:g}" for v in self.values], dtype=object)
+        return np.array(
+            ["" if str(c).strip().lower() in _NULL_TEXT else str(c).strip() for c in self.cells],
+            dtype=object,
+        )
 
 
 def _read_las(path: Path) -> list[_Curve]:
@@ -29,18 +83,64 @@ def _read_las(path: Path) -> list[_Curve]:
             head = handle.read(20000)
         wrapped = re.search(r"^\s*WRAP\s*\.\s*YES", head, re.IGNORECASE | re.MULTILINE)
         engine = "normal" if wrapped else "numpy"  # lasio's fast engine cannot read wrapped data
-        las = lasio.read(str(path), ignore_header_errors=False, engine=engine)
+        las = _quiet_lasio_read(lasio, path, engine)
+    except CaseError:
+        raise
     except Exception as exc:  # lasio raises many types for malformed files
-        raise CaseError(f"{path}: not a readable LAS file ({exc})") from None
+        raise CaseError(f"{path}: not a readable LAS file ({_short(exc)})") from None
     null = _las_null(las)
     curves = []
     for curve in las.curves:
-        values = np.asarray(curve.data, dtype=float).copy()
-        values[_is_null(values, null)] = np.nan
-        curves.append(_Curve(str(curve.mnemonic), str(curve.unit or ""), values))
+        data = np.asarray(curve.data)
+        unit, mnemonic = str(curve.unit or ""), str(curve.mnemonic)
+        if data.dtype.kind in "fiub":
+            values = data.astype(float).copy()
+            values[_is_null(values, null)] = np.nan
+            curves.append(_Curve(mnemonic, unit, values, header=mnemonic, file=str(path)))
+        else:
+            cells = np.array([str(c) for c in data.ravel()], dtype=object)
+            numbers = _all_numbers(cells)
+            if numbers is not None:
+                numbers[_is_null(numbers, null)] = np.nan
+                curves.append(_Curve(mnemonic, unit, numbers, header=mnemonic, file=str(path)))
+            else:
+                curves.append(_Curve(mnemonic, unit, None, cells, mnemonic, str(path)))
     if not curves:
         raise CaseError(f"{path}: the LAS file has no curves (~Curve section empty)")
     return curves
+
+
+def _quiet_lasio_read(lasio, path: Path, engine: str):
+    """``lasio.read`` with its logging of unconvertible curves silenced (we report them)."""
+    import logging
+
+    logger = logging.getLogger("lasio")
+    level = logger.level
+    logger.setLevel(logging.ERROR)
+    try:
+        return lasio.read(str(path), ignore_header_errors=False, engine=engine)
+    finally:
+        logger.setLevel(level)
+
+
+def _short(exc: Exception) -> str:
+    text = " ".join(str(exc).split()) or type(exc).__name__
+    return text if len(text) <= 200 else text[:200] + "…"
+
+
+def _all_numbers(cells: np.ndarray) -> np.ndarray | None:
+    """The cells as floats when each is a number or a null word; None when one is text."""
+    values = np.full(len(cells), np.nan)
+    for r, cell in enumerate(cells):
+        text = str(cell).strip()
+        if text.lower() in _NULL_TEXT:
+            continue
+        try:
+            values[r] = float(text)
+        except ValueError:
+            return None
+    values[_is_null(values, None)] = np.nan
+    return values
 
 
 def _las_null(las) -> float | None:
@@ -58,15 +158,29 @@ def _is_null(values: np.ndarray, null: float | None) -> np.ndarray:
     return mask
 
 
-_HEADER = re.compile(r"^\s*(?P<name>[^\[\(]*?)\s*(?:[\[\(]\s*(?P<unit>[^\]\)]*?)\s*[\]\)])?\s*$")
+_BRACKETS = re.compile(r"^(?P<name>.*?)\s*\[\s*(?P<unit>[^\]]*?)\s*\]\s*$")
+_PARENTHESES = re.compile(r"^(?P<name>.*?)\s*\(\s*(?P<unit>[^()]*?)\s*\)\s*$")
 
 
 def _split_header(cell: str) -> tuple[str, str]:
-    """``"WOB[klbf]"`` or ``"WOB (klbf)"`` → ``("WOB", "klbf")``; ``"WOB"`` → ``("WOB", "")``."""
-    match = _HEADER.match(cell)
-    if match is None:
-        return cell.strip(), ""
-    return match["name"], match["unit"] or ""
+    """A CSV header cell as (name, unit as written).
+
+    The unit is read from, in this order: square brackets at the end (``WOB [klbf]``);
+    parentheses at the end when their content is a unit (``WOB (klbf)``, but not
+    ``Hole Depth (TVD)``); the last word when it is a unit spelling (``Weight on Bit kkgf``,
+    ``MWD Gamma Ray (API BH corrected) gAPI``). ``"WOB"`` → ``("WOB", "")``.
+    """
+    text = cell.strip()
+    match = _BRACKETS.match(text)
+    if match and match["name"]:
+        return match["name"], match["unit"]
+    match = _PARENTHESES.match(text)
+    if match and match["name"] and (parses_as_unit(match["unit"]) or is_unitless(match["unit"])):
+        return match["name"], match["unit"]
+    words = text.rsplit(None, 1)
+    if len(words) == 2 and (is_trailing_unit(words[1]) or words[1].lower() == "unitless"):
+        return words[0], words[1]
+    return text, ""
 
 
 def _is_number(text: str) -> bool:
@@ -79,43 +193,39 @@ def _is_number(text: str) -> bool:
 
 def _read_csv(path: Path) -> list[_Curve]:
     """The columns of a CSV log: a header row, units in a second header row or in the names."""
-    with open(path, newline="", encoding="utf-8-sig") as handle:
-        rows = [row for row in csv.reader(handle) if any(cell.strip() for cell in row)]
+    try:
+        with open(path, newline="", encoding="utf-8-sig") as handle:
+            rows = [row for row in csv.reader(handle) if any(cell.strip() for cell in row)]
+    except UnicodeDecodeError as exc:
+        raise CaseError(
+            f"{path}: not a UTF-8 text file (byte {exc.start}); expected a CSV log"
+        ) from None
+    except csv.Error as exc:
+        raise CaseError(f"{path}: not a readable CSV file ({_short(exc)})") from None
     if not rows:
         raise CaseError(f"{path}: the CSV file is empty; expected a header row of curve names")
-    names, units = zip(*(_split_header(c) for c in rows[0]), strict=True)
+    headers = [c.strip() for c in rows[0]]
+    names, units = zip(*(_split_header(c) for c in headers), strict=True)
     body = rows[1:]
     if body and _is_units_row(body[0]):
         second = [c.strip() for c in body[0]] + [""] * (len(names) - len(body[0]))
         units = tuple(second[i] or units[i] for i in range(len(names)))
         body = body[1:]
-    return [
-        _Curve(name, unit, _csv_column(path, name, i, body))
-        for i, (name, unit) in enumerate(zip(names, units, strict=True))
-    ]
-
-
-_NULL_TEXT = ("", "nan", "null", "na")
+    curves = []
+    for i, (name, unit) in enumerate(zip(names, units, strict=True)):
+        cells = np.array([row[i].strip() if i < len(row) else "" for row in body], dtype=object)
+        numbers = _all_numbers(cells)
+        if numbers is None:
+            curves.append(_Curve(name, unit, None, cells, headers[i], str(path)))
+        else:
+            curves.append(_Curve(name, unit, numbers, header=headers[i], file=str(path)))
+    return curves
 
 
 def _is_units_row(row: list[str]) -> bool:
-    """A second header row: some cells filled, none a number or a null written as text."""
+    """A second header row: some cells filled, none a number or a null written as text, and
+    at least one a unit."""
     cells = [c.strip() for c in row if c.strip()]
-    return bool(cells) and all(not _is_number(c) and c.lower() not in _NULL_TEXT for c in cells)
-
-
-def _csv_column(path: Path, name: str, column: int, body: list[list[str]]) -> np.ndarray:
-    """One column as floats; empty cells, nan and −999.25 → NaN; text is an error naming it."""
-    values = np.full(len(body), np.nan)
-    for r, row in enumerate(body):
-        cell = row[column].strip() if column < len(row) else ""
-        if cell.lower() in _NULL_TEXT:
-            continue
-        try:
-            values[r] = float(cell)
-        except ValueError:
-            raise CaseError(
-                f"{path}: curve {name}, data row {r + 1}: {cell!r} — expected a number"
-            ) from None
-    values[_is_null(values, None)] = np.nan
-    return values
+    if not cells or any(_is_number(c) or c.lower() in _NULL_TEXT for c in cells):
+        return False
+    return any(parses_as_unit(c) or is_unitless(c) for c in cells)

@@ -22,7 +22,15 @@ _TARGETS = {
     "lateral_rms": ("standard_gravity", "an acceleration (g, m/s**2)"),
     "lateral_peak": ("standard_gravity", "an acceleration (g, m/s**2)"),
     "flow_rate": ("m**3/s", "a flow rate (gal/min, L/min, m**3/s)"),
+    "rpm_downhole": ("rpm", "a rotary speed (rpm)"),
+    "ucs": ("Pa", "a rock strength (MPa, kPa, psi, bar, Pa)"),
 }
+
+#: how a log writes "no unit" (text columns, flags); such a curve is unitless
+NO_UNIT = frozenset({"", "UNITLESS", "-", "--", "NONE", "N/A", "NA", "DIMENSIONLESS", "UNIT"})
+
+#: last words of a CSV header that are English, not a unit ("Flow In", "RPM Min", "Temp F")
+_NOT_TRAILING_UNITS = frozenset({"IN", "MIN", "F", "MAX", "AVG", "MEAN"})
 
 
 def _aliases(pint_unit: str, *spellings: str) -> dict[str, str]:
@@ -45,6 +53,13 @@ UNIT_ALIASES: dict[str, str] = {
     **_aliases("kdaN", "KDAN"),
     **_aliases("tf", "T", "TF", "TON", "TONS", "TONNE", "TONNES", "MT", "TONNE_FORCE"),
     **_aliases("kgf", "KGF"),
+    **_aliases("kkgf", "KKGF", "1000KGF"),
+    **_aliases("Pa", "PA"),
+    **_aliases("kPa", "KPA"),
+    **_aliases("MPa", "MPA"),
+    **_aliases("psi", "PSI", "LBF/IN2", "LB/IN2"),
+    **_aliases("kpsi", "KPSI", "KSI"),
+    **_aliases("bar", "BAR", "BARS"),
     **_aliases("rpm", "RPM", "REV/MIN", "R/MIN", "RPMS", "C/MIN"),
     **_aliases("1/min", "1/MIN"),
     **_aliases(
@@ -95,7 +110,8 @@ UNIT_ALIASES: dict[str, str] = {
     **_aliases("us/ft", "US/F", "US/FT", "USEC/FT", "USEC/F", "MICROSEC/FT", "μS/FT", "µS/FT"),
     **_aliases("us/m", "US/M", "USEC/M", "μS/M", "µS/M"),
     **_aliases("standard_gravity", "G", "GS", "G'S", "GN", "G_ACC", "GRAV", "G0", "GEE"),
-    **_aliases("m/s**2", "M/S2", "M/S**2", "M/S^2", "M/SEC2"),
+    **_aliases("m/s**2", "M/S2", "M/S**2", "M/S^2", "M/SEC2", "M/S²", "MPS2"),
+    **_aliases("ft/s**2", "FT/S2", "FT/S**2", "FT/S^2", "FT/S²"),
     **_aliases("gal/min", "GPM", "GAL/MIN", "USGPM", "USGAL/MIN"),
     **_aliases("L/min", "L/MIN", "LPM", "LITRE/MIN", "LITER/MIN", "LIT/MIN"),
     **_aliases("m**3/s", "M3/S", "M^3/S", "M**3/S"),
@@ -103,6 +119,54 @@ UNIT_ALIASES: dict[str, str] = {
     **_aliases("m**3/h", "M3/H", "M3/HR", "M^3/H"),
     **_aliases("bbl/min", "BPM", "BBL/MIN", "BBLS/MIN"),
 }
+
+
+_SAFE_UNIT = re.compile(r"^[A-Za-z0-9_ ./*^()%°µμ'²³-]{1,40}$")
+_POWER = re.compile(r"(\*\*|\^)")
+_SMALL_POWER = re.compile(r"(\*\*|\^)\s*\(?-?[1-4]\)?(?![0-9.])")
+
+
+def is_unitless(text: str) -> bool:
+    """True for a unit cell that says "no unit" (blank, ``unitless``, ``-``, ``none``)."""
+    return text.strip().upper().replace(" ", "") in NO_UNIT
+
+
+def safe_unit_text(text: str) -> bool:
+    """A unit as written can go to pint: short, plain characters, powers of at most 4 (so that
+    no expression such as ``9**9**9`` is ever evaluated)."""
+    if not _SAFE_UNIT.match(text):
+        return False
+    return len(_POWER.findall(text)) == len(_SMALL_POWER.findall(text))
+
+
+def parses_as_unit(text: str) -> bool:
+    """Whether ``text`` reads as a unit (an oilfield spelling or a pint unit with dimensions)."""
+    raw = text.strip()
+    if not raw or is_unitless(raw):
+        return False
+    if raw.upper().replace(" ", "") in UNIT_ALIASES:
+        return True
+    if not safe_unit_text(raw) or " " in raw:
+        return False
+    expression = pint_unit(raw)
+    ureg = registry()
+    for candidate in dict.fromkeys((expression, expression.lower())):
+        try:
+            return not ureg.Quantity(1, candidate).dimensionless
+        except Exception:  # pint raises several error types for unknown units
+            continue
+    return False
+
+
+def is_trailing_unit(word: str) -> bool:
+    """Whether the last word of a CSV header is its unit (``Weight on Bit kkgf``): an oilfield
+    spelling, or a compound pint unit (``kN.m``, ``m3/min``); not an English word (``In``)."""
+    key = word.strip().upper()
+    if key in _NOT_TRAILING_UNITS:
+        return False
+    if key in UNIT_ALIASES:
+        return True
+    return bool(re.search(r"[./*0-9²³]", word)) and parses_as_unit(word)
 
 
 def pint_unit(text: str) -> str:
@@ -118,13 +182,18 @@ def pint_unit(text: str) -> str:
 def unit_factor(quantity: str, unit: str, curve: str) -> float:
     """Factor from ``unit`` (as written in the log) to the quantity's unit of ``SI_UNITS``.
 
-    An empty unit means the values are already in ``SI_UNITS``. CaseError names the curve, the
-    unit and what was expected when the unit is unreadable or does not fit the quantity.
+    An empty (or ``unitless``) unit gives 1: the reader warns that the curve is taken to be in
+    ``SI_UNITS``. CaseError names the curve, the unit and what was expected when the unit is
+    unreadable or does not fit the quantity.
     """
     target, expected = _TARGETS[quantity]
     text = unit.strip()
-    if not text:
+    if is_unitless(text):
         return 1.0
+    if not safe_unit_text(text):
+        raise CaseError(
+            f"curve {curve} ({quantity}): unit {unit[:40]!r} is not a unit; expected {expected}"
+        )
     expression = pint_unit(text)
     if quantity == "gamma_ray":
         if expression == "API":

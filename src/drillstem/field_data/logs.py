@@ -1,38 +1,64 @@
-"""Drilling and vibration logs (LAS 2.0 or CSV) read into SI, and formation tops.
+"""Drilling and vibration logs (LAS 2.0 or CSV) read into SI.
 
-A log is read once: each curve is matched to a quantity by its mnemonic (``DEFAULT_MNEMONICS``
-or a user map), its unit is converted to ``SI_UNITS`` with pint, nulls (−999.25 or the file's
-``NULL``) become NaN and are counted. Oilfield unit spellings (``KLBF``, ``F/HR``, ``KFT.LBF``,
-``GPM``, ``GAPI``, ``US/F``, …) are mapped to pint expressions first. A curve without a unit is
-taken to be in ``SI_UNITS`` already.
+A log is read once: each curve is matched to a quantity by its name (``DEFAULT_MNEMONICS`` or
+a user map, see ``log_map``), its unit is converted to ``SI_UNITS`` with pint, nulls (−999.25 or
+the file's ``NULL``) become NaN and are counted. Units come from the LAS curve line, or in a CSV
+from brackets, parentheses or the last word of a header, or from a units row; oilfield spellings
+(``KLBF``, ``kkgf``, ``F/HR``, ``kN.m``, ``L/min``, ``m/s2``, ``GAPI``, ``kPa``, …) are mapped to
+pint first. A map entry may give the unit. A curve whose unit is nowhere is taken in
+``SI_UNITS`` with a warning naming it (``DrillingLog.warnings``), never silently (rpm and gamma
+ray, whose log units have no rival, excepted). Text columns are kept as ``labels``. Several
+sections (the depth restarting) are numbered in ``sections``; ``bin_m`` aligns rows on a depth
+grid (``align``).
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
 from ..case.errors import CaseError
+from .align import bin_rows, check_bin
+from .depth_index import depth_order
 from .log_files import _Curve, _read_csv, _read_las
-from .log_units import unit_factor
-from .quantities import DEFAULT_MNEMONICS, QUANTITIES, TIME_MNEMONICS
+from .log_map import read_curve_map, read_mnemonic_map
+from .log_units import is_unitless, unit_factor
+from .quantities import DEFAULT_MNEMONICS, QUANTITIES, SI_UNITS, TIME_MNEMONICS
+
+__all__ = ["DrillingLog", "Formation", "read_log", "read_mnemonic_map"]
+
+#: quantities whose log unit has no common rival: a blank unit is taken as SI_UNITS quietly
+_UNIT_OBVIOUS = ("rpm_surface", "rpm_downhole_min", "rpm_downhole_max", "rpm_downhole")
+_UNIT_OBVIOUS += ("gamma_ray",)
+
+#: share of rows missing a curve above which a log without bins is suspected to be interleaved
+_INTERLEAVED_SHARE = 0.5
 
 
 @dataclass
 class DrillingLog:
     """A log in SI: ``frame`` is indexed by depth in m (``depth_m``) or time in s (``time_s``);
     its columns are the quantities present, in ``SI_UNITS``; ``missing`` counts the nulls of
-    each quantity; ``index`` is ``"depth"`` or ``"time"``."""
+    each quantity; ``index`` is ``"depth"`` or ``"time"``. ``units``: each quantity's unit as
+    read ("" where none was given); ``labels``: the text columns, same index; ``sections``: the
+    section number (1, 2, …) of every row; ``warnings`` and ``notes``: what the reader assumed
+    or changed (units taken as SI, rows sorted, sections found, bins)."""
 
     frame: pd.DataFrame
     missing: dict[str, int]
     source: str
     index: str
+    units: dict[str, str] = field(default_factory=dict)
+    labels: pd.DataFrame | None = None
+    sections: np.ndarray | None = None
+    warnings: list[str] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
+    bin_m: float | None = None
 
     def depths(self) -> np.ndarray:
         """Measured depth of every row, m (the index, or the depth curve of a time log)."""
@@ -44,6 +70,24 @@ class DrillingLog:
                 f"(tried {', '.join(DEFAULT_MNEMONICS['depth'])}); a depth interval needs one"
             )
         return self.frame["depth"].to_numpy(dtype=float)
+
+    @property
+    def section_numbers(self) -> list[int]:
+        """The sections of the log, 1, 2, … (one section: [1])."""
+        if self.sections is None or not len(self.sections):
+            return [1]
+        return sorted({int(s) for s in self.sections})
+
+    def section(self, number: int) -> DrillingLog:
+        """The rows of section ``number`` (1-based); CaseError naming the sections there are."""
+        numbers = self.section_numbers
+        if number not in numbers:
+            raise CaseError(
+                f"section {number}: {self.source} has section(s) {', '.join(map(str, numbers))}"
+            )
+        if self.sections is None:
+            return self
+        return self._subset(self.sections == number)
 
     def interval(self, top_m: float, bottom_m: float) -> DrillingLog:
         """The rows with ``top_m ≤ depth ≤ bottom_m`` (m); CaseError if there are none."""
@@ -60,8 +104,24 @@ class DrillingLog:
                 f"{self.source}: interval {top:g}–{bottom:g} m has no rows of the log "
                 f"(its depths span {span})"
             )
+        return self._subset(mask)
+
+    def _subset(self, mask: np.ndarray) -> DrillingLog:
         frame = self.frame.loc[mask].copy()
-        return DrillingLog(frame, _missing_counts(frame), self.source, self.index)
+        labels = None if self.labels is None else self.labels.loc[mask].copy()
+        sections = None if self.sections is None else self.sections[mask]
+        return DrillingLog(
+            frame,
+            _missing_counts(frame),
+            self.source,
+            self.index,
+            dict(self.units),
+            labels,
+            sections,
+            list(self.warnings),
+            list(self.notes),
+            self.bin_m,
+        )
 
 
 @dataclass(frozen=True)
@@ -80,51 +140,14 @@ def _span(depth: np.ndarray) -> str:
     return f"{finite.min():g}–{finite.max():g} m"
 
 
-# ---------------------------------------------------------------- mnemonic map
-
-
-def read_mnemonic_map(source: Mapping[str, str] | str | Path | None) -> dict[str, str]:
-    """A quantity → mnemonic map, given as a dict or a YAML file; CaseError for unknown keys."""
-    if source is None:
-        return {}
-    if isinstance(source, str | Path):
-        data = _read_yaml(Path(source))
-    else:
-        data = dict(source)
-    if not isinstance(data, dict):
-        raise CaseError(f"mnemonic map {source}: expected a mapping quantity → mnemonic")
-    known = (*QUANTITIES, "time")
-    result = {}
-    for key, value in data.items():
-        if key not in known:
-            raise CaseError(
-                f"mnemonic map: {key!r} is not a quantity; expected one of {', '.join(known)}"
-            )
-        if not isinstance(value, str) or not value.strip():
-            raise CaseError(f"mnemonic map.{key}: {value!r} — expected a curve mnemonic (text)")
-        result[key] = value.strip()
-    return result
-
-
-def _read_yaml(path: Path) -> object:
-    from ruamel.yaml import YAML
-
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise CaseError(f"mnemonic map {path}: cannot be read ({exc.strerror})") from None
-    try:
-        data = YAML(typ="safe", pure=True).load(text)
-    except Exception as exc:  # ruamel raises several error types
-        raise CaseError(f"mnemonic map {path}: not valid YAML ({exc})") from None
-    return {} if data is None else data
-
-
 def _find(curves: list[_Curve], names: Iterable[str]) -> _Curve | None:
-    by_name = {c.mnemonic.strip().upper(): c for c in reversed(curves)}
+    by_name: dict[str, _Curve] = {}
+    for curve in reversed(curves):
+        for name in curve.names:
+            by_name[name] = curve
     for name in names:
-        if name.upper() in by_name:
-            return by_name[name.upper()]
+        if name.strip().upper() in by_name:
+            return by_name[name.strip().upper()]
     return None
 
 
@@ -133,36 +156,102 @@ def _find(curves: list[_Curve], names: Iterable[str]) -> _Curve | None:
 
 def read_log(
     path: str | Path,
-    mnemonic_map: Mapping[str, str] | str | Path | None = None,
+    mnemonic_map: Mapping | str | Path | None = None,
     required: Iterable[str] = (),
+    bin_m: float | None = None,
 ) -> DrillingLog:
     """Read a LAS 2.0 (``.las``) or CSV log into SI (see ``SI_UNITS``).
 
-    ``mnemonic_map`` (dict or YAML file, quantity → mnemonic) overrides ``DEFAULT_MNEMONICS``;
-    ``required`` lists quantities that must be present. The index is time (s) when the first
-    curve is TIME/ETIM, else depth (m), which must rise strictly. CaseError names the curve.
+    ``mnemonic_map`` (dict or YAML file, quantity → curve or {curve, unit}) overrides
+    ``DEFAULT_MNEMONICS``; ``required`` lists quantities that must be present; ``bin_m``: align
+    the rows on a depth grid of that size, m (median per bin, see ``align``). The index is time
+    (s) when the first curve is TIME/ETIM, else depth (m): sorted when it decreases, split into
+    sections where it restarts (``depth_index``). CaseError names the file, curve and row.
     """
     file = Path(path)
     if not file.is_file():
         raise CaseError(f"{file}: no such log file")
-    mapping = read_mnemonic_map(mnemonic_map)
+    mapping = read_curve_map(mnemonic_map)
     required = tuple(required)
     for name in required:
         if name not in QUANTITIES:
             raise CaseError(f"required: {name!r} is not a quantity; expected one of {QUANTITIES}")
+    bin_m = check_bin(bin_m)
     curves = _read_las(file) if _is_las(file) else _read_csv(file)
-    found = _match_quantities(curves, mapping, required, file)
-    index_kind, index_curve = _index_curve(curves, found, mapping, file)
-    index_values = _index_values(index_kind, index_curve, file)
+    names = {k: curve for k, (curve, _) in mapping.items()}
+    found = _match_quantities(curves, names, required, file)
+    index_kind, index_curve = _index_curve(curves, found, names, file)
+    warnings: list[str] = []
+    notes: list[str] = []
+    units: dict[str, str] = {}
+    index_values = _index_values(index_kind, index_curve, file, mapping, warnings)
     columns = {}
+    used = {id(index_curve)}
     for quantity, curve in found.items():
         if index_kind == "depth" and quantity == "depth":
             continue
-        columns[quantity] = curve.values * unit_factor(quantity, curve.unit, curve.mnemonic)
+        unit = _unit(quantity, curve, mapping, warnings, file)
+        units[quantity] = unit
+        columns[quantity] = curve.numbers() * unit_factor(quantity, unit, curve.mnemonic)
+        used.add(id(curve))
+    text = {c.mnemonic: c.labels() for c in curves if c.is_text and id(c) not in used}
     name = "depth_m" if index_kind == "depth" else "time_s"
     frame = pd.DataFrame(columns, index=pd.Index(index_values, name=name))
     frame = frame[[q for q in QUANTITIES if q in frame.columns]]
-    return DrillingLog(frame, _missing_counts(frame), str(file), index_kind)
+    labels = pd.DataFrame(text, index=frame.index)
+    if index_kind == "depth":
+        units["depth"] = _unit("depth", index_curve, mapping, [], file)
+        order, sections, order_notes = depth_order(
+            index_values, index_curve.mnemonic, str(file), allow_repeats=bin_m is not None
+        )
+        notes += order_notes
+        frame, labels = frame.iloc[order], labels.iloc[order]
+        if bin_m is not None:
+            rows = len(frame)
+            frame, labels, sections = bin_rows(frame, labels, sections, bin_m)
+            notes.append(f"{rows} rows aligned on a {bin_m:g} m depth grid: {len(frame)} bins")
+    else:
+        if bin_m is not None:
+            raise CaseError(f"{file}: a time-indexed log cannot be binned on depth (bin)")
+        _check_time(index_values, index_curve, file)
+        sections = np.ones(len(frame), dtype=int)
+    log = DrillingLog(frame, _missing_counts(frame), str(file), index_kind, units, labels)
+    log.sections, log.warnings, log.notes, log.bin_m = np.asarray(sections), warnings, notes, bin_m
+    _warn_interleaved(log)
+    return log
+
+
+def _unit(quantity: str, curve: _Curve, mapping, warnings: list[str], file: Path) -> str:
+    """The unit of a curve: the map's, else the file's; a warning where there is none."""
+    given = mapping.get(quantity, (None, None))[1]
+    written = "" if is_unitless(curve.unit) else curve.unit.strip()
+    if given is not None:
+        if written and written.replace(" ", "").upper() != given.replace(" ", "").upper():
+            warnings.append(
+                f"{file}: curve {curve.mnemonic} ({quantity}): the map's unit {given!r} is used "
+                f"instead of the file's {written!r}"
+            )
+        return given
+    if not written and quantity not in _UNIT_OBVIOUS:
+        warnings.append(
+            f"{file}: curve {curve.mnemonic} ({quantity}) has no unit in the file or the map; "
+            f"taken as {SI_UNITS.get(quantity, 's')} — give it in the map "
+            f"({quantity}: {{curve: {curve.mnemonic}, unit: …}}) if not"
+        )
+    return written
+
+
+def _warn_interleaved(log: DrillingLog) -> None:
+    frame = log.frame
+    if log.bin_m is not None or log.index != "depth" or frame.shape[1] < 2 or not len(frame):
+        return
+    missing = frame.isna().any(axis=1).mean()
+    if missing > _INTERLEAVED_SHARE:
+        log.warnings.append(
+            f"{log.source}: {int(frame.isna().any(axis=1).sum())} of {len(frame)} rows miss at "
+            "least one curve — the sources may be on different rows (surface and MWD); give a "
+            "depth bin (--bin 1 m) to align them"
+        )
 
 
 def _is_las(file: Path) -> bool:
@@ -179,6 +268,8 @@ def _match_quantities(
 ) -> dict[str, _Curve]:
     """The curve of each quantity present; CaseError for a mapped or required one missing."""
     available = ", ".join(c.mnemonic for c in curves)
+    if len(available) > 600:
+        available = available[:600] + "…"
     found = {}
     for quantity in QUANTITIES:
         tried = (mapping[quantity],) if quantity in mapping else DEFAULT_MNEMONICS[quantity]
@@ -204,7 +295,7 @@ def _index_curve(
     """("time", curve) when the first curve is a time index, else ("depth", depth curve)."""
     time_names = (mapping["time"],) if "time" in mapping else TIME_MNEMONICS
     first = curves[0]
-    if first.mnemonic.strip().upper() in {n.upper() for n in time_names}:
+    if set(first.names) & {n.upper() for n in time_names}:
         return "time", first
     if "depth" not in found:
         tried = (mapping["depth"],) if "depth" in mapping else DEFAULT_MNEMONICS["depth"]
@@ -215,24 +306,26 @@ def _index_curve(
     return "depth", found["depth"]
 
 
-def _index_values(kind: str, curve: _Curve, file: Path) -> np.ndarray:
-    """The index in m or s; CaseError naming the curve and row if null or not rising."""
-    values = curve.values * unit_factor(kind, curve.unit, curve.mnemonic)
-    unit = "m" if kind == "depth" else "s"
+def _index_values(kind: str, curve: _Curve, file: Path, mapping, warnings) -> np.ndarray:
+    """The index in m or s; CaseError naming the curve and row of a null."""
+    unit = _unit(kind, curve, mapping, warnings, file)
+    values = curve.numbers() * unit_factor(kind, unit, curve.mnemonic)
     bad = np.flatnonzero(np.isnan(values))
     if bad.size:
         raise CaseError(
             f"{file}: {kind} curve {curve.mnemonic}, row {bad[0] + 1}: null — expected a value"
         )
-    steps = np.diff(values)
-    bad = np.flatnonzero(steps <= 0)
+    return values
+
+
+def _check_time(values: np.ndarray, curve: _Curve, file: Path) -> None:
+    bad = np.flatnonzero(np.diff(values) <= 0)
     if bad.size:
         r = bad[0] + 1
         raise CaseError(
-            f"{file}: {kind} curve {curve.mnemonic}, row {r + 1}: {values[r]:g} {unit} after "
-            f"{values[r - 1]:g} {unit} — expected strictly increasing {kind}"
+            f"{file}: time curve {curve.mnemonic}, row {r + 1}: {values[r]:g} s after "
+            f"{values[r - 1]:g} s — expected strictly increasing time"
         )
-    return values
 
 
 def _missing_counts(frame: pd.DataFrame) -> dict[str, int]:

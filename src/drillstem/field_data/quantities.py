@@ -15,6 +15,8 @@ QUANTITIES = (
     "lateral_rms",
     "lateral_peak",
     "flow_rate",
+    "rpm_downhole",
+    "ucs",
 )
 
 #: units of the columns of ``DrillingLog.frame`` (sonic stays in µs/ft, gamma ray in API units)
@@ -31,22 +33,43 @@ SI_UNITS = {
     "lateral_rms": "g",
     "lateral_peak": "g",
     "flow_rate": "m**3/s",
+    "rpm_downhole": "rpm",
+    "ucs": "Pa",
 }
 
 #: common mnemonics per quantity, tried in this order (case-insensitive)
 DEFAULT_MNEMONICS: dict[str, tuple[str, ...]] = {
-    "depth": ("DEPT", "DEPTH", "MD", "BITDEPTH", "DBTM"),
-    "wob": ("WOB", "SWOB", "WOBA"),
-    "rpm_surface": ("RPM", "SRPM", "RPMA", "TOPDRIVE_RPM"),
+    "depth": (
+        "DEPT",
+        "DEPTH",
+        "MD",
+        "MEASURED DEPTH",
+        "HOLE DEPTH",
+        "BITDEPTH",
+        "BIT DEPTH",
+        "DBTM",
+    ),
+    "wob": ("WOB", "SWOB", "WOBA", "WEIGHT ON BIT", "SURFACE WEIGHT ON BIT"),
+    "rpm_surface": (
+        "RPM",
+        "SRPM",
+        "RPMA",
+        "TOPDRIVE_RPM",
+        "AVERAGE ROTARY SPEED",
+        "ROTARY SPEED",
+        "SURFACE RPM",
+    ),
     "rpm_downhole_min": ("DHRPM_MIN", "RPMMIN"),
     "rpm_downhole_max": ("DHRPM_MAX", "RPMMAX"),
-    "torque": ("TORQ", "TQA", "STOR"),
-    "rop": ("ROP", "ROPA", "ROP5"),
-    "gamma_ray": ("GR", "GRC"),
+    "torque": ("TORQ", "TQA", "STOR", "AVERAGE SURFACE TORQUE", "SURFACE TORQUE", "TORQUE"),
+    "rop": ("ROP", "ROPA", "ROP5", "RATE OF PENETRATION", "AVERAGE ROP"),
+    "gamma_ray": ("GR", "GRC", "GAMMA RAY", "MWD GAMMA RAY", "MWD GAMMA RAY (API BH CORRECTED)"),
     "sonic": ("DT", "DTC", "AC"),
     "lateral_rms": ("LATRMS", "LAT_RMS"),
-    "lateral_peak": ("LATPK", "LAT_PEAK"),
-    "flow_rate": ("FLOW", "FLWI", "GPM"),
+    "lateral_peak": ("LATPK", "LAT_PEAK", "SHOCK PEAK", "MWD SHOCK PEAK"),
+    "flow_rate": ("FLOW", "FLWI", "GPM", "MUD FLOW IN", "FLOW IN"),
+    "rpm_downhole": ("DHRPM", "COLLAR RPM", "MWD COLLAR RPM", "DOWNHOLE RPM"),
+    "ucs": ("UCS",),
 }
 
 #: mnemonics of the index curve of a time-based log (seconds)

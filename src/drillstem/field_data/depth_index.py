@@ -1,0 +1,68 @@
+"""The depth index of a log: sorted when it decreases, split into sections where it restarts.
+
+A log written bottom-up (negative LAS ``STEP``) is sorted to increasing depth, with a note. A
+log holding several runs or passes has its depth restart (drop) between them: each stretch
+where the depth does not decrease is a *section*, analysed on its own. A drop followed by fewer
+than ``MIN_SECTION_ROWS`` rows is not a new section but a depth going back and forth, which is
+refused. Within a section a repeated depth is refused unless the log is binned on a depth grid
+(``bin_m``), where the rows of a bin are combined.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..case.errors import CaseError
+
+#: rows after a depth drop for it to start a new section (fewer: back-and-forth, refused)
+MIN_SECTION_ROWS = 5
+
+
+def depth_order(
+    depth: np.ndarray, curve: str, file: str, allow_repeats: bool
+) -> tuple[np.ndarray, np.ndarray, list[str]]:
+    """(row order, section number 1… per ordered row, notes) of a depth index in m."""
+    n = depth.size
+    order = np.arange(n)
+    notes: list[str] = []
+    steps = np.diff(depth)
+    if n >= 2 and np.all(steps <= 0) and np.any(steps < 0):
+        order = order[::-1].copy()
+        depth = depth[order]
+        steps = np.diff(depth)
+        notes.append(
+            f"{file}: depth curve {curve} decreases down the file (negative STEP); rows sorted "
+            "to increasing depth"
+        )
+    drops = np.flatnonzero(steps < 0) + 1  # first row of each later section
+    starts = np.concatenate(([0], drops, [n]))
+    for k in range(1, len(starts) - 1):
+        if starts[k + 1] - starts[k] < MIN_SECTION_ROWS:
+            r = int(order[starts[k]])
+            raise CaseError(
+                f"{file}: depth curve {curve}, row {r + 1}: {depth[starts[k]]:g} m after "
+                f"{depth[starts[k] - 1]:g} m and the depth turns again within "
+                f"{starts[k + 1] - starts[k]} row(s) — expected depth increasing within each "
+                f"section (a new section needs at least {MIN_SECTION_ROWS} rows)"
+            )
+    sections = np.repeat(np.arange(1, len(starts)), np.diff(starts))
+    if not allow_repeats:
+        same = np.flatnonzero((steps == 0) & (sections[1:] == sections[:-1]))
+        if same.size:
+            k = int(same[0]) + 1
+            r = int(order[k])
+            raise CaseError(
+                f"{file}: depth curve {curve}, row {r + 1}: {depth[k]:g} m after "
+                f"{depth[k - 1]:g} m — expected strictly increasing depth (or give a bin "
+                "size to take the median per depth bin)"
+            )
+    if len(starts) > 2:
+        spans = ", ".join(
+            f"{k}: {depth[a]:g}–{depth[b - 1]:g} m"
+            for k, (a, b) in enumerate(zip(starts[:-1], starts[1:], strict=True), start=1)
+        )
+        notes.append(
+            f"{file}: the depth restarts {len(starts) - 2} time(s); "
+            f"{len(starts) - 1} sections analysed separately ({spans})"
+        )
+    return order, sections, notes
