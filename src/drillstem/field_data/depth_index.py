@@ -2,9 +2,10 @@
 
 A log written bottom-up (negative LAS ``STEP``) is sorted to increasing depth, with a note. A
 log holding several runs or passes has its depth restart (drop) between them: each stretch
-where the depth does not decrease is a *section*, analysed on its own. A drop followed by fewer
-than ``MIN_SECTION_ROWS`` rows is not a new section but a depth going back and forth, which is
-refused. Within a section a repeated depth is refused unless the log is binned on a depth grid
+where the depth does not decrease is a *section*, analysed on its own. A drop starts a new
+section only when at least ``MIN_SECTION_ROWS`` rows follow it that all stay above (shallower
+than) the depth before the drop; otherwise the depth goes back and forth, which is refused.
+Within a section a repeated depth is refused unless the log is binned on a depth grid
 (``bin_m``), where the rows of a bin are combined.
 """
 
@@ -37,13 +38,17 @@ def depth_order(
     drops = np.flatnonzero(steps < 0) + 1  # first row of each later section
     starts = np.concatenate(([0], drops, [n]))
     for k in range(1, len(starts) - 1):
-        if starts[k + 1] - starts[k] < MIN_SECTION_ROWS:
+        rows = starts[k + 1] - starts[k]
+        if (
+            rows < MIN_SECTION_ROWS
+            or depth[starts[k] + MIN_SECTION_ROWS - 1] >= depth[starts[k] - 1]
+        ):
             r = int(order[starts[k]])
             raise CaseError(
                 f"{file}: depth curve {curve}, row {r + 1}: {depth[starts[k]]:g} m after "
-                f"{depth[starts[k] - 1]:g} m and the depth turns again within "
-                f"{starts[k + 1] - starts[k]} row(s) — expected depth increasing within each "
-                f"section (a new section needs at least {MIN_SECTION_ROWS} rows)"
+                f"{depth[starts[k] - 1]:g} m, and within {MIN_SECTION_ROWS} rows it turns again "
+                "or passes the depth before — expected depth increasing within each section (a "
+                f"new section restarts shallower for at least {MIN_SECTION_ROWS} rows)"
             )
     sections = np.repeat(np.arange(1, len(starts)), np.diff(starts))
     if not allow_repeats:

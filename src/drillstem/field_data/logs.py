@@ -192,7 +192,7 @@ def read_log(
             continue
         unit = _unit(quantity, curve, mapping, warnings, file)
         units[quantity] = unit
-        columns[quantity] = curve.numbers() * unit_factor(quantity, unit, curve.mnemonic)
+        columns[quantity] = curve.numbers() * _factor(quantity, unit, curve, file)
         used.add(id(curve))
     text = {c.mnemonic: c.labels() for c in curves if c.is_text and id(c) not in used}
     name = "depth_m" if index_kind == "depth" else "time_s"
@@ -239,6 +239,14 @@ def _unit(quantity: str, curve: _Curve, mapping, warnings: list[str], file: Path
             f"({quantity}: {{curve: {curve.mnemonic}, unit: …}}) if not"
         )
     return written
+
+
+def _factor(quantity: str, unit: str, curve: _Curve, file: Path) -> float:
+    """``unit_factor`` with the file named in its error."""
+    try:
+        return unit_factor(quantity, unit, curve.mnemonic)
+    except CaseError as exc:
+        raise CaseError(f"{file}: {exc}") from None
 
 
 def _warn_interleaved(log: DrillingLog) -> None:
@@ -309,7 +317,7 @@ def _index_curve(
 def _index_values(kind: str, curve: _Curve, file: Path, mapping, warnings) -> np.ndarray:
     """The index in m or s; CaseError naming the curve and row of a null."""
     unit = _unit(kind, curve, mapping, warnings, file)
-    values = curve.numbers() * unit_factor(kind, unit, curve.mnemonic)
+    values = curve.numbers() * _factor(kind, unit, curve, file)
     bad = np.flatnonzero(np.isnan(values))
     if bad.size:
         raise CaseError(
