@@ -109,7 +109,16 @@ def test_analysis_of_the_hand_made_log():
         "lateral_peak",
         "formations",
         "comparison",
+        "rop_fit",
+        "mse",
+        "rpm_check",
+        "missing_by_quantity",
+        "warnings",
+        "notes",
     }
+    assert d["rop_fit"] is None and d["mse"] is None and d["warnings"] == [] and d["notes"] == []
+    assert d["rpm_check"]["surface_median_rpm"] == 100.0
+    assert d["missing_by_quantity"] == hand_log().missing
     assert d["rows"] == 10
     # rows 103.5 (no downhole spread), 102 (no RMS), 104 (no peak) miss a used quantity
     assert d["missing"] == 3
@@ -173,10 +182,12 @@ def test_rop_fit_matches_linregress_and_refuses_no_data():
         analyse_field(log, rop_interval=(101.9, 102.1))
 
 
-def test_a_log_without_vibration_data_is_refused():
-    frame = pd.DataFrame({"wob": [1.0, 2.0]}, index=pd.Index([1.0, 2.0], name="depth_m"))
-    with pytest.raises(CaseError, match="no vibration data"):
-        analyse_field(DrillingLog(frame, {"wob": 0}, "w.las", "depth"))
+def test_a_log_without_any_known_curve_is_refused():
+    """Issue 16: a log without vibration curves is analysed (tests/field_data/test_drilling);
+    one without any known quantity is still refused, naming the file."""
+    frame = pd.DataFrame(index=pd.Index([1.0, 2.0], name="depth_m"))
+    with pytest.raises(CaseError, match=r"w\.las: no curve of the log is a known quantity"):
+        analyse_field(DrillingLog(frame, {}, "w.las", "depth"))
 
 
 def test_report_files(tmp_path):

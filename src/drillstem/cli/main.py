@@ -359,28 +359,56 @@ def field_command(
     report: Annotated[
         Path | None, typer.Option(help="Write the report (tables, figures) here.")
     ] = None,
+    bin_size: Annotated[
+        str | None,
+        typer.Option("--bin", help="Align rows on a depth grid, median per bin, e.g. '1 m'."),
+    ] = None,
+    section: Annotated[
+        int | None, typer.Option(help="Analyse only this section (1, 2, …) of the log.")
+    ] = None,
+    md: Annotated[
+        str | None, typer.Option(help="Analyse only measured depths TOP:BOTTOM, m.")
+    ] = None,
+    bit_diameter: Annotated[
+        str | None, typer.Option(help="Bit diameter for MSE along depth, e.g. '8.5 in'.")
+    ] = None,
 ) -> None:
-    """Field analysis of a log: stick-slip, severity classes, formations, t-test, ROP fit."""
-    from ..field_data.field import analyse_field
+    """Field analysis of a log: stick-slip, severity classes, formations, t-test, ROP fit, MSE;
+    per section when the depth restarts."""
+    from ..case.units import to_si
+    from ..field_data.field_report import analyse_sections, sections_to_dict, write_reports
     from ..field_data.logs import read_log
     from ..field_data.tops import read_tops
 
     intervals = tuple(_interval(c, "--compare") for c in compare) if compare else None
     fit = _interval(rop_interval, "--rop-fit") if rop_interval else None
-    data = _run(lambda: read_log(log, mnemonic_map=map_file))
+    md_range = _interval(md, "--md") if md else None
+    if section is not None and section < 1:
+        fail(f"--section: {section} — expected a section number 1, 2, …")
+    bin_m = _run(lambda: to_si(bin_size, "length")) if bin_size is not None else None
+    bit = _run(lambda: to_si(bit_diameter, "length")) if bit_diameter is not None else None
+    data = _run(lambda: read_log(log, mnemonic_map=map_file, bin_m=bin_m))
     formations = _run(lambda: read_tops(tops)) if tops is not None else None
     bounds = _run(lambda: read_mapping(thresholds)) if thresholds is not None else None
-    result = _run(
-        lambda: analyse_field(
-            data, tops=formations, thresholds=bounds, compare=intervals, rop_interval=fit
+    results = _run(
+        lambda: analyse_sections(
+            data,
+            section=section,
+            md=md_range,
+            tops=formations,
+            thresholds=bounds,
+            compare=intervals,
+            rop_interval=fit,
+            bit_diameter=bit,
         )
     )
+    warn(list(dict.fromkeys(w for r in results for w in r.warnings)))
     if report is not None:
-        _run(lambda: result.write_report(report))
+        _run(lambda: write_reports(results, report))
     if json_out:
-        _emit_json(result.to_dict())
+        _emit_json(sections_to_dict(results))
         return
-    out.print_json(data=result.to_dict())
+    out.print_json(data=sections_to_dict(results))
     if report is not None:
         out.print(f"report written to {report}")
 

@@ -2,12 +2,14 @@
 
 Stick-slip severity from the downhole rpm, severity classes (diss. Table 3.1), per-formation
 statistics and box plots (diss. Fig. 3.1, 3.2), Welch's t-test between two depth intervals, and
-ROP against lateral RMS acceleration with a linear fit (diss. Fig. 3.3).
+ROP against lateral RMS acceleration with a linear fit (diss. Fig. 3.3). A log without
+vibration curves still gets the statistics, MSE along depth (with the bit diameter) and the ROP
+fit to WOB and rpm (``drilling``). A log of several sections is analysed per section
+(``analyse_sections``).
 """
 
 from __future__ import annotations
 
-import json
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -16,7 +18,6 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .._atomic import write_atomically, write_text_atomically
 from ..case.errors import CaseError
 from .field_plots import M_PER_H
 from .logs import DrillingLog, Formation
@@ -35,7 +36,12 @@ from .severity import (
 from .tops import read_tops
 
 #: quantities summarised per formation (SI_UNITS; stick_slip a ratio, delta_rpm in rpm)
-_STAT_QUANTITIES = (*[q for q in QUANTITIES if q != "depth"], "stick_slip", "delta_rpm")
+_STAT_QUANTITIES = (
+    *[q for q in QUANTITIES if q != "depth"],
+    "stick_slip",
+    "delta_rpm",
+    "mse",
+)
 
 
 # ---------------------------------------------------------------- the analysis
@@ -51,7 +57,12 @@ class FieldAnalysis:
     missing any of the used quantities. ``formations``: per formation {name, top_m, bottom_m,
     rows, mean, median} with the means and medians in SI_UNITS. ``comparison``: Welch's t-test
     {t, p} of ``compare_quantity``; ``rop_fit``: ROP (m/h) = slope (m/h per g) × lateral RMS (g)
-    + intercept, with r2 and n. ``data``: the rows with stick_slip, delta_rpm and the classes.
+    + intercept, with r2 and n, or without lateral RMS the power law of ``drilling``
+    (``against``: ``"lateral_rms"`` or ``"wob_rpm"``). ``mse``: {rows, median_mpa, mean_mpa, …}
+    or None; ``rpm_check``: surface against downhole rpm medians; ``warnings`` and ``notes``:
+    the reader's and the analysis's; ``units``: each quantity's unit in the file (the figures
+    use them); ``section``: its number when the log has several. ``data``: the rows with
+    stick_slip, delta_rpm, mse and the classes.
     """
 
     rows: int
@@ -70,17 +81,35 @@ class FieldAnalysis:
     rop_interval: tuple[float, float] | None = None
     source: str = ""
     index: str = "depth"
+    mse: dict | None = None
+    rpm_check: dict | None = None
+    missing_by_quantity: dict[str, int] = field(default_factory=dict)
+    warnings: list[str] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
+    units: dict[str, str] = field(default_factory=dict)
+    section: int | None = None
+    depth_range_m: tuple[float, float] | None = None
 
     def to_dict(self) -> dict:
         """The summary as plain JSON data (no NaN or inf: those are None)."""
+        head = {}
+        if self.section is not None:
+            head = {"section": self.section, "depth_range_m": _plain(self.depth_range_m)}
         return {
+            **head,
             "rows": int(self.rows),
             "missing": int(self.missing),
+            "missing_by_quantity": dict(self.missing_by_quantity),
             "stick_slip": _plain(self.stick_slip),
             "lateral_rms": _plain(self.lateral_rms),
             "lateral_peak": _plain(self.lateral_peak),
             "formations": [_plain(f) for f in self.formations],
             "comparison": _plain(self.comparison),
+            "rop_fit": _plain(self.rop_fit),
+            "mse": _plain(self.mse),
+            "rpm_check": _plain(self.rpm_check),
+            "warnings": list(self.warnings),
+            "notes": list(self.notes),
         }
 
     def formations_frame(self) -> pd.DataFrame:
@@ -102,28 +131,9 @@ class FieldAnalysis:
     def write_report(self, folder: str | Path) -> list[Path]:
         """Write summary.json, formations.csv, rop_fit.json (if fitted) and the figures
         (box plots per formation, depth tracks, ROP against lateral RMS) into ``folder``."""
-        out = Path(folder)
-        out.mkdir(parents=True, exist_ok=True)
-        text = json.dumps(self.to_dict(), indent=2, allow_nan=False) + "\n"
-        written = [write_text_atomically(out / "summary.json", text)]
-        frame = self.formations_frame()
-        written.append(
-            write_atomically(out / "formations.csv", lambda p: frame.to_csv(p, index=False))
-        )
-        if self.rop_fit is not None:
-            fit_text = json.dumps(_plain(self.rop_fit), indent=2, allow_nan=False) + "\n"
-            written.append(write_text_atomically(out / "rop_fit.json", fit_text))
-        for quantity, name in (("lateral_rms", "box_lateral_rms"), ("delta_rpm", "box_delta_rpm")):
-            if quantity in self.data.columns and self.data[quantity].notna().any():
-                path = out / f"{name}.png"
-                self.plot_boxplot(quantity, path)
-                written.append(path)
-        self.plot_depth_tracks(out / "depth_tracks.png")
-        written.append(out / "depth_tracks.png")
-        if {"rop", "lateral_rms"} <= set(self.data.columns):
-            self.plot_rop_vs_lateral(out / "rop_vs_lateral_rms.png")
-            written.append(out / "rop_vs_lateral_rms.png")
-        return written
+        from .field_report import write_report
+
+        return write_report(self, folder)
 
     # ------------------------------------------------------------ plots (field_plots)
 
@@ -147,7 +157,7 @@ class FieldAnalysis:
 
 
 def _stat_unit(quantity: str) -> str:
-    return {"stick_slip": "-", "delta_rpm": "rpm"}.get(quantity) or SI_UNITS[quantity]
+    return {"stick_slip": "-", "delta_rpm": "rpm", "mse": "Pa"}.get(quantity) or SI_UNITS[quantity]
 
 
 def _plain(value):
@@ -176,8 +186,12 @@ def _class_counts(labels: pd.Series) -> dict[str, int]:
     return {str(label): int(counts.get(label, 0)) for label in labels.cat.categories}
 
 
-def _measure(data: pd.DataFrame, name: str, stats: tuple[str, ...], classes: Classes) -> dict:
-    """{stat: value or None, "classes": counts} of one measure (None where absent)."""
+def _measure(
+    data: pd.DataFrame, name: str, stats: tuple[str, ...], classes: Classes
+) -> dict | None:
+    """{stat: value or None, "classes": counts} of one measure; None without its curve."""
+    if name not in data.columns:
+        return None  # no curve, no classes
     labels = data.get(f"{name}_class")
     result: dict = {}
     for stat in stats:
@@ -290,28 +304,60 @@ def analyse_field(
     compare=None,
     rop_interval=None,
     compare_quantity: str = "lateral_rms",
+    bit_diameter: float | None = None,
+    mse_efficiency: float = 0.35,
 ) -> FieldAnalysis:
     """Stick-slip, severity classes, per-formation statistics, and optionally Welch's t-test of
     ``compare_quantity`` (default lateral RMS acceleration, g) between ``compare`` =
-    ((top, bottom), (top, bottom)) depth intervals in m, and the ROP-against-lateral-RMS fit over
-    ``rop_interval`` = (top, bottom) m. ``tops``: formations or a tops CSV; ``thresholds``:
-    overrides of SEVERITY (see ``resolve_thresholds``)."""
+    ((top, bottom), (top, bottom)) depth intervals in m, and the ROP fit over ``rop_interval`` =
+    (top, bottom) m: against lateral RMS, or without it against WOB and rpm (``drilling``; on
+    a log without vibration curves also over the whole log). ``tops``: formations or a tops
+    CSV; ``thresholds``: overrides of SEVERITY (see ``resolve_thresholds``); ``bit_diameter``
+    (m) and ``mse_efficiency`` (E_m): MSE along the log."""
+    from .drilling import mse_along, rop_drilling_fit, rpm_check
+
     classes = resolve_thresholds(thresholds)
     formations = read_tops(tops) if isinstance(tops, str | Path) else list(tops or [])
     present = set(log.frame.columns)
-    if not (set(_RPM) <= present or {"lateral_rms", "lateral_peak"} & present):
+    if not present:
         raise CaseError(
-            f"{log.source}: no vibration data; expected lateral_rms, lateral_peak or the three "
-            f"rpm curves (surface, downhole min and max) — the log has {', '.join(present)}"
+            f"{log.source}: no curve of the log is a known quantity; map them (--map) to "
+            f"{', '.join(q for q in QUANTITIES if q != 'depth')}"
+        )
+    warnings, notes = list(getattr(log, "warnings", [])), list(getattr(log, "notes", []))
+    vibration = set(_RPM) <= present or bool({"lateral_rms", "lateral_peak"} & present)
+    if not vibration:
+        notes.append(
+            "no vibration curves (lateral RMS or peak, downhole min and max rpm): statistics, "
+            "MSE and the ROP fit only"
         )
     data = _build_data(log, classes)
+    mse, mse_summary, mse_note = mse_along(log.frame, bit_diameter, mse_efficiency)
+    if mse is not None:
+        data["mse"] = mse.to_numpy()
+    if mse_note and (not vibration or bit_diameter is not None):
+        notes.append(mse_note)
     if (formations or compare is not None or rop_interval is not None) and (
         "depth_m" not in data.columns
     ):
         log.depths()  # raises: a time log without depth cannot be cut by depth
     comparison = welch_test(log, compare, compare_quantity) if compare is not None else None
-    fit = rop_lateral_fit(log, rop_interval) if rop_interval is not None else None
+    fit = None
+    if rop_interval is not None and "lateral_rms" in present:
+        fit = {"against": "lateral_rms", **rop_lateral_fit(log, rop_interval)}
+    elif rop_interval is not None:
+        fit = rop_drilling_fit(log.frame, _interval_pair(rop_interval, "rop_interval"))
+    elif not vibration and {"wob", "rpm_surface", "rop"} <= present and log.index == "depth":
+        try:
+            fit = rop_drilling_fit(log.frame)
+        except CaseError as exc:
+            notes.append(str(exc))
+    rpm_summary, rpm_warning = rpm_check(log.frame)
+    if rpm_warning:
+        warnings.append(rpm_warning)
     used = [q for q in VIBRATION_INPUTS if q in present]
+    if not vibration:
+        used = [q for q in ("wob", "rpm_surface", "torque", "rop") if q in present]
     if compare is not None:
         used.append(compare_quantity)
     if rop_interval is not None:
@@ -333,4 +379,10 @@ def analyse_field(
         rop_interval=_interval_pair(rop_interval, "rop_interval") if rop_interval else None,
         source=log.source,
         index=log.index,
+        mse=mse_summary,
+        rpm_check=rpm_summary,
+        missing_by_quantity=dict(log.missing),
+        warnings=warnings,
+        notes=notes,
+        units=dict(getattr(log, "units", {})),
     )

@@ -32,6 +32,9 @@ _DISPLAY = {
     "lateral_peak": (1.0, "g"),
     "stick_slip": (1.0, "–"),
     "delta_rpm": (1.0, "rpm"),
+    "mse": (1e-6, "MPa"),
+    "rpm_downhole": (1.0, "rpm"),
+    "ucs": (1e-6, "MPa"),
 }
 
 _CLASS_COLOURS = {"normal": "C2", "low": "C2", "moderate": "C1", "severe": "C3"}
@@ -42,7 +45,7 @@ def plot_boxplot(analysis: FieldAnalysis, quantity: str = "lateral_rms", path=No
     delta rpm); the whole log as one box without tops."""
     if quantity not in analysis.data.columns:
         raise CaseError(f"box plot: the analysis has no {quantity}")
-    factor, unit = _DISPLAY.get(quantity, (1.0, SI_UNITS.get(quantity, "")))
+    factor, unit = _display(analysis, quantity)
     groups, names = [], []
     for formation in analysis.tops or [Formation("whole log", -math.inf, math.inf)]:
         values = _in_formation(analysis, formation)[quantity].dropna().to_numpy() * factor
@@ -53,36 +56,77 @@ def plot_boxplot(analysis: FieldAnalysis, quantity: str = "lateral_rms", path=No
     if groups:
         ax.boxplot(groups, tick_labels=names)
     ax.set_ylabel(f"{_label(quantity)}, {unit}")
-    ax.set_title(f"{_label(quantity)} per formation — {Path(analysis.source).name}")
+    ax.set_title(f"{_label(quantity)} per formation — {_name(analysis)}")
     if quantity in analysis.classes:
-        _threshold_lines(analysis, ax, quantity, horizontal=True)
+        _threshold_lines(analysis, ax, quantity, horizontal=True, factor=factor)
     return save_figure(fig, path)
 
 
 def plot_depth_tracks(analysis: FieldAnalysis, path=None):
-    """Depth tracks of the inputs, stick-slip and the severity classes (depth down)."""
+    """Depth tracks of the inputs, stick-slip, MSE and the severity classes (depth down), in
+    the units of the log file where it gave them. Each curve is drawn through its own non-null
+    rows, so that curves recorded on different rows (surface, MWD) are drawn across the gaps;
+    severity thresholds are drawn only where they fall inside the data's range."""
     tracks = _tracks(analysis)
     fig, axes = new_figure(len(tracks) + 1, 2.0 * (len(tracks) + 1), 9.0, sharey=True)
-    y = analysis.data.index.to_numpy(dtype=float)
+    depth_factor, depth_unit = _depth_display(analysis)
+    y = analysis.data.index.to_numpy(dtype=float) * depth_factor
     for ax, (title, quantities) in zip(axes, tracks, strict=False):
+        units = []
         for q in quantities:
-            factor, unit = _DISPLAY.get(q, (1.0, "rpm"))
-            ax.plot(analysis.data[q].to_numpy() * factor, y, lw=0.7, label=_label(q))
+            factor, unit = _display(analysis, q)
+            units.append(unit)
+            x = analysis.data[q].to_numpy(dtype=float) * factor
+            ok = np.isfinite(x) & np.isfinite(y)
+            ax.plot(x[ok], y[ok], lw=0.7, label=_label(q))
             if q in analysis.classes:
-                _threshold_lines(analysis, ax, q, horizontal=False)
-        ax.set_xlabel(f"{title}, {unit}", fontsize=8)
+                _threshold_lines(analysis, ax, q, horizontal=False, factor=factor)
+        ax.set_xlabel(f"{title}, {' / '.join(dict.fromkeys(units))}", fontsize=8)
         if len(quantities) > 1:
             ax.legend(fontsize=6)
     _class_track(analysis, axes[-1], y)
     finite = y[np.isfinite(y)]
     if finite.size:
         axes[0].set_ylim(finite.max(), finite.min())
-    axes[0].set_ylabel("depth, m" if analysis.index == "depth" else "time, s")
+    axes[0].set_ylabel(f"depth, {depth_unit}" if analysis.index == "depth" else "time, s")
     for ax in axes:
         ax.tick_params(labelsize=7)
-        _top_lines(analysis, ax)
-    fig.suptitle(f"Field log — {Path(analysis.source).name}")
+        _top_lines(analysis, ax, depth_factor)
+    fig.suptitle(f"Field log — {_name(analysis)}")
     return save_figure(fig, path)
+
+
+def _name(analysis: FieldAnalysis) -> str:
+    name = Path(analysis.source).name
+    if analysis.section is not None:
+        name += f", section {analysis.section}"
+    return name
+
+
+def _display(analysis: FieldAnalysis, quantity: str) -> tuple[float, str]:
+    """(factor from SI, unit) of a quantity in the figures: the file's unit where it gave one,
+    else the default of ``_DISPLAY``."""
+    from .log_units import is_unitless, unit_factor
+
+    unit = analysis.units.get(quantity, "")
+    if unit and not is_unitless(unit) and quantity in SI_UNITS and quantity != "gamma_ray":
+        try:
+            return 1.0 / unit_factor(quantity, unit, quantity), unit
+        except CaseError:
+            pass
+    return _DISPLAY.get(quantity, (1.0, SI_UNITS.get(quantity, "")))
+
+
+def _depth_display(analysis: FieldAnalysis) -> tuple[float, str]:
+    from .log_units import is_unitless, unit_factor
+
+    unit = analysis.units.get("depth", "")
+    if unit and not is_unitless(unit):
+        try:
+            return 1.0 / unit_factor("depth", unit, "depth"), unit
+        except CaseError:
+            pass
+    return 1.0, "m"
 
 
 def plot_rop_vs_lateral(analysis: FieldAnalysis, path=None):
@@ -126,7 +170,7 @@ def _in_formation(analysis: FieldAnalysis, formation: Formation) -> pd.DataFrame
 def _tracks(analysis: FieldAnalysis) -> list[tuple[str, tuple[str, ...]]]:
     candidates = [
         ("WOB", ("wob",)),
-        ("rotary speed", ("rpm_surface", "rpm_downhole_min", "rpm_downhole_max")),
+        ("rotary speed", ("rpm_surface", "rpm_downhole", "rpm_downhole_min", "rpm_downhole_max")),
         ("torque", ("torque",)),
         ("ROP", ("rop",)),
         ("gamma ray", ("gamma_ray",)),
@@ -134,6 +178,8 @@ def _tracks(analysis: FieldAnalysis) -> list[tuple[str, tuple[str, ...]]]:
         ("lateral RMS", ("lateral_rms",)),
         ("lateral peak", ("lateral_peak",)),
         ("stick-slip", ("stick_slip",)),
+        ("flow", ("flow_rate",)),
+        ("MSE", ("mse",)),
     ]
     present = set(analysis.data.columns)
     tracks = []
@@ -157,17 +203,26 @@ def _class_track(analysis: FieldAnalysis, ax, y: np.ndarray) -> None:
     ax.set_xlabel("classes (green/orange/red)", fontsize=8)
 
 
-def _threshold_lines(analysis: FieldAnalysis, ax, quantity: str, horizontal: bool) -> None:
+def _threshold_lines(
+    analysis: FieldAnalysis, ax, quantity: str, horizontal: bool, factor: float = 1.0
+) -> None:
+    """The class bounds as dashed lines, without changing the axis the data set: a bound
+    beyond the data (15 g over a log peaking at 1.6 g) is not drawn."""
+    limits = ax.get_ylim() if horizontal else ax.get_xlim()
+    low, high = min(limits), max(limits)
     for upper, _ in analysis.classes[quantity][:-1]:
-        line = ax.axhline if horizontal else ax.axvline
-        line(upper, color="C3", lw=0.6, ls="--")
+        value = upper * factor
+        if low <= value <= high:
+            line = ax.axhline if horizontal else ax.axvline
+            line(value, color="C3", lw=0.6, ls="--")
+    (ax.set_ylim if horizontal else ax.set_xlim)(limits)
 
 
-def _top_lines(analysis: FieldAnalysis, ax) -> None:
+def _top_lines(analysis: FieldAnalysis, ax, depth_factor: float = 1.0) -> None:
     if analysis.index != "depth":
         return
     for formation in analysis.tops:
-        ax.axhline(formation.top_m, color="0.5", lw=0.5, ls=":")
+        ax.axhline(formation.top_m * depth_factor, color="0.5", lw=0.5, ls=":")
 
 
 _LABELS = {
@@ -179,6 +234,8 @@ _LABELS = {
     "lateral_rms": "lateral RMS",
     "stick_slip": "stick-slip",
     "delta_rpm": "downhole ΔRPM (max − min)",
+    "rpm_downhole": "downhole (collar) rpm",
+    "mse": "MSE",
 }
 
 

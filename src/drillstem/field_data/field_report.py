@@ -1,0 +1,89 @@
+"""Field analysis per section of a log, and the report files (tables, JSON, figures).
+
+A log whose depth restarts holds several sections (``DrillingLog.sections``); each is analysed
+on its own, and its report (summary, formations, figures: its own track set) goes into
+``section_N/`` of the report folder. One section: the report is written straight into it.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from .._atomic import write_atomically, write_text_atomically
+from ..case.errors import CaseError
+from .field import FieldAnalysis, _plain, analyse_field
+from .logs import DrillingLog
+
+
+def analyse_sections(
+    log: DrillingLog, section: int | None = None, md=None, **options
+) -> list[FieldAnalysis]:
+    """``analyse_field`` on each section of ``log`` (or only section ``section``, 1-based), each
+    cut to the measured-depth range ``md`` = (top, bottom) m when given (sections with no row
+    there are left out). ``options`` go to ``analyse_field``."""
+    numbers = log.section_numbers
+    if section is not None:
+        numbers = [log.section(int(section)).section_numbers[0]]
+    several = len(log.section_numbers) > 1
+    results = []
+    for number in numbers:
+        part = log.section(number) if several else log
+        if md is not None:
+            top, bottom = md
+            depth = part.depths()
+            if not ((depth >= top) & (depth <= bottom)).any():
+                continue
+            part = part.interval(top, bottom)
+        result = analyse_field(part, **options)
+        if several:
+            depth = part.depths()
+            result.section = number
+            result.depth_range_m = (float(depth.min()), float(depth.max()))
+        results.append(result)
+    if not results:
+        raise CaseError(f"--md {md[0]:g}:{md[1]:g}: no section of {log.source} has rows there")
+    return results
+
+
+def sections_to_dict(results: list[FieldAnalysis]) -> dict:
+    """One analysis: its summary; several: {"sections": [summary, …]}."""
+    if len(results) == 1:
+        return results[0].to_dict()
+    return {"sections": [r.to_dict() for r in results]}
+
+
+def write_reports(results: list[FieldAnalysis], folder: str | Path) -> list[Path]:
+    """The report of each analysis: into ``folder``, or ``folder/section_N`` for several."""
+    if len(results) == 1:
+        return write_report(results[0], folder)
+    written = []
+    for result in results:
+        written += write_report(result, Path(folder) / f"section_{result.section}")
+    return written
+
+
+def write_report(analysis: FieldAnalysis, folder: str | Path) -> list[Path]:
+    """summary.json, formations.csv, rop_fit.json (if fitted) and the figures (box plots per
+    formation, depth tracks, ROP against lateral RMS) in ``folder``."""
+    out = Path(folder)
+    out.mkdir(parents=True, exist_ok=True)
+    text = json.dumps(analysis.to_dict(), indent=2, allow_nan=False) + "\n"
+    written = [write_text_atomically(out / "summary.json", text)]
+    frame = analysis.formations_frame()
+    written.append(write_atomically(out / "formations.csv", lambda p: frame.to_csv(p, index=False)))
+    if analysis.rop_fit is not None:
+        fit_text = json.dumps(_plain(analysis.rop_fit), indent=2, allow_nan=False) + "\n"
+        written.append(write_text_atomically(out / "rop_fit.json", fit_text))
+    data = analysis.data
+    for quantity, name in (("lateral_rms", "box_lateral_rms"), ("delta_rpm", "box_delta_rpm")):
+        if quantity in data.columns and data[quantity].notna().any():
+            path = out / f"{name}.png"
+            analysis.plot_boxplot(quantity, path)
+            written.append(path)
+    analysis.plot_depth_tracks(out / "depth_tracks.png")
+    written.append(out / "depth_tracks.png")
+    if {"rop", "lateral_rms"} <= set(data.columns):
+        analysis.plot_rop_vs_lateral(out / "rop_vs_lateral_rms.png")
+        written.append(out / "rop_vs_lateral_rms.png")
+    return written
