@@ -113,6 +113,12 @@ def test_field_cli(tmp_path):
         "lateral_peak",
         "formations",
         "comparison",
+        "rop_fit",
+        "mse",
+        "rpm_check",
+        "missing_by_quantity",
+        "warnings",
+        "notes",
     }
     assert data["comparison"]["t"] > 0
     assert (tmp_path / "report" / "summary.json").exists()

@@ -423,8 +423,23 @@ def window_command(
     margin: Annotated[float | None, typer.Option(help="± fraction around critical rpm.")] = None,
     json_out: JsonOpt = False,
     plot: PlotOpt = None,
+    rock: Annotated[
+        str | None,
+        typer.Option(
+            "--rock-strength",
+            help="Rock strength: sonic[:CORRELATION], curve (a UCS curve), inverted, or '50 MPa'.",
+        ),
+    ] = None,
+    map_file: Annotated[
+        Path | None, typer.Option("--map", help="YAML quantity → mnemonic for the log.")
+    ] = None,
+    bin_size: Annotated[
+        str | None, typer.Option("--bin", help="Align log rows on a depth grid, e.g. '1 m'.")
+    ] = None,
 ) -> None:
     """WOB × RPM operating window: predicted ROP clear of critical speeds and buckling."""
+    from ..case.units import to_si
+    from ..field_data.rock_source import parse_rock_option
     from ..study.window import operating_window
 
     if margin is not None and not 0 < margin < 1:
@@ -433,8 +448,20 @@ def window_command(
     zone_values = _interval(zone, "--zone") if zone else None
     wobs = parse_range(wob, "--wob") if wob else None
     rpms = parse_range(rpm, "--rpm") if rpm else None
+    strength = parse_rock_option(rock) if rock is not None else None
+    bin_m = _run(lambda: to_si(bin_size, "length")) if bin_size is not None else None
     result = _run(
-        lambda: operating_window(case, log=log, zone=zone_values, wob=wobs, rpm=rpms, margin=margin)
+        lambda: operating_window(
+            case,
+            log=log,
+            zone=zone_values,
+            wob=wobs,
+            rpm=rpms,
+            margin=margin,
+            rock_strength=strength,
+            mnemonic_map=map_file,
+            bin_m=bin_m,
+        )
     )
     if _deliver(result, result.notes, plot, json_out):
         return

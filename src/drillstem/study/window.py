@@ -18,6 +18,7 @@ from ..case.errors import CaseError
 from ..case.loader import load_case
 from ..case.model import Range
 from .sweep import _si_mapping, _string_point, bha_modes
+from .window_rop import _bourgoyne_young_model, _warren_model
 
 BUCKLING_FRACTION = 0.9  # rows at or above this fraction of the buckling WOB are unsafe
 M_PER_H = 1 / 3600.0
@@ -106,158 +107,26 @@ def _founder_from_log(wob, rop, predicted) -> float | None:
     return None
 
 
-def _warren_model(
-    constants, calibration_frame, frame, ucs, ucs_zone, bit, wear, f_hyd, correlation, ucs_spec
-):
-    """Warren / Hareland–Nygaard: (rows → m/s, grid → m/s, calibration dict or None)."""
-    from ..field_data.performance import calibrate_warren, ucs_from_sonic, warren_rop
-
-    calibration = None
-    if "calibrate" in constants:
-        cf = calibration_frame()
-        cal_ucs = ucs_from_sonic(cf["sonic"].to_numpy(), correlation, **ucs_spec)
-        fit = calibrate_warren(
-            cf["rop"].to_numpy(),
-            cf["wob"].to_numpy(),
-            cf["rpm_surface"].to_numpy(),
-            np.asarray(cal_ucs),
-            bit,
-            wear=wear,
-            f_hyd=f_hyd,
-        )
-        a, b, c = (fit.constants[k] for k in ("a", "b", "c"))
-        calibration = fit.to_dict()
-    else:
-        try:
-            a, b, c = (float(constants[k]) for k in ("a", "b", "c"))
-        except KeyError:
-            raise CaseError(
-                "window.rop_constants: give {a, b, c} or {calibrate: {top, bottom}}"
-            ) from None
-
-    def rows(f):
-        return warren_rop(
-            f["wob"].to_numpy(),
-            f["rpm_surface"].to_numpy(),
-            np.asarray(ucs),
-            bit,
-            a,
-            b,
-            c,
-            wear=wear,
-            f_hyd=f_hyd,
-        )
-
-    def grid(w, n):
-        return warren_rop(w, n, ucs_zone, bit, a, b, c, wear=wear, f_hyd=f_hyd)
-
-    return rows, grid, calibration
-
-
-#: Bourgoyne–Young terms held at 0 by default in a zone calibration: over one interval the depth,
-#: pore-pressure, tooth-wear and jet terms barely vary and are absorbed in a1
-BY_FIXED_DEFAULT = {"a2": 0.0, "a3": 0.0, "a4": 0.0, "a7": 0.0, "a8": 0.0}
-
-
-def _bourgoyne_young_model(case, constants, calibration_frame, frame, bit, wear, depth_mid):
-    """Bourgoyne–Young: (rows → m/s, grid → m/s, calibration dict or None, notes).
-
-    Pore gradient (``rop_constants.pore_gradient``, kg/m³, default 1030: normally pressured) and
-    the threshold WOB per inch (``threshold_wob_per_in``, N/m, default 0) are given; the ECD and
-    the jet impact force come from the case's hydraulics (the fluid density and 0 without it);
-    the tooth wear is ``bit_wear`` / 8.
-    """
-    from ..field_data.performance import bourgoyne_young_rop, calibrate_bourgoyne_young
-    from ..hydraulics.profile import hydraulics
-
-    notes = []
-    pore = float(constants.get("pore_gradient", 1030.0))
-    threshold = float(constants.get("threshold_wob_per_in", 0.0))
-    tooth = wear / 8.0
-    try:
-        hyd = hydraulics(case)
-
-        def ecd(depth):
-            return hyd.ecd(np.minimum(depth, case.total_length))
-
-        jet = hyd.bit.impact_force_n
-    except CaseError as exc:
-        density = case.fluid.density or 1000.0
-
-        def ecd(depth):
-            return np.full(np.shape(depth), density, dtype=float)
-
-        jet = 0.0
-        notes.append(f"Bourgoyne–Young without hydraulics ({exc}): ECD = mud density, no jet")
-    names = ("a1", "a2", "a3", "a4", "a5", "a6", "a7", "a8")
-    calibration = None
-    if "calibrate" in constants:
-        cf = calibration_frame()
-        depth = cf.index.to_numpy(dtype=float)
-        fixed = dict(constants.get("fixed", BY_FIXED_DEFAULT))
-        fit = calibrate_bourgoyne_young(
-            cf["rop"].to_numpy(),
-            depth,
-            pore,
-            ecd(depth),
-            bit,
-            cf["wob"].to_numpy(),
-            cf["rpm_surface"].to_numpy(),
-            tooth,
-            jet,
-            threshold,
-            fixed=fixed,
-        )
-        coeffs = [fit.constants[k] for k in names]
-        calibration = fit.to_dict()
-    else:
-        try:
-            coeffs = [float(constants[k]) for k in names]
-        except KeyError:
-            raise CaseError(
-                "window.rop_constants: give a1…a8 or {calibrate: {top, bottom}}"
-            ) from None
-
-    def rows(f):
-        depth = f.index.to_numpy(dtype=float)
-        return bourgoyne_young_rop(
-            depth,
-            pore,
-            ecd(depth),
-            bit,
-            f["wob"].to_numpy(),
-            f["rpm_surface"].to_numpy(),
-            tooth,
-            jet,
-            threshold,
-            *coeffs,
-        )
-
-    def grid(w, n):
-        return bourgoyne_young_rop(
-            depth_mid,
-            pore,
-            float(ecd(np.array([depth_mid]))[0]),
-            bit,
-            w,
-            n,
-            tooth,
-            jet,
-            threshold,
-            *coeffs,
-        )
-
-    return rows, grid, calibration, notes
-
-
-def operating_window(case, log=None, zone=None, wob=None, rpm=None, margin=None) -> WindowResult:
+def operating_window(
+    case,
+    log=None,
+    zone=None,
+    wob=None,
+    rpm=None,
+    margin=None,
+    rock_strength=None,
+    mnemonic_map=None,
+    bin_m=None,
+) -> WindowResult:
     """The operating window of ``case`` (its ``window`` section; arguments override it).
 
     ``log``: a log path (LAS or CSV); ``zone``: (top, bottom) in m; ``wob``/``rpm``: grid values
-    (N, rev/min); ``margin``: ± fraction around each critical rpm.
+    (N, rev/min); ``margin``: ± fraction around each critical rpm; ``rock_strength``: a
+    ``window.ucs`` mapping (see ``field_data.rock_source``: sonic, a UCS curve, a constant or
+    inverted from the drilling data); ``mnemonic_map`` and ``bin_m``: as for ``read_log``.
     """
     from ..field_data.logs import read_log
-    from ..field_data.performance import ucs_from_sonic
+    from ..field_data.rock_source import rock_strength as rock_source
 
     case = load_case(case)
     win = case.window
@@ -272,45 +141,43 @@ def operating_window(case, log=None, zone=None, wob=None, rpm=None, margin=None)
     log_path = Path(log if log is not None else win.log)
     if not log_path.is_absolute() and log is None and case.source_dir is not None:
         log_path = case.source_dir / log_path
-    zone_log = read_log(log_path, required=("wob", "rpm_surface", "rop")).interval(top, bottom)
-    frame = zone_log.frame
+    required = ("wob", "rpm_surface", "rop")
+    full_log = read_log(log_path, mnemonic_map=mnemonic_map, required=required, bin_m=bin_m)
+    frame = full_log.interval(top, bottom).frame
     bit = case.bit.diameter or case.wellbore.diameter
     if bit is None:
         raise CaseError("bit.diameter: the window needs the bit diameter")
     wear = win.bit_wear if win else 0.0
     f_hyd = win.f_hyd if win else 1.0
-    ucs_spec = dict(win.ucs or {"correlation": "horsrud"}) if win else {"correlation": "horsrud"}
-    correlation = ucs_spec.pop("correlation", "horsrud")
-    if "sonic" not in frame.columns:
-        raise CaseError("window.log: the log has no sonic (DT) curve for the rock strength")
-    ucs = ucs_from_sonic(frame["sonic"].to_numpy(), correlation, **ucs_spec)
-    ucs_zone = float(np.nanmedian(ucs))
-    notes = [f"rock strength: {correlation} from the sonic log, median {ucs_zone / 1e6:.1f} MPa"]
     constants = dict(win.rop_constants or {"calibrate": {}}) if win else {"calibrate": {}}
     if zone is not None and "calibrate" in constants:
         constants["calibrate"] = {}  # a zone given on the command line is also calibrated on
     model = win.rop_model if win is not None else "warren"
+    notes = list(full_log.warnings)
+    rock = ucs = ucs_zone = None
+    if model == "warren":
+        given = None
+        if "calibrate" not in constants and all(k in constants for k in ("a", "b", "c")):
+            given = tuple(float(constants[k]) for k in ("a", "b", "c"))
+        spec = rock_strength if rock_strength is not None else (win.ucs if win else None)
+        rock = rock_source(spec, set(frame.columns), given, bit, wear, f_hyd)
+        ucs = rock.rows(frame)
+        if not np.isfinite(ucs).any():
+            raise CaseError(
+                f"window.zone: no row of the zone gives a rock strength ({rock.detail})"
+            )
+        ucs_zone = float(np.nanmedian(ucs))
+        notes.append(rock.describe(ucs_zone, int((~np.isfinite(ucs)).sum())))
 
     def calibration_frame():
         interval = constants["calibrate"] or {}
-        return (
-            read_log(log_path, required=("wob", "rpm_surface", "rop"))
-            .interval(float(interval.get("top", top)), float(interval.get("bottom", bottom)))
-            .frame
-        )
+        return full_log.interval(
+            float(interval.get("top", top)), float(interval.get("bottom", bottom))
+        ).frame
 
     if model == "warren":
         predict_rows, predict_grid, calibration = _warren_model(
-            constants,
-            calibration_frame,
-            frame,
-            ucs,
-            ucs_zone,
-            bit,
-            wear,
-            f_hyd,
-            correlation,
-            ucs_spec,
+            constants, calibration_frame, frame, ucs, ucs_zone, bit, wear, f_hyd, rock
         )
     else:
         predict_rows, predict_grid, calibration, by_notes = _bourgoyne_young_model(
