@@ -246,3 +246,11 @@ def test_las_non_monotonic_depth_is_refused(tmp_path):
     rows = " 100 1\n 102 2\n 101 3\n 103 4\n 104 5"
     with pytest.raises(CaseError, match=r"DEPT, row 3: 101 m after 102 m"):
         read_log(_write(tmp_path, "m.las", _las(curves, rows)))
+
+
+def test_kilo_decanewton_spellings(tmp_path):
+    """pint has no kilo-deca prefix: kdaN = 10 kN is scaled explicitly."""
+    text = "DEPTH m,WOB kdaN,TORQUE (kdaN.m)\n100,2.5,1.5\n101,3,2\n"
+    f = read_log(_write(tmp_path, "k.csv", text)).frame
+    assert f["wob"].tolist() == pytest.approx([25_000, 30_000], rel=EXACT)
+    assert f["torque"].tolist() == pytest.approx([15_000, 20_000], rel=EXACT)

@@ -33,6 +33,10 @@ NO_UNIT = frozenset({"", "UNITLESS", "-", "--", "NONE", "N/A", "NA", "DIMENSIONL
 _NOT_TRAILING_UNITS = frozenset({"IN", "MIN", "F", "MAX", "AVG", "MEAN"})
 
 
+#: spellings that are a multiple of a pint unit (pint has no kilo-deca prefix): factor, unit
+_SCALED = {"KDAN": (10.0, "kN"), "KDAN.M": (10.0, "kN*m"), "KDANM": (10.0, "kN*m")}
+
+
 def _aliases(pint_unit: str, *spellings: str) -> dict[str, str]:
     return {s: pint_unit for s in spellings}
 
@@ -50,7 +54,6 @@ UNIT_ALIASES: dict[str, str] = {
     **_aliases("kN", "KN"),
     **_aliases("N", "N", "NEWTON", "NEWTONS"),
     **_aliases("daN", "DAN"),
-    **_aliases("kdaN", "KDAN"),
     **_aliases("tf", "T", "TF", "TON", "TONS", "TONNE", "TONNES", "MT", "TONNE_FORCE"),
     **_aliases("kgf", "KGF"),
     **_aliases("kkgf", "KKGF", "1000KGF"),
@@ -144,7 +147,7 @@ def parses_as_unit(text: str) -> bool:
     raw = text.strip()
     if not raw or is_unitless(raw):
         return False
-    if raw.upper().replace(" ", "") in UNIT_ALIASES:
+    if raw.upper().replace(" ", "") in UNIT_ALIASES or raw.upper() in _SCALED:
         return True
     if not safe_unit_text(raw) or " " in raw:
         return False
@@ -164,7 +167,7 @@ def is_trailing_unit(word: str) -> bool:
     key = word.strip().upper()
     if key in _NOT_TRAILING_UNITS:
         return False
-    if key in UNIT_ALIASES:
+    if key in UNIT_ALIASES or key in _SCALED:
         return True
     return bool(re.search(r"[./*0-9²³]", word)) and parses_as_unit(word)
 
@@ -194,6 +197,7 @@ def unit_factor(quantity: str, unit: str, curve: str) -> float:
         raise CaseError(
             f"curve {curve} ({quantity}): unit {unit[:40]!r} is not a unit; expected {expected}"
         )
+    scale, text = _SCALED.get(text.upper().replace(" ", ""), (1.0, text))
     expression = pint_unit(text)
     if quantity == "gamma_ray":
         if expression == "API":
@@ -209,7 +213,7 @@ def unit_factor(quantity: str, unit: str, curve: str) -> float:
             f"curve {curve} ({quantity}): unit {unit!r} has dimensions "
             f"{quantity_1.dimensionality}, expected {expected}"
         )
-    return float(quantity_1.to(goal.units).magnitude)
+    return scale * float(quantity_1.to(goal.units).magnitude)
 
 
 def _parse_quantity(ureg, expression: str, unit: str, curve: str, quantity: str, expected: str):
