@@ -111,14 +111,18 @@ def _read_las(path: Path) -> list[_Curve]:
 
 
 def _quiet_lasio_read(lasio, path: Path, engine: str):
-    """``lasio.read`` with its logging of unconvertible curves silenced (we report them)."""
+    """``lasio.read`` with its logging of unconvertible curves and numpy's empty-input warning
+    silenced (the reader reports what matters: text cells, no rows)."""
     import logging
+    import warnings
 
     logger = logging.getLogger("lasio")
     level = logger.level
     logger.setLevel(logging.ERROR)
     try:
-        return lasio.read(str(path), ignore_header_errors=False, engine=engine)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", UserWarning)
+            return lasio.read(str(path), ignore_header_errors=False, engine=engine)
     finally:
         logger.setLevel(level)
 
