@@ -76,7 +76,7 @@ def test_every_lasio_sample_reads_or_is_refused_by_name(lasio_samples):
             if log.index == "depth" and len(log.frame) > 1:
                 depth = log.frame.index.to_numpy()
                 for number in log.section_numbers:
-                    assert np.all(np.diff(depth[log.sections == number]) > 0), path
+                    assert np.all(np.diff(depth[log.sections == number]) >= 0), path
         assert time.perf_counter() - start < SECONDS_PER_FILE, path
     assert len(read) >= 0.7 * len(lasio_samples), refused
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -119,10 +120,16 @@ def test_depth_in_feet_and_accelerations_in_si(tmp_path):
 
 
 def test_depth_not_increasing_names_the_curve_and_row(tmp_path):
+    """Issues 15 and 16: only a depth that goes back and forth is refused; a repeated depth
+    (still monotonic) is kept with a note naming the row."""
     curves = " DEPT.M : d\n WOB.KLBF : w"
     rows = " 100 10\n 100.5 11\n 100.5 12\n 101 13"
-    with pytest.raises(CaseError, match=r"DEPT.*row 3.*100\.5.*increasing"):
-        read_log(_write(tmp_path, "d.las", _las(curves, rows)))
+    log = read_log(_write(tmp_path, "d.las", _las(curves, rows)))
+    assert log.frame.index.tolist() == [100, 100.5, 100.5, 101]
+    assert any(re.search(r"DEPT: 1 row\(s\) repeat .*row 3, 100\.5 m", n) for n in log.notes)
+    rows = " 100 10\n 100.5 11\n 100.25 12\n 101 13"
+    with pytest.raises(CaseError, match=r"DEPT.*row 3.*100\.25 m after 100\.5 m.*increasing"):
+        read_log(_write(tmp_path, "d2.las", _las(curves, rows)))
 
 
 def test_required_curve_missing_names_quantity_and_mnemonics(tmp_path):

@@ -198,8 +198,8 @@ def test_interleaved_rows_are_aligned_on_a_depth_grid(tmp_path):
 
 def test_binning_allows_repeated_depths_and_keeps_labels(tmp_path):
     text = "DEPTH m,WOB kN,Pass\n100.1,10,a\n100.1,20,a\n100.7,30,\n101.2,40,b\n"
-    with pytest.raises(CaseError, match=r"row 2: 100\.1 m after 100\.1 m.*bin size"):
-        read_log(_write(tmp_path, "r.csv", text))
+    kept = read_log(_write(tmp_path, "r.csv", text))
+    assert len(kept.frame) == 4 and any("repeat the depth" in n for n in kept.notes)
     log = read_log(_write(tmp_path, "r.csv", text), bin_m=0.5)
     assert log.frame["wob"].tolist() == pytest.approx([15_000, 30_000, 40_000], rel=EXACT)
     assert log.frame.index.tolist() == pytest.approx([100.25, 100.75, 101.25], rel=EXACT)

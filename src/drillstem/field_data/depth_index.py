@@ -5,8 +5,8 @@ log holding several runs or passes has its depth restart (drop) between them: ea
 where the depth does not decrease is a *section*, analysed on its own. A drop starts a new
 section only when at least ``MIN_SECTION_ROWS`` rows follow it that all stay above (shallower
 than) the depth before the drop; otherwise the depth goes back and forth, which is refused.
-Within a section a repeated depth is refused unless the log is binned on a depth grid
-(``bin_m``), where the rows of a bin are combined.
+A repeated depth (monotonic, not back and forth) is kept with a note; binned on a depth grid
+(``bin_m``) the rows of a bin are combined.
 """
 
 from __future__ import annotations
@@ -51,16 +51,14 @@ def depth_order(
                 f"new section restarts shallower for at least {MIN_SECTION_ROWS} rows)"
             )
     sections = np.repeat(np.arange(1, len(starts)), np.diff(starts))
-    if not allow_repeats:
-        same = np.flatnonzero((steps == 0) & (sections[1:] == sections[:-1]))
-        if same.size:
-            k = int(same[0]) + 1
-            r = int(order[k])
-            raise CaseError(
-                f"{file}: depth curve {curve}, row {r + 1}: {depth[k]:g} m after "
-                f"{depth[k - 1]:g} m — expected strictly increasing depth (or give a bin "
-                "size to take the median per depth bin)"
-            )
+    same = np.flatnonzero((steps == 0) & (sections[1:] == sections[:-1]))
+    if same.size and not allow_repeats:
+        k = int(same[0]) + 1
+        notes.append(
+            f"{file}: depth curve {curve}: {same.size} row(s) repeat the depth of the row before "
+            f"(first: row {int(order[k]) + 1}, {depth[k]:g} m); kept as they are — a depth bin "
+            "(--bin) takes the median per bin"
+        )
     if len(starts) > 2:
         spans = ", ".join(
             f"{k}: {depth[a]:g}–{depth[b - 1]:g} m"
