@@ -191,3 +191,11 @@ def test_field_command_with_bins_sections_and_bit_diameter(tmp_path):
         result = runner.invoke(app, ["field", str(path), *args])
         assert result.exit_code == 2, (args, result.output)
         assert message in result.output and "Traceback" not in result.output
+
+
+def test_rop_fit_interval_without_lateral_rms(tmp_path):
+    text, _ = _drilling_csv()
+    log = read_log(_write(tmp_path, "drill.csv", text))
+    fit = analyse_field(log, rop_interval=(1000.0, 1019.0)).rop_fit
+    assert fit["against"] == "wob_rpm" and fit["n"] == 20
+    assert fit["alpha"] == pytest.approx(0.8, rel=1e-9)

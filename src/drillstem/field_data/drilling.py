@@ -46,16 +46,19 @@ def mse_along(frame: pd.DataFrame, bit_diameter: float | None, efficiency: float
     return pd.Series(mse, index=frame.index, name="mse"), summary, None
 
 
-def rop_drilling_fit(frame: pd.DataFrame, interval: tuple[float, float] | None = None) -> dict:
-    """The power law ROP (m/h) = k · WOB (kN)^α · N (rpm)^β over ``interval`` (m) or the whole
-    frame: {against, k_m_per_h, alpha, beta, r2, n}; CaseError when it cannot be fitted."""
+def rop_drilling_fit(
+    frame: pd.DataFrame, interval: tuple[float, float] | None = None, depth=None
+) -> dict:
+    """The power law ROP (m/h) = k · WOB (kN)^α · N (rpm)^β over ``interval`` (m; ``depth``:
+    the rows' depths, default the index) or the whole frame: {against, k_m_per_h, alpha,
+    beta, r2, n}; CaseError when it cannot be fitted."""
     needed = [c for c in ("wob", "rpm_surface", "rop") if c not in frame.columns]
     where = f"{interval[0]:g}–{interval[1]:g} m" if interval else "the log"
     if needed:
         raise CaseError(f"ROP fit over {where}: the log has no {', '.join(needed)}")
     rows = frame
     if interval is not None:
-        depth = frame.index.to_numpy(dtype=float)
+        depth = frame.index.to_numpy(dtype=float) if depth is None else np.asarray(depth)
         rows = frame[(depth >= interval[0]) & (depth <= interval[1])]
     w = rows["wob"].to_numpy(dtype=float) / 1e3
     n = rows["rpm_surface"].to_numpy(dtype=float)

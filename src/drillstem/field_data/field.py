@@ -346,7 +346,8 @@ def analyse_field(
     if rop_interval is not None and "lateral_rms" in present:
         fit = {"against": "lateral_rms", **rop_lateral_fit(log, rop_interval)}
     elif rop_interval is not None:
-        fit = rop_drilling_fit(log.frame, _interval_pair(rop_interval, "rop_interval"))
+        interval = _interval_pair(rop_interval, "rop_interval")
+        fit = rop_drilling_fit(log.frame, interval, log.depths())
     elif not vibration and {"wob", "rpm_surface", "rop"} <= present and log.index == "depth":
         try:
             fit = rop_drilling_fit(log.frame)
