@@ -45,7 +45,7 @@ def _from_sdist(cache: Path) -> list[Path]:
 
 
 @pytest.fixture(scope="module")
-def lasio_samples(request) -> list[Path]:
+def lasio_samples(request, tmp_path_factory) -> list[Path]:
     import lasio
 
     given = os.environ.get("DRILLSTEM_LASIO_SAMPLES")
@@ -54,7 +54,9 @@ def lasio_samples(request) -> list[Path]:
     shipped = sorted(Path(lasio.__file__).parent.rglob("*.las"))
     if shipped:
         return shipped
-    files = _from_sdist(Path(request.config.cache.mkdir("lasio_samples")))
+    cache = getattr(request.config, "cache", None)  # None with -p no:cacheprovider
+    folder = cache.mkdir("lasio_samples") if cache else tmp_path_factory.mktemp("lasio_samples")
+    files = _from_sdist(Path(folder))
     if not files:
         pytest.skip("lasio's wheel ships no LAS files and its sdist could not be downloaded")
     return files
