@@ -91,7 +91,7 @@ def _broomstick_table(broom) -> Table:
 
 
 def _read_measurements(log: Path, map_file: Path | None):
-    from ..study.logs import read_log
+    from ..field_data.logs import read_log
 
     data = read_log(log, map_file)
     frame = data.frame

@@ -3,22 +3,17 @@
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 import pytest
 
 from drillstem.case.errors import CaseError
 from drillstem.examples import make_c7_logs
-from drillstem.study.logs import (
-    DEFAULT_MNEMONICS,
-    QUANTITIES,
-    SI_UNITS,
-    Formation,
-    read_log,
-    read_mnemonic_map,
-    read_tops,
-    unit_factor,
-)
+from drillstem.field_data.log_units import unit_factor
+from drillstem.field_data.logs import Formation, read_log, read_mnemonic_map
+from drillstem.field_data.quantities import DEFAULT_MNEMONICS, QUANTITIES, SI_UNITS
+from drillstem.field_data.tops import read_tops
 
 KLBF = 4448.2216152605  # N
 FT = 0.3048
@@ -125,10 +120,16 @@ def test_depth_in_feet_and_accelerations_in_si(tmp_path):
 
 
 def test_depth_not_increasing_names_the_curve_and_row(tmp_path):
+    """Issues 15 and 16: only a depth that goes back and forth is refused; a repeated depth
+    (still monotonic) is kept with a note naming the row."""
     curves = " DEPT.M : d\n WOB.KLBF : w"
     rows = " 100 10\n 100.5 11\n 100.5 12\n 101 13"
-    with pytest.raises(CaseError, match=r"DEPT.*row 3.*100\.5.*increasing"):
-        read_log(_write(tmp_path, "d.las", _las(curves, rows)))
+    log = read_log(_write(tmp_path, "d.las", _las(curves, rows)))
+    assert log.frame.index.tolist() == [100, 100.5, 100.5, 101]
+    assert any(re.search(r"DEPT: 1 row\(s\) repeat .*row 3, 100\.5 m", n) for n in log.notes)
+    rows = " 100 10\n 100.5 11\n 100.25 12\n 101 13"
+    with pytest.raises(CaseError, match=r"DEPT.*row 3.*100\.25 m after 100\.5 m.*increasing"):
+        read_log(_write(tmp_path, "d2.las", _las(curves, rows)))
 
 
 def test_required_curve_missing_names_quantity_and_mnemonics(tmp_path):
@@ -308,8 +309,10 @@ def test_bad_tops_are_rejected(tmp_path, text, message):
     [("c7_zone1.las", 401, 7.0, 160.0, 8.0), ("c7_zone2.las", 321, 8.0, 190.0, 5.0)],
 )
 def test_bundled_c7_logs_match_the_zone_statistics(file, rows, wob_t, rpm, rop_m_per_h):
-    # the C7 logs are MWD vibration logs: every quantity but the rig's hook load
-    log = read_log(EXAMPLES / file, required=[q for q in QUANTITIES if q != "hook_load"])
+    # every quantity but the collar rpm, a UCS curve and the rig's hook load, which the C7
+    # MWD logs do not carry
+    carried = [q for q in QUANTITIES if q not in ("rpm_downhole", "ucs", "hook_load")]
+    log = read_log(EXAMPLES / file, required=carried)
     frame = log.frame
     assert len(frame) == rows
     assert np.allclose(np.diff(frame.index), 0.5)
