@@ -9,6 +9,7 @@ from .analysis import assemble, campbell, modal, statics
 from .case import Case, CaseError, load_case
 from .study.sweep import critical_speeds
 from .study.vary import parameter_study
+from .well.api import broomstick, survey, torque_drag
 
 __version__ = "0.1.0"
 
@@ -16,6 +17,7 @@ __all__ = [
     "Case",
     "CaseError",
     "assemble",
+    "broomstick",
     "campbell",
     "critical_speeds",
     "load_case",
@@ -23,4 +25,6 @@ __all__ = [
     "parameter_study",
     "statics",
     "study",
+    "survey",
+    "torque_drag",
 ]

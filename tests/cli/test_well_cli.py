@@ -58,6 +58,12 @@ def test_torque_drag_json_schema(jwell, tmp_path):
     assert ops["trip_out"]["hook_load_n"] > ops["rotating_off_bottom"]["hook_load_n"]
     assert ops["rotating_off_bottom"]["hook_load_n"] > ops["trip_in"]["hook_load_n"]
     assert ops["drilling"]["profile"][-1]["torque_nm"] == pytest.approx(6000.0)
+    # the path along the string at every node
+    path = data["path"]
+    assert len(path) == len(ops["drilling"]["profile"])
+    build = [p for p in path if 610 < p["md_m"] < 1040]
+    assert all(p["dls_deg_per_30m"] == pytest.approx(3.0, rel=1e-3) for p in build)
+    assert all(abs(p["tool_face_deg"]) < 1e-6 for p in build)  # a pure build: high side
     assert (tmp_path / "td.png").stat().st_size > 10_000
 
 

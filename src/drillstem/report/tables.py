@@ -15,7 +15,7 @@ def string_rows(case: Case) -> list[dict]:
     top = 0.0
     rho_f = case.fluid.effective_density
     for component, section in zip(case.string, case_sections(case), strict=True):
-        air = section.mass_per_length * GRAVITY * component.length
+        air = component.buoyed_weight_per_length(case.material, 0.0) * component.length
         if component.unbalance_mass:
             air += component.unbalance_mass * GRAVITY
         buoyed = air * (1 - rho_f / section.density)

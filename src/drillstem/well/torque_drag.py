@@ -15,6 +15,7 @@ import numpy as np
 from ..case.model import Case
 from .buckling import mitchell_wall_force, point_limits
 from .grid import DEFAULT_STEP, StringGrid, string_grid
+from .trajectory import PathPoints
 
 OPERATIONS = ("trip_out", "trip_in", "rotating_off_bottom", "drilling")
 _SIGN = {"trip_out": 1.0, "trip_in": -1.0, "rotating_off_bottom": 0.0, "drilling": 0.0}
@@ -76,9 +77,30 @@ class TorqueDragResult:
     bit_torque_nm: float
     operations: dict[str, OperationResult]
     notes: list[str] = field(default_factory=list)
+    path: PathPoints | None = None  # the well path at the nodes
+
+    def path_rows(self) -> list[dict]:
+        """The path along the string at every node: TVD, inclination, azimuth, DLS, tool face."""
+        if self.path is None:
+            return []
+        p = self.path
+        deg = 180.0 / np.pi
+        return [
+            {
+                "md_m": float(m),
+                "tvd_m": float(t),
+                "inclination_deg": float(i * deg),
+                "azimuth_deg": float(a * deg),
+                "dls_deg_per_30m": float(d),
+                "tool_face_deg": float(f * deg),
+            }
+            for m, t, i, a, d, f in zip(
+                p.md, p.tvd, p.inclination, p.azimuth, p.dls_deg_per_30m, p.tool_face, strict=True
+            )
+        ]
 
     def to_dict(self, profile: bool = True) -> dict:
-        return {
+        out = {
             "bit_md_m": self.bit_md_m,
             "bit_tvd_m": self.bit_tvd_m,
             "wob_n": self.wob_n,
@@ -86,6 +108,9 @@ class TorqueDragResult:
             "operations": {k: v.to_dict(profile) for k, v in self.operations.items()},
             "notes": list(self.notes),
         }
+        if profile:
+            out["path"] = self.path_rows()
+        return out
 
     def to_frame(self):
         """One row per node and operation: operation, md_m, tension_n, torque_nm, side force."""
@@ -340,4 +365,5 @@ def torque_drag(
         bit_torque_nm=m_drill,
         operations=results,
         notes=notes,
+        path=grid.nodes,
     )
