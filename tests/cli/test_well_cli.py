@@ -53,7 +53,13 @@ def test_torque_drag_json_schema(jwell, tmp_path):
     assert set(data["operations"]) == {"trip_out", "trip_in", "rotating_off_bottom", "drilling"}
     for op in data["operations"].values():
         assert {"hook_load_n", "surface_torque_nm", "profile"} <= set(op)
-        assert set(op["profile"][0]) == {"md_m", "tension_n", "torque_nm", "side_force_n_per_m"}
+        assert set(op["profile"][0]) == {
+            "md_m",
+            "tvd_m",
+            "tension_n",
+            "torque_nm",
+            "side_force_n_per_m",
+        }
     ops = data["operations"]
     assert ops["trip_out"]["hook_load_n"] > ops["rotating_off_bottom"]["hook_load_n"]
     assert ops["rotating_off_bottom"]["hook_load_n"] > ops["trip_in"]["hook_load_n"]
@@ -132,3 +138,12 @@ def test_friction_calibration_recovers_the_factors(jwell, tmp_path):
 def test_calibration_without_a_log_is_refused(jwell):
     result = run("torque-drag", jwell, "--calibrate")
     assert result.exit_code == 2 and "--calibrate needs --log" in result.output
+
+
+def test_bad_survey_file_exits_2_naming_the_field(tmp_path):
+    case = copy_example("J-well", tmp_path)
+    (tmp_path / "jwell_survey.csv").write_text("MD,INC,AZI\n0,0,0\n1000,200,0\n3000,0,0\n")
+    for command in ("survey", "torque-drag", "statics"):
+        result = run(command, case)
+        assert result.exit_code == 2, (command, result.output)
+        assert "wellbore.survey_file" in result.output and "Traceback" not in result.output

@@ -131,7 +131,15 @@ def test_cli_hydraulics_json_and_plot(tmp_path):
     )
     assert result.exit_code == 0, result.output
     data = json.loads(result.stdout)
-    assert set(data) == {"rheology", "sections", "bit", "pump_pressure_pa", "ecd_at_bit_kg_m3"}
+    assert set(data) == {
+        "rheology",
+        "sections",
+        "bit",
+        "pump_pressure_pa",
+        "ecd_at_bit_kg_m3",
+        "bit_md_m",
+        "bit_tvd_m",
+    }
     assert set(data["rheology"]) == {
         "model",
         "yield_stress_pa",
@@ -149,7 +157,7 @@ def test_cli_hydraulics_json_and_plot(tmp_path):
         "impact_force_n",
     }
     for s in data["sections"]:
-        assert set(s) == SECTION_KEYS
+        assert set(s) == SECTION_KEYS | {"top_tvd_m", "bottom_tvd_m"}
     assert plot.exists()
     table = runner.invoke(app, ["hydraulics", str(example_path("C6"))])
     assert table.exit_code == 0 and "psi" in table.output and "gal/min" in table.output

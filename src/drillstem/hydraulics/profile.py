@@ -192,11 +192,22 @@ class HydraulicsResult:
     def to_dict(self) -> dict:
         return {
             "rheology": self.rheology.to_dict(),
-            "sections": [s.to_dict() for s in self.string + self.annulus],
+            "sections": [self._with_tvd(s.to_dict()) for s in self.string + self.annulus],
             "bit": self.bit.to_dict(),
             "pump_pressure_pa": self.pump_pressure_pa,
             "ecd_at_bit_kg_m3": float(self.ecd(self.depth_m)),
+            "bit_md_m": self.depth_m,
+            "bit_tvd_m": float(self.tvd(self.depth_m)),
         }
+
+    def _with_tvd(self, row: dict) -> dict:
+        """A section's row with the TVD of its ends beside their MD."""
+        out = {}
+        for key, value in row.items():
+            out[key] = value
+            if key in ("top_m", "bottom_m"):
+                out[key.replace("_m", "_tvd_m")] = float(self.tvd(value))
+        return out
 
     def to_frame(self):
         import pandas as pd

@@ -33,6 +33,7 @@ class OperationResult:
     side_force_n_per_m: np.ndarray
     locked_up: bool = False
     lockup_md_m: float | None = None
+    tvd_m: np.ndarray | None = None  # TVD of the nodes, m
 
     @property
     def hook_load_n(self) -> float | None:
@@ -48,15 +49,18 @@ class OperationResult:
             out["lock_up"] = {"md_m": self.lockup_md_m}
         if profile:
             keep = np.isfinite(self.tension_n)
+            tvd = self.md_m if self.tvd_m is None else self.tvd_m
             out["profile"] = [
                 {
                     "md_m": float(m),
+                    "tvd_m": float(z),
                     "tension_n": float(t),
                     "torque_nm": float(q),
                     "side_force_n_per_m": float(n),
                 }
-                for m, t, q, n in zip(
+                for m, z, t, q, n in zip(
                     self.md_m[keep],
+                    tvd[keep],
                     self.tension_n[keep],
                     self.torque_nm[keep],
                     self.side_force_n_per_m[keep],
@@ -123,6 +127,7 @@ class TorqueDragResult:
                     {
                         "operation": name,
                         "md_m": op.md_m,
+                        "tvd_m": op.tvd_m if op.tvd_m is not None else op.md_m,
                         "tension_n": op.tension_n,
                         "torque_nm": op.torque_nm,
                         "side_force_n_per_m": op.side_force_n_per_m,
@@ -336,7 +341,7 @@ def torque_drag(
         if lock is not None:
             zeros = np.zeros_like(tension)
             results[name] = OperationResult(
-                name, grid.md, tension, zeros, zeros, locked_up=True, lockup_md_m=lock
+                name, grid.md, tension, zeros, zeros, True, lock, grid.nodes.tvd
             )
             notes.append(
                 f"{name}: lock-up at md {lock:.0f} m — the helically buckled string's wall "
@@ -349,7 +354,9 @@ def torque_drag(
             torque = _torque(grid, n_up, n_mid, n_low, m_drill if on_bottom else 0.0)
         else:
             torque = np.zeros_like(tension)
-        results[name] = OperationResult(name, grid.md, tension, torque, n_nodes)
+        results[name] = OperationResult(
+            name, grid.md, tension, torque, n_nodes, tvd_m=grid.nodes.tvd
+        )
         if sign < 0 and tension[0] <= 0:
             results[name].locked_up = True
             results[name].lockup_md_m = 0.0
