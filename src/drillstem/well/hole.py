@@ -9,7 +9,7 @@ import numpy as np
 from ..case.errors import CaseError
 from ..case.model import Case
 from ..case.units import to_si
-from .survey_io import log_unit
+from .survey_io import log_unit, read_las
 
 FIELD_CALIPER = "wellbore.caliper"
 
@@ -26,12 +26,7 @@ def _caliper(case: Case) -> tuple[np.ndarray, np.ndarray]:
     if not path.is_file():
         raise CaseError(f"{FIELD_CALIPER}.log: {str(path)!r} does not exist")
     if path.suffix.lower() == ".las":
-        import lasio
-
-        try:
-            las = lasio.read(str(path))
-        except Exception as exc:  # lasio raises many kinds for malformed files
-            raise CaseError(f"{FIELD_CALIPER}.log: {path.name} is not LAS ({exc})") from None
+        las = read_las(path, f"{FIELD_CALIPER}.log")
         curves = {c.mnemonic.lower(): c for c in las.curves}
         depth_curve = las.curves[0]
         curve = curves.get(spec.curve.lower())

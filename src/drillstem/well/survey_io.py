@@ -95,6 +95,16 @@ def _rows_from_csv(text: str) -> tuple[list[str], list[str] | None, list[list[st
     return header, units, body
 
 
+def read_las(file: Path, field: str):
+    """A LAS file read by lasio; CaseError naming ``field`` when it cannot be read."""
+    import lasio
+
+    try:
+        return lasio.read(str(file))
+    except Exception as exc:  # lasio raises many kinds for malformed files
+        raise CaseError(f"{field}: {file.name} could not be read as LAS ({exc})") from None
+
+
 def read_survey_file(path: str | Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """MD (m), inclination and azimuth (degrees) from a CSV or LAS survey file."""
     file = Path(path)
@@ -102,12 +112,7 @@ def read_survey_file(path: str | Path) -> tuple[np.ndarray, np.ndarray, np.ndarr
     if not file.is_file():
         raise CaseError(f"{FIELD}: {str(file)!r} does not exist")
     if file.suffix.lower() == ".las":
-        import lasio
-
-        try:
-            las = lasio.read(str(file))
-        except Exception as exc:  # lasio raises many kinds for malformed files
-            raise CaseError(f"{FIELD}: {source} could not be read as LAS ({exc})") from None
+        las = read_las(file, FIELD)
         names = [c.mnemonic.lower() for c in las.curves]
         units = [c.unit or None for c in las.curves]
         data = np.column_stack([np.asarray(c.data, float) for c in las.curves])
