@@ -191,8 +191,9 @@ def test_any_length_in_feet(feet):
 
 
 @settings(max_examples=50, deadline=None, database=None)
-@given(value=st.floats(min_value=1e-6, max_value=1e6, allow_nan=False))
+@given(value=st.floats(min_value=1e-6, max_value=1e5, allow_nan=False))
 def test_any_numeric_string_is_si(value):
+    # (lengths are bounded at 100 km since issue 15; the round trip is checked up to there)
     # repr round-trips a float exactly, so the string and the number must give the same float
     assert _load_component(length=repr(value)).length == value
     assert _load_component(length=value).length == value

@@ -2,7 +2,36 @@
 
 from __future__ import annotations
 
-from pydantic import ValidationError
+import re
+import reprlib
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from pydantic import ValidationError
+
+_REPR = reprlib.Repr()
+_REPR.maxlevel, _REPR.maxdict, _REPR.maxlist, _REPR.maxtuple = 2, 4, 4, 4
+_REPR.maxstring = _REPR.maxother = 60
+
+
+_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+#: a validator's message that starts with a sub-field path, e.g. ``id: 0.25 m is ...``
+_SUB_FIELD = re.compile(r"[a-z_][a-z0-9_]*(?:\[\d+\]|\.[a-z_][a-z0-9_]*)*: ")
+
+
+def shown(value: Any, limit: int = 80) -> str:
+    """``repr(value)`` cut to about ``limit`` characters (error messages never print a whole
+    tree, a megabyte of text or a 400-digit number)."""
+    if isinstance(value, int) and not isinstance(value, bool) and value.bit_length() > 200:
+        digits = int(value.bit_length() * 0.30103) + 1
+        return f"{'-' if value < 0 else ''}an integer of about {digits} digits"
+    if isinstance(value, str):
+        return repr(value) if len(value) <= limit else repr(value[: limit - 5]) + "…"
+    try:
+        text = _REPR.repr(value)
+    except (RecursionError, ValueError):
+        text = f"a {type(value).__name__}"
+    return text if len(text) <= limit else text[: limit - 1] + "…"
 
 
 class CaseError(ValueError):
@@ -52,6 +81,10 @@ def _is_branch(part: str) -> bool:
     )
 
 
+#: problems listed at most per error (a file with 10 000 bad values gets a short message)
+MAX_LINES = 30
+
+
 def field_path(loc: tuple) -> str:
     """``('string', 2, 'id')`` → ``string[2].id`` (union branch names left out)."""
     out = ""
@@ -59,7 +92,10 @@ def field_path(loc: tuple) -> str:
         if isinstance(part, int):
             out += f"[{part}]"
         elif not _is_branch(str(part)):
-            out += f".{part}" if out else str(part)
+            if not _NAME.fullmatch(str(part)):
+                out += f"[{shown(str(part), 40)}]"  # a key that is no name: '', 'a b', ...
+            else:
+                out += f".{part}" if out else str(part)
     return out
 
 
@@ -70,13 +106,14 @@ def format_validation_error(error: ValidationError) -> list[str]:
     """
     items = error.errors(include_url=False)
     paths = [field_path(tuple(item.get("loc", ()))) for item in items]
+    # every proper prefix of a path (a union whose other branch went deeper is noise)
+    parents = {p[:i] for p in paths for i, char in enumerate(p) if char in ".[" and i}
     grouped: dict[tuple[str, str], list[str]] = {}
     plain: list[str] = []
     for item, path in zip(items, paths, strict=True):
         value = item.get("input")
         # a union whose other branch went deeper: the shallow "wrong type" line is noise
-        deeper = any(p != path and p.startswith((path + ".", path + "[")) for p in paths)
-        if deeper and isinstance(value, dict | list):
+        if path in parents and isinstance(value, dict | list):
             continue
         message = str(item.get("msg", "invalid"))
         for prefix in ("Value error, ", "Assertion failed, "):
@@ -85,24 +122,29 @@ def format_validation_error(error: ValidationError) -> list[str]:
         kind = item.get("type", "")
         if kind == "extra_forbidden":
             plain.append(
-                f"{path}: unknown key (value {value!r}); check the spelling against CASEFILE.md"
+                f"{path}: unknown key (value {shown(value)}); "
+                "check the spelling against CASEFILE.md"
             )
         elif kind == "missing":
             plain.append(f"{path}: missing; this field is required")
-        elif kind == "value_error" and ":" in message.split(" ")[0]:
+        elif kind == "value_error" and _SUB_FIELD.match(message):
             # the message starts with a sub-field name, e.g. "id: 0.25 m is not smaller ..."
             sub, rest = message.split(":", 1)
             plain.append(f"{path}.{sub}: {rest.strip()}" if path else f"{sub}: {rest.strip()}")
         elif kind == "value_error":
             plain.append(f"{path}: {message}" if path else message)
         else:
-            shown = repr(value if not isinstance(value, dict | list) else type(value).__name__)
+            value_text = (
+                shown(value) if not isinstance(value, dict | list) else type(value).__name__
+            )
             expected = message.lower().replace("input should be", "expected")
-            grouped.setdefault((path, shown), []).append(expected)
+            grouped.setdefault((path, value_text), []).append(expected)
     lines = list(dict.fromkeys(plain))
-    for (path, shown), expectations in grouped.items():
+    for (path, value_text), expectations in grouped.items():
         joined = expectations[0]
-        for extra in expectations[1:]:
+        for extra in dict.fromkeys(expectations[1:]):
             joined += " or " + extra.removeprefix("expected ")
-        lines.append(f"{path}: {shown} — {joined}")
+        lines.append(f"{path}: {value_text} — {joined}")
+    if len(lines) > MAX_LINES:
+        lines = lines[:MAX_LINES] + [f"… and {len(lines) - MAX_LINES} more problems"]
     return lines

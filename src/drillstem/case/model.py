@@ -14,6 +14,7 @@ from pydantic import (
     model_validator,
 )
 
+from .errors import shown
 from .units import (
     Angle,
     Area,
@@ -37,6 +38,23 @@ from .units import (
     Viscosity,
 )
 
+#: the only fields that take true/false
+_BOOLEAN_FIELDS = frozenset({"rotary_inertia", "gravity"})
+
+
+def _holds_boolean(value: Any) -> bool:
+    """True for a boolean, or a list/tuple of values (one level deep) holding one."""
+    if isinstance(value, bool):
+        return True
+    if isinstance(value, list | tuple):
+        return any(
+            isinstance(v, bool)
+            or (isinstance(v, list | tuple) and any(isinstance(w, bool) for w in v))
+            for v in value
+        )
+    return False
+
+
 ComponentKind = Literal[
     "drill_pipe",
     "heavy_weight_drill_pipe",
@@ -50,8 +68,21 @@ ComponentKind = Literal[
     "bit",
 ]
 Fixity = Literal["fixed", "free"]
-PositiveLength = Annotated[Length, Field(gt=0)]
-NonNegativeLength = Annotated[Length, Field(ge=0)]
+#: upper bounds that keep every later product finite and every mesh finite (docs/casefile.md)
+MAX_LENGTH_M = 1.0e5  # 100 km: longer than any well
+MAX_MODULUS_PA = 1.0e13  # fifty times steel's
+MAX_DENSITY_KG_M3 = 1.0e5  # four times osmium's
+MAX_RPM = 1.0e5
+MAX_FORCE_N = 1.0e10
+MAX_ELEMENTS = 200_000
+MAX_GRID_POINTS = 100_000
+MAX_SAMPLES = 10_000_000
+PositiveLength = Annotated[Length, Field(gt=0, le=MAX_LENGTH_M)]
+NonNegativeLength = Annotated[Length, Field(ge=0, le=MAX_LENGTH_M)]
+Modulus = Annotated[Pressure, Field(gt=0, le=MAX_MODULUS_PA)]
+SolidDensity = Annotated[Density, Field(gt=0, le=MAX_DENSITY_KG_M3)]
+Speed = Annotated[RotarySpeed, Field(ge=0, le=MAX_RPM)]
+Order = Annotated[float, Field(gt=0, le=1000)]
 
 #: default element length per component kind, m (documented in docs/casefile.md)
 DEFAULT_ELEMENT_LENGTH = {"drill_pipe": 10.0, "heavy_weight_drill_pipe": 5.0}
@@ -59,15 +90,30 @@ DEFAULT_ELEMENT_LENGTH_OTHER = 2.0
 
 
 class Strict(BaseModel):
-    """Base: unknown keys are an error; assignment is validated."""
+    """Base: unknown keys are an error; assignment is validated; every float is finite and no
+    number is given as a boolean (pydantic would read ``true`` as 1)."""
 
-    model_config = ConfigDict(extra="forbid", validate_assignment=True, frozen=False)
+    model_config = ConfigDict(
+        extra="forbid", validate_assignment=True, frozen=False, allow_inf_nan=False
+    )
+
+    @model_validator(mode="before")
+    @classmethod
+    def _no_booleans_for_numbers(cls, data: Any) -> Any:
+        if isinstance(data, dict):
+            for key, value in data.items():
+                if key in cls.model_fields and key not in _BOOLEAN_FIELDS and _holds_boolean(value):
+                    raise ValueError(
+                        f"{key}: {shown(value)} holds a boolean; expected a number or a name, "
+                        "not true/false"
+                    )
+        return data
 
 
 class ExcitationOrders(Strict):
-    lateral: list[Annotated[float, Field(gt=0)]] = [1.0]
-    axial: list[Annotated[float, Field(gt=0)]] | None = None  # None: [1], and 3 with roller-cone
-    torsional: list[Annotated[float, Field(gt=0)]] = [1.0]
+    lateral: list[Order] = [1.0]
+    axial: list[Order] | None = None  # None: [1], and 3 with roller-cone
+    torsional: list[Order] = [1.0]
 
 
 class BhaModel(Strict):
@@ -95,8 +141,8 @@ ShearCoefficient = Annotated[float, Field(gt=0, le=1.0)] | Literal["cowper"]
 
 
 class Material(Strict):
-    youngs_modulus: Annotated[Pressure, Field(gt=0)] = 2.0e11
-    density: Annotated[Density, Field(gt=0)] = 7833.0
+    youngs_modulus: Modulus = 2.0e11
+    density: SolidDensity = 7833.0
     poisson_ratio: Annotated[Number, Field(gt=-1.0, lt=0.5)] = 0.29
     shear_coefficient: ShearCoefficient = 6.0 / 7.0
 
@@ -110,11 +156,11 @@ class Component(Strict):
     id: NonNegativeLength = 0.0
     element_length: PositiveLength | None = None
     name: str | None = None
-    youngs_modulus: Annotated[Pressure, Field(gt=0)] | None = None
-    density: Annotated[Density, Field(gt=0)] | None = None
+    youngs_modulus: Modulus | None = None
+    density: SolidDensity | None = None
     poisson_ratio: Annotated[Number, Field(gt=-1.0, lt=0.5)] | None = None
     shear_coefficient: ShearCoefficient | None = None
-    linear_weight: Annotated[ForcePerLength, Field(gt=0)] | None = None
+    linear_weight: Annotated[ForcePerLength, Field(gt=0, le=1e7)] | None = None
     eccentricity: NonNegativeLength = 0.0
     eccentricity_phase: Angle = 0.0
     # tools (MODEL.md §9)
@@ -122,9 +168,9 @@ class Component(Strict):
     torsional_damping: Annotated[TorsionalDamping, Field(ge=0)] = 0.0
     axial_stiffness: Annotated[Stiffness, Field(gt=0)] | None = None
     axial_damping: Annotated[AxialDamping, Field(ge=0)] = 0.0
-    unbalance_mass: Annotated[Mass, Field(ge=0)] | None = None
-    offset_y: Length = 0.0
-    offset_z: Length = 0.0
+    unbalance_mass: Annotated[Mass, Field(ge=0, le=1e6)] | None = None
+    offset_y: Annotated[Length, Field(ge=-10, le=10)] = 0.0
+    offset_z: Annotated[Length, Field(ge=-10, le=10)] = 0.0
 
     @model_validator(mode="after")
     def _check(self) -> Component:
@@ -180,7 +226,7 @@ class Stabilizer(Strict):
 class Bit(Strict):
     diameter: PositiveLength | None = None
     type: Literal["pdc", "roller-cone"] = "pdc"
-    blades: Annotated[int, Field(ge=1)] | None = None
+    blades: Annotated[int, Field(ge=1, le=100)] | None = None
 
 
 class Casing(Strict):
@@ -225,7 +271,7 @@ FluidModel = Literal[
 
 class Fluid(Strict):
     model: FluidModel | None = None  # None: added-mass when a density is given, else none
-    density: Annotated[Density, Field(ge=0)] = 0.0
+    density: Annotated[Density, Field(ge=0, le=MAX_DENSITY_KG_M3)] = 0.0
     flow_rate: Annotated[FlowRate, Field(ge=0)] | None = None
     annular_velocity: Annotated[Velocity, Field(ge=0)] | None = None
     pipe_velocity: Annotated[Velocity, Field(ge=0)] | None = None
@@ -246,9 +292,15 @@ class Fluid(Strict):
             out = {}
             for key, reading in value.items():
                 try:
-                    out[float(key)] = reading
-                except (TypeError, ValueError):
-                    raise ValueError(f"viscometer speed {key!r} is not a number (rpm)") from None
+                    speed = float(key)
+                except (TypeError, ValueError, OverflowError):
+                    speed = float("nan")
+                if isinstance(key, bool) or not 0 < speed <= MAX_RPM:
+                    raise ValueError(
+                        f"viscometer speed {shown(key)} is not a rotor speed (rpm, above 0 and "
+                        f"at most {MAX_RPM:g})"
+                    )
+                out[speed] = reading
             return out
         return value
 
@@ -282,8 +334,8 @@ class Fluid(Strict):
 
 
 class Operation(Strict):
-    wob: Annotated[Force, Field(ge=0)] = 0.0
-    rpm: Annotated[RotarySpeed, Field(ge=0)] = 0.0
+    wob: Annotated[Force, Field(ge=0, le=MAX_FORCE_N)] = 0.0
+    rpm: Speed = 0.0
 
 
 class AxialSpring(Strict):
@@ -317,14 +369,15 @@ class Boundary(Strict):
 
 
 class Rayleigh(Strict):
-    alpha: Annotated[float, Field(ge=0)] = 0.0
-    beta: Annotated[float, Field(ge=0)] = 0.0
+    # 1e4 1/s and 10 s are hundreds of times critical damping at any drill-string frequency
+    alpha: Annotated[float, Field(ge=0, le=1e4)] = 0.0
+    beta: Annotated[float, Field(ge=0, le=10.0)] = 0.0
 
 
 class ModalDamping(Strict):
     ratio: Annotated[float, Field(ge=0, lt=1)]
     frequencies_hz: Annotated[
-        list[Annotated[Frequency, Field(gt=0)]], Field(min_length=2, max_length=2)
+        list[Annotated[Frequency, Field(gt=0, le=1e6)]], Field(min_length=2, max_length=2)
     ]
 
     @model_validator(mode="after")
@@ -391,11 +444,42 @@ class Simulation(Strict):
     bit_torque_excitation: BitTorqueExcitation | None = None
     torque_on_bit: TorqueOnBit | None = None
 
+    @model_validator(mode="after")
+    def _sample_count(self) -> Simulation:
+        samples = self.duration / self.output_interval
+        if samples > MAX_SAMPLES:
+            raise ValueError(
+                f"output_interval: {self.output_interval:g} s makes {samples:.3g} samples over "
+                f"{self.duration:g} s; at most {MAX_SAMPLES:g}"
+            )
+        if self.dt != "auto" and self.duration / self.dt > 100 * MAX_SAMPLES:
+            raise ValueError(
+                f"dt: {self.dt:g} s makes {self.duration / self.dt:.3g} steps; "
+                f"at most {100 * MAX_SAMPLES:g}"
+            )
+        return self
+
+
+def _grid_size(start: float, stop: float, step: float) -> None:
+    if stop < start:
+        raise ValueError(f"stop: {stop:g} is below start {start:g}")
+    if (stop - start) / step + 1 > MAX_GRID_POINTS:
+        raise ValueError(
+            f"step: {step:g} makes more than {MAX_GRID_POINTS} points from {start:g} to {stop:g}"
+        )
+
 
 class Range(Strict):
-    start: float
-    stop: float
+    """A WOB (N) or rpm grid: non-negative, stop included."""
+
+    start: Annotated[float, Field(ge=0)]
+    stop: Annotated[float, Field(ge=0)]
     step: Annotated[float, Field(gt=0)]
+
+    @model_validator(mode="after")
+    def _size(self) -> Range:
+        _grid_size(self.start, self.stop, self.step)
+        return self
 
 
 class DepthRange(Strict):
@@ -403,9 +487,16 @@ class DepthRange(Strict):
     stop: PositiveLength
     step: PositiveLength
 
+    @model_validator(mode="after")
+    def _size(self) -> DepthRange:
+        _grid_size(self.start, self.stop, self.step)
+        return self
+
 
 class TableSchedule(Strict):
-    table: list[tuple[float, float]]
+    """(depth m, value) pairs; the value (WOB in N or rpm) is not negative."""
+
+    table: list[tuple[Annotated[float, Field(ge=0)], Annotated[float, Field(ge=0)]]]
 
 
 class LogSchedule(Strict):
@@ -415,8 +506,8 @@ class LogSchedule(Strict):
 
 class Sweep(Strict):
     depths: DepthRange | list[PositiveLength]
-    wob: Force | TableSchedule | LogSchedule | None = None
-    rpm: RotarySpeed | TableSchedule | LogSchedule | None = None
+    wob: Annotated[Force, Field(ge=0, le=MAX_FORCE_N)] | TableSchedule | LogSchedule | None = None
+    rpm: Speed | TableSchedule | LogSchedule | None = None
     margin: Annotated[float, Field(gt=0, lt=1)] = 0.1
     mode_types: list[Literal["axial", "torsional", "lateral"]] = ["axial", "torsional", "lateral"]
 
@@ -512,6 +603,12 @@ class Case(Strict):
     @model_validator(mode="after")
     def _check_positions(self) -> Case:
         total = self.total_length
+        elements = sum(c.length / c.mesh_length for c in self.string)
+        if elements > MAX_ELEMENTS:
+            raise ValueError(
+                f"string: the element lengths make about {elements:.3g} elements; at most "
+                f"{MAX_ELEMENTS} (give longer element_length values)"
+            )
         for i, stab in enumerate(self.stabilizers):
             key = "depth" if stab.depth is not None else "distance_from_bit"
             value = stab.depth if stab.depth is not None else stab.distance_from_bit

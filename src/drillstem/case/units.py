@@ -2,11 +2,15 @@
 
 from __future__ import annotations
 
+import math
+import re
 from functools import lru_cache
 from typing import Annotated, Any
 
 import pint
 from pydantic import BeforeValidator
+
+from .errors import shown
 
 
 @lru_cache(maxsize=1)
@@ -48,42 +52,91 @@ DIMENSIONS: dict[str, tuple[str, str, str]] = {
 }
 
 
+#: a quantity string is short: a number and a unit
+MAX_QUANTITY_CHARS = 100
+_NUMBER = r"[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?"
+_POWER = r"(?:\*\*|\^)\s*[+-]?\d{1,2}(?:\.\d{1,3})?"
+_NAME = r"[^\W\d]\w*"
+#: a unit: names (each with at most one small literal power), products, quotients, brackets;
+#: no other number than a leading ``1/`` — so pint never evaluates an arithmetic expression
+_UNIT = re.compile(
+    rf"(?:1\s*/\s*)?(?:(?:{_NAME}|\))(?:\s*{_POWER})?|[\s*/(·])*",
+)
+_QUANTITY = re.compile(rf"\s*({_NUMBER})\s*(.*?)\s*")
+
+
+def parse_quantity(value: str, expected: str) -> pint.Quantity:
+    """``"30 ft"`` → a pint quantity: a decimal number, then a unit (names, ``*``, ``/``,
+    brackets, small literal powers such as ``in**2`` or ``m^3``). Nothing is evaluated beyond
+    that, so ``"9**9**9 N"`` or ``"10**400 N"`` is refused at once."""
+    if len(value) > MAX_QUANTITY_CHARS:
+        raise ValueError(
+            f"{shown(value)} is longer than {MAX_QUANTITY_CHARS} characters; expected {expected}"
+        )
+    match = _QUANTITY.fullmatch(value)
+    if match is None or not _UNIT.fullmatch(match.group(2)):
+        raise ValueError(f"{shown(value)} is not a number followed by a unit; expected {expected}")
+    number, unit = match.groups()
+    magnitude = _finite(float(number), value, expected)
+    ureg = registry()
+    try:
+        units = ureg.parse_units(unit.replace("·", "*")) if unit else ureg.dimensionless
+    except Exception as exc:  # pint raises several types for unknown units
+        raise ValueError(
+            f"{shown(value)} could not be read as a quantity ({shown(str(exc), 100)}); "
+            f"expected {expected}"
+        ) from None
+    return ureg.Quantity(magnitude, units)
+
+
 def to_si(value: Any, dimension: str) -> float:
-    """Convert a plain number (already SI) or a string with a unit to a float in SI.
+    """Convert a plain number (already SI) or a string with a unit to a finite float in SI.
 
     Raises ``ValueError`` with a message that names the value and what was expected.
     """
     dimensionality, si_unit, expected = DIMENSIONS[dimension]
-    if isinstance(value, bool):
-        raise ValueError(f"{value!r} is not a number; expected {expected}")
-    if isinstance(value, int | float):
-        return _finite(float(value), value, expected)
-    if not isinstance(value, str):
-        raise ValueError(f"{value!r} is not a number; expected {expected}")
-    text = value.strip()
+    if isinstance(value, str):
+        text = value.strip()
+        try:
+            return _finite(float(text), value, expected)
+        except ValueError as exc:
+            if "not finite" in str(exc):
+                raise
+        quantity = parse_quantity(text, expected)
+        if dimension == "frequency" and _is_rotational(quantity):
+            return _magnitude(quantity, "revolution / second", value, expected)
+        ureg = registry()
+        target = ureg.Quantity(1, si_unit) if si_unit else ureg.Quantity(1)
+        if quantity.dimensionality != target.dimensionality:
+            raise ValueError(
+                f"{shown(value)} has units of {quantity.dimensionality}; expected {expected}"
+            )
+        return _magnitude(quantity, target.units, value, expected)
+    return plain_number(value, expected)
+
+
+def plain_number(value: Any, expected: str) -> float:
+    """A number given without a unit (not a boolean), as a finite float."""
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise ValueError(f"{shown(value)} is not a number; expected {expected}")
     try:
-        return _finite(float(text), value, expected)
-    except ValueError as exc:
-        if "not finite" in str(exc):
-            raise
-    ureg = registry()
+        number = float(value)
+    except OverflowError:
+        raise ValueError(f"{shown(value)} is too large; expected {expected}") from None
+    return _finite(number, value, expected)
+
+
+def _magnitude(quantity: pint.Quantity, units: Any, value: Any, expected: str) -> float:
     try:
-        quantity = ureg.Quantity(text)
-    except Exception as exc:  # pint raises several types for unparsable text
-        raise ValueError(
-            f"{value!r} could not be read as a quantity ({exc}); expected {expected}"
-        ) from None
-    if dimension == "frequency" and _is_rotational(quantity):
-        return _finite(float(quantity.to("revolution / second").magnitude), value, expected)
-    target = ureg.Quantity(1, si_unit) if si_unit else ureg.Quantity(1)
-    if quantity.dimensionality != target.dimensionality:
-        raise ValueError(f"{value!r} has units of {quantity.dimensionality}; expected {expected}")
-    return _finite(float(quantity.to(target.units).magnitude), value, expected)
+        number = float(quantity.to(units).magnitude)
+    except (OverflowError, ZeroDivisionError):
+        number = float("inf")
+    return _finite(number, value, expected)
 
 
 def _finite(number: float, value: Any, expected: str) -> float:
-    if number != number or number in (float("inf"), float("-inf")):
-        raise ValueError(f"{value!r} is not finite; expected {expected}")
+    if not math.isfinite(number):
+        raise ValueError(f"{shown(value)} is not finite; expected {expected}")
     return number
 
 
@@ -93,28 +146,30 @@ def _is_rotational(quantity: pint.Quantity) -> bool:
     return any(word in names for word in ("radian", "degree", "revolution", "turn", "rpm"))
 
 
+_RPM_EXPECTED = "rpm (e.g. 120 or '10 rad/s')"
+
+
 def rpm_value(value: Any) -> float:
     """A rotary speed in rpm: a plain number is rpm; a string may carry any angular speed unit."""
-    if isinstance(value, bool):
-        raise ValueError(f"{value!r} is not a rotary speed; expected rpm (e.g. 120 or '10 rad/s')")
-    if isinstance(value, int | float):
-        return float(value)
-    if isinstance(value, str):
-        text = value.strip()
-        try:
-            return float(text)
-        except ValueError:
-            pass
-        ureg = registry()
-        try:
-            quantity = ureg.Quantity(text)
-            if _is_rotational(quantity):
-                return float(quantity.to("rpm").magnitude)
-            # a plain frequency (Hz, 1/min) counts revolutions
-            return float(quantity.to("1 / minute").magnitude)
-        except Exception:
-            pass
-    raise ValueError(f"{value!r} is not a rotary speed; expected rpm (e.g. 120 or '10 rad/s')")
+    if not isinstance(value, str):
+        return plain_number(value, f"a rotary speed in {_RPM_EXPECTED}")
+    text = value.strip()
+    expected = f"a rotary speed in {_RPM_EXPECTED}"
+    try:
+        return _finite(float(text), value, expected)
+    except ValueError as exc:
+        if "not finite" in str(exc):
+            raise
+    quantity = parse_quantity(text, expected)
+    try:
+        if _is_rotational(quantity):
+            return _magnitude(quantity, "rpm", value, expected)
+        # a plain frequency (Hz, 1/min) counts revolutions
+        return _magnitude(quantity, "1 / minute", value, expected)
+    except pint.DimensionalityError:
+        raise ValueError(
+            f"{shown(value)} is not a rotary speed; expected {_RPM_EXPECTED}"
+        ) from None
 
 
 def _si(dimension: str) -> BeforeValidator:

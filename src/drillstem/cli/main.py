@@ -10,6 +10,7 @@ from typing import Annotated
 import numpy as np
 import typer
 from rich.console import Console
+from rich.text import Text
 
 from ..case.errors import CaseError
 from ..case.loader import load_case, read_mapping
@@ -32,13 +33,14 @@ PlotOpt = Annotated[Path | None, typer.Option("--plot", help="Write a figure to 
 
 
 def fail(message: str, code: int = 2) -> None:
-    err.print(f"[red]error:[/] {message}", highlight=False)
+    # the message is printed as it is: console markup would eat "[mass]" or "[0]"
+    err.print(Text("error: ", style="red") + Text(message), highlight=False)
     raise typer.Exit(code)
 
 
 def warn(lines: list[str]) -> None:
     for line in lines:
-        err.print(f"[yellow]warning:[/] {line}", highlight=False)
+        err.print(Text("warning: ", style="yellow") + Text(line), highlight=False)
 
 
 def parse_range(text: str, name: str) -> np.ndarray:
@@ -101,7 +103,7 @@ def check(case_file: CaseArg) -> None:
     out.print(f"BHA length: {bha:.2f} m (top of BHA at {case.bha_top_depth:.2f} m)")
     if case.stabilizers:
         out.print(stabilizer_table(case))
-    out.print(f"[green]{case_file}: valid[/]")
+    out.print(Text(f"{case_file}: valid", style="green"))
 
 
 @app.command("statics")

@@ -1,0 +1,5 @@
+"""``python -m drillstem.cli``: the same as the ``drillstem`` command."""
+
+from .main import app
+
+app()
