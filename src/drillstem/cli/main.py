@@ -43,6 +43,29 @@ def warn(lines: list[str]) -> None:
         err.print(Text("warning: ", style="yellow") + Text(line), highlight=False)
 
 
+def _check_outputs(*outputs: tuple[str, Path | None, tuple[str, ...]]) -> None:
+    """Refuse unusable output paths (``(option, path, suffixes)``) before any computation."""
+    from .outputs import output_problem
+
+    for option, path, suffixes in outputs:
+        if path is not None:
+            problem = output_problem(path, option, suffixes)
+            if problem is not None:
+                fail(problem)
+
+
+def _plot_out(plot: Path | None) -> tuple[str, Path | None, tuple[str, ...]]:
+    from .outputs import PLOT_SUFFIXES
+
+    return ("--plot", plot, PLOT_SUFFIXES)
+
+
+def _csv_out(csv: Path | None) -> tuple[str, Path | None, tuple[str, ...]]:
+    from .outputs import CSV_SUFFIXES
+
+    return ("--csv", csv, CSV_SUFFIXES)
+
+
 def parse_range(text: str, name: str) -> np.ndarray:
     """``START:STOP:STEP`` (stop included) → array; a single number → one value."""
     try:
@@ -112,6 +135,7 @@ def statics_command(case_file: CaseArg, json_out: JsonOpt = False, plot: PlotOpt
     from ..analysis.statics import statics
     from ..report.tables import statics_table
 
+    _check_outputs(_plot_out(plot))
     case = _load(case_file)
     result = _run(lambda: statics(case))
     if not _deliver(result, result.warnings, plot, json_out, result.to_dict(profile=True)):
@@ -137,6 +161,7 @@ def modal_command(
 
     if theory is not None and theory not in ("euler-bernoulli", "timoshenko"):
         fail(f"--theory: {theory!r} — expected euler-bernoulli or timoshenko")
+    _check_outputs(_plot_out(plot))
     case = _load(case_file)
     result = _run(lambda: modal(case, rpm=rpm, all_lateral=all_lateral, theory=theory))
     if _deliver(result, result.warnings, plot, json_out):
@@ -158,6 +183,7 @@ def campbell_command(
     from ..analysis.campbell import campbell
     from ..report.tables import crossings_table
 
+    _check_outputs(_plot_out(plot))
     speeds = parse_range(rpm, "--rpm")
     case = _load(case_file)
     diagram = _run(lambda: campbell(case, speeds))
@@ -174,6 +200,7 @@ def hydraulics_command(case_file: CaseArg, json_out: JsonOpt = False, plot: Plot
     from ..hydraulics.profile import hydraulics
     from ..report.tables import hydraulics_tables
 
+    _check_outputs(_plot_out(plot))
     case = _load(case_file)
     result = _run(lambda: hydraulics(case))
     if _deliver(result, result.notes, plot, json_out):
@@ -198,6 +225,7 @@ def response_command(
     from ..analysis.response import harmonic_response
     from ..report.tables import peaks_table
 
+    _check_outputs(_plot_out(plot))
     speeds = parse_range(rpm, "--rpm")
     case = _load(case_file)
     result = _run(lambda: harmonic_response(case, speeds, probes=probe or None))
@@ -220,10 +248,10 @@ def simulate_command(
 
     from ..analysis.simulation import simulate
     from ..report.tables import simulation_table
+    from .outputs import SERIES_SUFFIXES
 
+    _check_outputs(("--out", out_file, SERIES_SUFFIXES), _plot_out(plot))
     case = _load(case_file)
-    if out_file.suffix.lower() not in (".csv", ".parquet"):
-        fail(f"--out: {out_file.name!r} — expected a .csv or .parquet file")
     with Progress(console=err, transient=True, disable=not sys.stderr.isatty()) as bar:
         task = bar.add_task("simulating", total=1.0)
         result = _run(lambda: simulate(case, progress=lambda f: bar.update(task, completed=f)))
@@ -244,6 +272,9 @@ def critical_speeds_command(
     depths: Annotated[str | None, typer.Option(help="Bit depths START:STOP:STEP, m.")] = None,
     workers: Annotated[int | None, typer.Option(help="Run on a local Dask cluster.")] = None,
     scheduler: Annotated[str | None, typer.Option(help="Address of a Dask scheduler.")] = None,
+    connect_timeout: Annotated[
+        float, typer.Option(help="Seconds to wait for the --scheduler (or a local cluster).")
+    ] = 10.0,
     csv: Annotated[
         Path | None, typer.Option("--csv", help="Write the table to a CSV file.")
     ] = None,
@@ -260,6 +291,7 @@ def critical_speeds_command(
         fail("--workers and --scheduler: give one of them")
     if workers is not None and workers < 1:
         fail(f"--workers: {workers} — expected at least 1")
+    _check_outputs(_csv_out(csv), _plot_out(plot))
     grid = parse_range(depths, "--depths") if depths is not None else None
     case = _load(case_file)
     with Progress(console=err, transient=True, disable=not sys.stderr.isatty()) as bar:
@@ -271,6 +303,7 @@ def critical_speeds_command(
                 workers=workers,
                 scheduler=scheduler,
                 progress=lambda f: bar.update(task, completed=f),
+                connect_timeout=connect_timeout,
             )
         )
     warn(table.warnings)
@@ -285,6 +318,8 @@ def critical_speeds_command(
         table.plot(plot)
     if json_out:
         _emit_json(table.to_dict())
+        if table.interrupted:
+            raise typer.Exit(130)
         return
     out.print(critical_speeds_table(table))
     for kind, where in table.unsafe_depths().items():
@@ -293,6 +328,8 @@ def critical_speeds_command(
     for target, label in ((csv, "table"), (plot, "plot")):
         if target is not None:
             out.print(f"{label} written to {target}")
+    if table.interrupted:
+        raise typer.Exit(130)  # the shell's code for Ctrl-C, after the rows done are written
 
 
 @app.command("study")
@@ -312,6 +349,7 @@ def study_command(
     """Parameter study: frequencies and critical speeds over a grid of case fields."""
     from ..study.vary import study
 
+    _check_outputs(_csv_out(csv), _plot_out(plot))
     case = _load(case_file)
     result = _run(lambda: study(case, vary, all_lateral=all_lateral, rpm=rpm))
     warn([f"{p['values']}: {p['error']}" for p in result.points if p["error"]])
@@ -402,6 +440,7 @@ def window_command(
 
     if margin is not None and not 0 < margin < 1:
         fail(f"--margin: {margin} — expected a fraction between 0 and 1")
+    _check_outputs(_plot_out(plot))
     case = _load(case_file)
     zone_values = _interval(zone, "--zone") if zone else None
     wobs = parse_range(wob, "--wob") if wob else None

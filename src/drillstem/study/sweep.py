@@ -5,6 +5,7 @@ from __future__ import annotations
 import copy
 from dataclasses import dataclass, field
 
+from .._blas import single_threaded_blas
 from ..analysis.modal import RPM_TO_RAD_S, bar_modes, bha_lateral_modes
 from ..analysis.statics import static_state
 from ..analysis.system import full_system
@@ -154,6 +155,7 @@ class CriticalSpeedTable:
     margin: float
     mode_types: tuple[str, ...]
     warnings: list[str] = field(default_factory=list)
+    interrupted: bool = False
 
     def to_dict(self) -> dict:
         return {"rows": copy.deepcopy(self.rows)}
@@ -223,13 +225,17 @@ def critical_speeds(
     progress=None,
     count: int | None = None,
     mode_types=None,
+    connect_timeout: float = 10.0,
 ) -> CriticalSpeedTable:
     """Critical speeds at each bit depth of ``case.sweep`` (or ``depths``, m).
 
     Serial by default; ``workers`` starts a local Dask cluster (processes, or threads with
     ``threads=True``) and ``scheduler`` uses an existing one. Results do not depend on how the
-    points are run. A point that fails is reported in its row and the others go on; an
-    interrupted run keeps the rows done so far (the rest say "interrupted").
+    points are run (bit for bit: one BLAS thread everywhere). A point that fails is reported in
+    its row and the others go on; a lost worker's tasks are run again; an interrupted run
+    (Ctrl-C) keeps the rows done so far, the rest say "interrupted" and ``interrupted`` is set.
+    ``connect_timeout`` (s) bounds the wait for a scheduler; ``CaseError`` when it does not
+    answer or a local cluster cannot start.
     """
     case = load_case(case)
     depth_values = sweep_depths(case, depths)
@@ -248,13 +254,26 @@ def critical_speeds(
     points = [
         (float(d), float(w), float(r)) for d, w, r in zip(depth_values, wobs, rpms, strict=True)
     ]
-    rows, lateral = _run(
-        data, points, keys, types, count, margin, workers, scheduler, threads, progress
+    rows, lateral, interrupted = _run(
+        data,
+        points,
+        keys,
+        types,
+        count,
+        margin,
+        workers,
+        scheduler,
+        threads,
+        progress,
+        connect_timeout,
     )
     warnings = []
     if lateral and all(isinstance(v, str) for v in lateral.values()):
         warnings.append(f"no lateral critical speeds: {next(iter(lateral.values()))}")
-    return CriticalSpeedTable(case.name, rows, margin, types, warnings)
+    if interrupted:
+        done = sum(r["error"] != "interrupted" for r in rows)
+        warnings.append(f"interrupted: {done} of {len(rows)} depths done, the rest say so")
+    return CriticalSpeedTable(case.name, rows, margin, types, warnings, interrupted)
 
 
 def _bha_or_reason(data, wob, rpm, count):
@@ -264,70 +283,57 @@ def _bha_or_reason(data, wob, rpm, count):
         return str(exc)
 
 
-def _run(data, points, keys, types, count, margin, workers, scheduler, threads, progress):
-    """Rows of every point (and the BHA results by key), serial or on a Dask cluster.
+def _run(data, points, keys, types, count, margin, workers, scheduler, threads, progress, timeout):
+    """Rows of every point (and the BHA results by key), serial or on a Dask cluster, and
+    whether the run was interrupted (Ctrl-C: the rows not done say "interrupted").
 
-    The full-string part of the points and the BHA models run as independent tasks (points in
-    chunks, to keep the scheduling overhead small); the rows are finished when both are in.
+    Every point runs the same functions with one BLAS thread however it is run, so serial and
+    Dask rows are bit-identical. On Dask the full-string part of the points (in chunks, to keep
+    the scheduling overhead small) and the BHA models run as independent tasks; the rows are
+    finished when both are in.
     """
     total = len(points)
     partial: list[dict | None] = [None] * total
     lateral: dict = {}
-    try:
-        if workers is None and scheduler is None:
-            lateral = {k: _bha_or_reason(data, *k, count) for k in keys}
-            for i, (d, w, r) in enumerate(points):
-                partial[i] = _string_point(data, d, w, r, types, count)
-                if progress is not None:
-                    progress((i + 1) / total)
-        else:
-            from dask.distributed import Client, LocalCluster, as_completed
-
-            cluster = None
-            if scheduler is not None:
-                client = Client(scheduler)
-            else:
-                cluster = LocalCluster(
-                    n_workers=workers,
-                    threads_per_worker=1,
-                    processes=not threads,
-                    dashboard_address=None,
-                )
-                client = Client(cluster)
-            try:
-                n_workers = max(1, len(client.scheduler_info().get("workers", {})) or 1)
-                size = max(1, -(-total // (4 * n_workers)))
-                chunks = [list(range(i, min(i + size, total))) for i in range(0, total, size)]
-                shared = client.scatter(data, broadcast=True)
-                bha = {
-                    k: client.submit(_bha_or_reason, shared, *k, count, pure=False) for k in keys
-                }
-                tasks = [
-                    client.submit(
-                        _string_points, shared, [points[i] for i in chunk], types, count, pure=False
-                    )
-                    for chunk in chunks
-                ]
-                chunk_of = {task.key: chunk for task, chunk in zip(tasks, chunks, strict=True)}
-                done = 0
-                for future in as_completed(tasks):
-                    chunk = chunk_of[future.key]
-                    for i, row in zip(chunk, future.result(), strict=True):
-                        partial[i] = row
-                    done += len(chunk)
+    interrupted = False
+    with single_threaded_blas():
+        try:
+            if workers is None and scheduler is None:
+                for k in keys:
+                    lateral[k] = _bha_or_reason(data, *k, count)
+                for i, (d, w, r) in enumerate(points):
+                    partial[i] = _string_point(data, d, w, r, types, count)
                     if progress is not None:
-                        progress(done / total)
-                lateral = {k: f.result() for k, f in bha.items()}
-            finally:
-                client.close()
-                if cluster is not None:
-                    cluster.close()
-    except KeyboardInterrupt:
-        pass  # keep what is done
+                        progress((i + 1) / total)
+            else:
+                from .distributed import connect, run_on_dask
+
+                client, cluster = connect(workers, scheduler, threads, timeout)
+                try:
+                    run_on_dask(
+                        client,
+                        data,
+                        points,
+                        keys,
+                        _string_points,
+                        _bha_or_reason,
+                        types,
+                        count,
+                        partial,
+                        lateral,
+                        progress,
+                    )
+                finally:
+                    client.close()
+                    if cluster is not None:
+                        cluster.close()
+        except KeyboardInterrupt:
+            interrupted = True  # keep what is done
+    key_set = set(keys)
     rows = []
     for i, row in enumerate(partial):
         d, w, rpm = points[i]
-        if row is None:
+        if row is None or ((w, rpm) in key_set and (w, rpm) not in lateral):
             rows.append(
                 {
                     "depth_m": d,
@@ -340,4 +346,4 @@ def _run(data, points, keys, types, count, margin, workers, scheduler, threads, 
             )
         else:
             rows.append(_finish(row, lateral.get((w, rpm)), types, margin))
-    return rows, lateral
+    return rows, lateral, interrupted

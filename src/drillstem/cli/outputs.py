@@ -1,0 +1,37 @@
+"""Output paths checked before a computation starts: suffix, not a folder, folder writable."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+#: figure formats matplotlib's Agg backend writes
+PLOT_SUFFIXES = (".png", ".pdf", ".svg", ".jpg", ".jpeg", ".eps", ".ps", ".tif", ".tiff", ".webp")
+CSV_SUFFIXES = (".csv",)
+SERIES_SUFFIXES = (".csv", ".parquet")
+
+
+def output_problem(path: Path, option: str, suffixes: tuple[str, ...]) -> str | None:
+    """Why ``path`` cannot take the output of ``option``, or None when it can.
+
+    The file may exist (it is replaced atomically); missing folders are created.
+    """
+    if path.suffix.lower() not in suffixes:
+        return f"{option}: {str(path)!r} — expected a file ending in {', '.join(suffixes)}"
+    if path.is_dir():
+        return f"{option}: {str(path)!r} is a folder; expected a file name in it"
+    if path.exists() and not os.access(path, os.W_OK):
+        return f"{option}: {str(path)!r} exists and is not writable"
+    folder = path.parent
+    while not folder.exists() and folder != folder.parent:
+        folder = folder.parent
+    if not folder.is_dir():
+        return f"{option}: {str(folder)!r} is a file, so {str(path)!r} cannot be created"
+    if not os.access(folder, os.W_OK | os.X_OK):
+        return f"{option}: the folder {str(folder)!r} is not writable"
+    if path.suffix.lower() == ".parquet":
+        import importlib.util
+
+        if importlib.util.find_spec("pyarrow") is None:
+            return f"{option}: writing .parquet needs pyarrow (pip install pyarrow); use .csv"
+    return None
