@@ -65,7 +65,7 @@ def test_simulate_writes_series_and_prints_summaries(tmp_path):
     result = runner.invoke(app, ["simulate", str(case), "--out", str(out), "--json"])
     assert result.exit_code == 0, result.output
     data = json.loads(result.stdout)
-    assert set(data) == {"method", "dt_s", "steps", "probes"}
+    assert set(data) == {"method", "dt_s", "steps", "exceeds_clearance", "clearance", "probes"}
     assert data["method"] == "newmark" and data["dt_s"] == 0.001 and data["steps"] == 2000
     for p in data["probes"]:
         assert set(p) == SUMMARY_KEYS

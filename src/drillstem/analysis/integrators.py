@@ -52,7 +52,7 @@ import numpy as np
 import scipy.linalg as la
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
-from scipy.integrate import solve_ivp
+from scipy.integrate import BDF, DOP853, LSODA, RK45, Radau
 
 from .stepping import KnownLoads, two_step_run
 
@@ -70,6 +70,7 @@ __all__ = [
 METHODS = ("central-difference", "newmark", "runge-kutta")
 RK_METHODS = ("RK45", "DOP853", "Radau", "BDF", "LSODA")
 _IMPLICIT_RK = ("Radau", "BDF", "LSODA")
+_SOLVERS = {"RK45": RK45, "DOP853": DOP853, "Radau": Radau, "BDF": BDF, "LSODA": LSODA}
 
 DENSE_LIMIT = 200  # DOFs: up to this size max_frequency uses a dense generalized eigensolver
 AUTO_FRACTION = 0.9  # dt="auto" is this fraction of the central-difference limit
@@ -105,7 +106,7 @@ class Solution:
     v: np.ndarray  # (n_samples, n_out) velocities there
     a: np.ndarray  # (n_samples, n_out) accelerations there
     dt: float  # time step (central difference, Newmark) or sample spacing / output_every (RK), s
-    steps: int  # time steps taken (RK: right-hand-side evaluations of the adaptive solver)
+    steps: int  # time steps taken (RK: the adaptive solver's accepted steps)
     method: str  # "central-difference", "newmark" or "runge-kutta:<rk_method>"
     final: tuple[np.ndarray, np.ndarray] | None = None  # full (x, v) at the end, all DOFs
 
@@ -370,7 +371,8 @@ def integrate(
         A scalar law at one DOF, ``F(t, x_j, v_j) -> (value, dF/dv[, dF/dx])`` (N or N·m; per m/s
         or per rad/s), solved implicitly by Newton in central difference and Newmark.
     progress:
-        ``progress(fraction_done)``, called about 100 times.
+        ``progress(fraction_done)``, called about 100 times (Runge–Kutta: as the solver's steps
+        pass output samples, never per right-hand-side evaluation).
     rk_method, rtol, atol, max_step:
         Runge–Kutta only: the solve_ivp method (RK45, DOP853, Radau, BDF, LSODA), its relative
         and absolute tolerances and largest step (s). The implicit methods get the Jacobian:
@@ -726,7 +728,6 @@ def _runge_kutta(
         if not math.isfinite(y.sum()):
             raise _diverged(t)
         x, v = y[:n], y[n:]
-        prog(t / dt)
         return np.concatenate((v, accel(t, x, v)))
 
     kwargs: dict[str, Any] = {}
@@ -739,39 +740,27 @@ def _runge_kutta(
     ns = steps // every + 1
     t_eval = np.minimum(np.arange(ns) * (every * dt), t_end)
     y0 = np.concatenate((x0, v0))
-    sol = solve_ivp(
-        rhs,
-        (0.0, t_end),
-        y0,
-        method=rk_method,
-        t_eval=t_eval,
-        rtol=rtol,
-        atol=atol,
-        max_step=max_step,
-        **kwargs,
+    Y, nsteps = _adaptive_run(
+        rhs, y0, t_eval, t_end, rk_method, rtol, atol, max_step, kwargs, lambda k: prog(k * every)
     )
-    if not sol.success:
-        raise RuntimeError(f"solve_ivp ({rk_method}) failed: {sol.message}")
-    Y = sol.y
     if not np.all(np.isfinite(Y)):
         bad = int(np.argmin(np.all(np.isfinite(Y), axis=0)))
-        raise _diverged(float(sol.t[bad]))
+        raise _diverged(float(t_eval[bad]))
     X, V = Y[:n], Y[n:]
     if fn is None:
         R = fconst[:, None] - Dr @ V - Kr @ X
     else:
         R = np.column_stack(
-            [_eval_force(fn, None, float(t), X[:, i], V[:, i], n) for i, t in enumerate(sol.t)]
+            [_eval_force(fn, None, float(t), X[:, i], V[:, i], n) for i, t in enumerate(t_eval)]
         )
         R = R.reshape(n, -1) - Dr @ V - Kr @ X
     A = lu_M.solve(np.asfortranarray(R))
     if w is not None:
-        F = [_law(law, float(t), float(X[j, i]), float(V[j, i]))[0] for i, t in enumerate(sol.t)]
+        F = [_law(law, float(t), float(X[j, i]), float(V[j, i]))[0] for i, t in enumerate(t_eval)]
         A += np.outer(w, F)
     prog.finish()
-    nsteps = int(sol.nfev)
     return Solution(
-        sol.t.copy(),
+        t_eval.copy(),
         X[out].T.copy(),
         V[out].T.copy(),
         A[out].T.copy(),
@@ -780,6 +769,38 @@ def _runge_kutta(
         f"runge-kutta:{rk_method}",
         (X[:, -1].copy(), V[:, -1].copy()),
     )
+
+
+def _adaptive_run(rhs, y0, t_eval, t_end, rk_method, rtol, atol, max_step, kwargs, on_sample):
+    """solve_ivp's loop written out: the solver's own steps, the samples ``t_eval`` from its
+    dense output as each step passes them. Returns (Y (n, samples), accepted steps);
+    ``on_sample(k)`` is called with the number of samples done, once per step that adds some."""
+    solver_class = _SOLVERS[rk_method]
+    solver = solver_class(
+        rhs, float(t_eval[0]), y0, float(t_end), rtol=rtol, atol=atol, max_step=max_step,
+        **kwargs,
+    )  # fmt: skip
+    Y = np.empty((y0.size, t_eval.size))
+    Y[:, 0] = y0
+    done = 1
+    steps = 0
+    while solver.status == "running":
+        message = solver.step()
+        if solver.status == "failed":
+            raise ValueError(
+                f"simulation.rk_method: {rk_method} failed at t = {solver.t:.6g} s ({message}); "
+                "an implicit method (Radau, BDF, LSODA) or looser rtol/atol may do"
+            )
+        steps += 1
+        reached = int(np.searchsorted(t_eval, solver.t, side="right"))
+        if solver.status == "finished":
+            reached = t_eval.size
+        if reached > done:
+            dense = solver.dense_output()
+            Y[:, done:reached] = dense(t_eval[done:reached]).reshape(y0.size, -1)
+            done = reached
+            on_sample(done)
+    return Y, steps
 
 
 def _rk_jacobian(M, D, K, lu_M, n, j, law, w, dense: bool):

@@ -19,6 +19,7 @@ import scipy.sparse as sp
 from ..case.errors import CaseError
 from ..case.loader import load_case
 from ..case.model import Case
+from .clearance import FULL_CHECK_LIMIT, clearance_warning, first_exceedance, node_clearance
 from .excitation import bit_excitation_kind, unbalance_sources
 from .integrators import AUTO_FRACTION, KnownLoads, central_difference_limit, integrate
 from .modal import RPM_TO_RAD_S
@@ -83,6 +84,9 @@ class SimulationResult:
     summary_start_s: float
     surface_rpm: float
     warnings: list[str] = field(default_factory=list)
+    #: first time and depth where the lateral displacement exceeds the hole clearance, or None
+    clearance: dict | None = None
+    solver: dict | None = None  # Runge–Kutta: rk_method, rtol, atol
 
     @property
     def summary_mask(self) -> np.ndarray:
@@ -91,12 +95,17 @@ class SimulationResult:
     def to_dict(self) -> dict:
         """The JSON of ``drillstem simulate --json``."""
         mask = self.summary_mask
-        return {
+        out = {
             "method": self.method,
             "dt_s": self.dt_s,
             "steps": self.steps,
+            "exceeds_clearance": self.clearance is not None,
+            "clearance": self.clearance,
             "probes": [p.summary(mask, self.surface_rpm) for p in self.probes],
         }
+        if self.solver is not None:
+            out.update(self.solver)
+        return out
 
     def to_frame(self):
         """Time series, one column per probe and quantity (units in the names)."""
@@ -252,6 +261,7 @@ def simulate(case: Case | dict | str, *, progress=None) -> SimulationResult:
     total_steps = every * math.ceil(max(1, math.ceil(sim.duration / dt - 1e-9)) / every)
     duration = total_steps * dt
     method = sim.method
+    solver = {"method": method, "rk_method": sim.rk_method, "rtol": sim.rtol, "atol": sim.atol}
     # 1. torsion, every step kept (it drives the other blocks)
     n_t = Kt.shape[0]
     inertia = -(Mt @ np.ones(n_t))
@@ -274,7 +284,7 @@ def simulate(case: Case | dict | str, *, progress=None) -> SimulationResult:
         np.zeros(n_t),
         duration=duration,
         dt=dt,
-        method=method,
+        **solver,
         output_every=1,
         nonlinear_dof=j_bit if law is not None else None,
         nonlinear_force=law,
@@ -356,6 +366,11 @@ def simulate(case: Case | dict | str, *, progress=None) -> SimulationResult:
     nodes = _probe_nodes(system, depths)
     probe_dofs = position[[4 * node + plane for node in nodes for plane in (0, 2)]]
     lateral_out = np.unique(probe_dofs[probe_dofs >= 0])
+    # every node's lateral translation too, for the clearance check (unless that is too much)
+    check_all = (total_steps // every + 1) * n_nodes <= FULL_CHECK_LIMIT
+    if check_all:
+        every_dof = position[[4 * node + plane for node in range(n_nodes) for plane in (0, 2)]]
+        lateral_out = np.unique(np.concatenate([lateral_out, every_dof[every_dof >= 0]]))
     if has_lateral_load:
         lat_x, lat_a = _lateral_run(
             Ml,
@@ -369,7 +384,7 @@ def simulate(case: Case | dict | str, *, progress=None) -> SimulationResult:
             sim.spin_up,
             dt,
             total_steps,
-            method,
+            solver,
             every,
             progress,
             lateral_out,
@@ -422,7 +437,7 @@ def simulate(case: Case | dict | str, *, progress=None) -> SimulationResult:
             0,
             total_steps,
             dt,
-            method,
+            solver,
             every,
             _scaled(progress, 0.8, 1.0),
         )
@@ -439,6 +454,13 @@ def simulate(case: Case | dict | str, *, progress=None) -> SimulationResult:
         full = np.zeros((len(t), 4 * n_nodes))
         full[:, free_l[lateral_out]] = arr[:n_out]
         lat_full[name] = full
+    checked = np.arange(n_nodes) if check_all else np.asarray(nodes)
+    radial = np.hypot(lat_full["x"][:, 4 * checked], lat_full["x"][:, 4 * checked + 2])
+    clearance = first_exceedance(
+        t, radial, checked, node_clearance(case, system.mesh), system.mesh.x
+    )
+    if clearance is not None:
+        warnings.append(clearance_warning(clearance) + ("" if check_all else " (probes checked)"))
     probes = []
     for depth, node in zip(depths, nodes, strict=True):
         v, w = lat_full["x"][:, 4 * node], lat_full["x"][:, 4 * node + 2]
@@ -462,9 +484,13 @@ def simulate(case: Case | dict | str, *, progress=None) -> SimulationResult:
             f"({duration:g} s)"
         )
     steps = tors.steps
-    return SimulationResult(
+    result = SimulationResult(
         case.name, method, float(tors.dt), steps, t, probes, start, rpm, warnings
     )
+    result.clearance = clearance
+    if method == "runge-kutta":
+        result.solver = {"rk_method": sim.rk_method, "rtol": sim.rtol, "atol": sim.atol}
+    return result
 
 
 def _scaled(progress, lo: float, hi: float):
@@ -484,7 +510,7 @@ def _linear_run(
     first_step,
     steps,
     dt,
-    method,
+    solver,
     every,
     progress,
     output_dofs=None,
@@ -502,7 +528,7 @@ def _linear_run(
         v0,
         duration=steps * dt,
         dt=dt,
-        method=method,
+        **solver,
         output_every=every,
         output_dofs=output_dofs,
         progress=progress,
@@ -522,7 +548,7 @@ def _lateral_run(
     spin_up,
     dt,
     total_steps,
-    method,
+    solver,
     every,
     progress,
     output_dofs,
@@ -560,7 +586,7 @@ def _lateral_run(
             v0,
             duration=(s1 - s0) * dt,
             dt=dt,
-            method=method,
+            **solver,
             output_every=every,
             output_dofs=output_dofs,
             progress=_scaled(progress, 0.4 + 0.4 * s0 / total_steps, 0.4 + 0.4 * s1 / total_steps),
@@ -581,7 +607,7 @@ def _lateral_run(
             ramp_steps,
             total_steps - ramp_steps,
             dt,
-            method,
+            solver,
             every,
             _scaled(progress, 0.4 + 0.4 * ramp_steps / total_steps, 0.8),
             output_dofs,

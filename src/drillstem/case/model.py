@@ -436,6 +436,10 @@ class Simulation(Strict):
     duration: Annotated[Time, Field(gt=0)] = 10.0
     dt: Annotated[Time, Field(gt=0)] | Literal["auto"] = "auto"
     method: Literal["central-difference", "newmark", "runge-kutta"] = "newmark"
+    # runge-kutta only: scipy's solve_ivp method and tolerances (implicit ones for stick-slip)
+    rk_method: Literal["RK45", "DOP853", "Radau", "BDF", "LSODA"] = "RK45"
+    rtol: Annotated[float, Field(gt=0, lt=1)] = 1e-6
+    atol: Annotated[float, Field(gt=0, le=1)] = 1e-9
     output_interval: Annotated[Time, Field(gt=0)] = 0.01
     probes: list[NonNegativeLength] = []
     spin_up: Annotated[Time, Field(ge=0)] = 0.0
