@@ -70,8 +70,8 @@ def _mac(a: np.ndarray, b: np.ndarray) -> float:
     return float(abs(np.vdot(x, y)) ** 2 / den) if den > 0 else 0.0
 
 
-def _lateral_at(system, count: int, rpm: float) -> list[Mode]:
-    return lateral_modes(system, count, rpm * RPM_TO_RAD_S, "bha", [1.0])
+def _lateral_at(system, count: int, rpm: float, solver=None) -> list[Mode]:
+    return lateral_modes(system, count, rpm * RPM_TO_RAD_S, "bha", [1.0], solver=solver)
 
 
 def _split(modes: list[Mode]) -> dict[str, list[Mode]]:
@@ -87,9 +87,18 @@ def _split(modes: list[Mode]) -> dict[str, list[Mode]]:
 
 
 def campbell(
-    case: Case | dict | str, rpm: np.ndarray | list[float], modes_per_type: int | None = None
+    case: Case | dict | str,
+    rpm: np.ndarray | list[float],
+    modes_per_type: int | None = None,
+    *,
+    full_solve: bool = False,
 ) -> CampbellDiagram:
-    """Campbell diagram of a case over the rotary speeds ``rpm`` (rev/min, ascending)."""
+    """Campbell diagram of a case over the rotary speeds ``rpm`` (rev/min, ascending).
+
+    The rotating BHA problem is solved in a basis of its non-rotating modes, checked against the
+    full solve at the top speed (:mod:`.reduced`); ``full_solve=True`` solves the full sparse
+    problem at every speed instead (the reference the tests compare with).
+    """
     case = load_case(case)
     rpm = np.asarray(rpm, dtype=float)
     if rpm.ndim != 1 or len(rpm) < 2 or np.any(np.diff(rpm) <= 0) or rpm[0] < 0:
@@ -123,7 +132,12 @@ def campbell(
         warnings.append("the string has no BHA: no lateral branches")
         return CampbellDiagram(case.name, rpm, branches, _all_orders(orders), crossings, warnings)
     system = bha_system(case)
-    samples = [_split(_lateral_at(system, count, r)) for r in rpm]
+    solver = None
+    if not full_solve:
+        from .reduced import ReducedLateral
+
+        solver = ReducedLateral(system, 2 * count, float(rpm[-1]) * RPM_TO_RAD_S)
+    samples = [_split(_lateral_at(system, count, r, solver)) for r in rpm]
     for whirl in ("forward", "backward"):
         n_branches = min(len(s[whirl]) for s in samples)
         current = samples[0][whirl][:n_branches]
@@ -141,7 +155,7 @@ def campbell(
             branch = Branch("lateral", whirl, freq, [m.shape for m in track])
             branches.append(branch)
             for n in orders["lateral"]:
-                crossings += _crossings(system, count, rpm, branch, n)
+                crossings += _crossings(system, count, rpm, branch, n, solver)
     crossings.sort(key=lambda c: c["rpm"])
     return CampbellDiagram(case.name, rpm, branches, _all_orders(orders), crossings, warnings)
 
@@ -150,15 +164,20 @@ def _all_orders(orders: dict[str, list[float]]) -> list[float]:
     return sorted({o for v in orders.values() for o in v})
 
 
-def _crossings(system, count, rpm, branch: Branch, order: float) -> list[dict]:
+def _crossings(system, count, rpm, branch: Branch, order: float, solver=None) -> list[dict]:
     """Crossings of ``branch`` with the order line, refined by root finding on true solves."""
     g = branch.frequency_hz - order * rpm / 60
     out = []
     for i in np.flatnonzero(np.sign(g[:-1]) * np.sign(g[1:]) < 0):
         reference = branch.shapes[i]
 
-        def residual(r: float, reference=reference) -> float:
-            modes = _split(_lateral_at(system, count, r))[branch.whirl]
+        # the bracket's ends are the diagram's own samples: their residuals are known
+        known = {float(rpm[i]): float(g[i]), float(rpm[i + 1]): float(g[i + 1])}
+
+        def residual(r: float, reference=reference, known=known) -> float:
+            if r in known:
+                return known[r]
+            modes = _split(_lateral_at(system, count, r, solver))[branch.whirl]
             best = max(modes, key=lambda m: _mac(reference[:, 1:5], m.shape[:, 1:5]))
             return best.frequency_hz - order * r / 60
 

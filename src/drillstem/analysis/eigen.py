@@ -11,6 +11,9 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 DENSE_LIMIT = 400  # DOFs: below this a dense solver is faster and exact
+#: first-order size 2n up to which QZ is used; above it shift-invert Arnoldi on the few lowest
+#: roots (converged to machine precision) is far faster (a 360 × 360 QZ costs ~0.4 s)
+FIRST_ORDER_DENSE_LIMIT = 100
 SHIFT = -1e-3  # (rad/s)²: a small negative shift keeps the factorisation definite
 #: Im λ / |λ| below this (damping ratio above 0.999) is an overdamped root: left out
 OSCILLATORY = float(np.sqrt(1 - 0.999**2))
@@ -53,14 +56,19 @@ def first_order_modes(
     A = sp.bmat([[zero, eye], [-K, -D]], format="csc")
     B = sp.bmat([[eye, zero], [zero, M]], format="csc")
     wanted = min(2 * count + 4, 2 * n)
-    lu = spla.splu((A - SHIFT * B).tocsc()) if 2 * n > DENSE_LIMIT else None
+    dense_limit = FIRST_ORDER_DENSE_LIMIT
+    lu = spla.splu((A - SHIFT * B).tocsc()) if 2 * n > dense_limit else None
     while True:
-        if 2 * n <= DENSE_LIMIT or wanted >= 2 * n - 2:
+        if 2 * n <= dense_limit or wanted >= 2 * n - 2:
             vals, vecs = la.eig(A.toarray(), B.toarray())
             dense = True
         else:
             op = spla.LinearOperator((2 * n, 2 * n), matvec=lambda x: lu.solve(B @ x), dtype=float)  # noqa: B023
-            mu, vecs = spla.eigs(op, k=wanted, which="LM", v0=_start_vector(2 * n))
+            try:
+                mu, vecs = spla.eigs(op, k=wanted, which="LM", v0=_start_vector(2 * n))
+            except spla.ArpackNoConvergence:  # clustered roots (heavy damping): QZ instead
+                dense_limit = 2 * n
+                continue
             vals = SHIFT + 1.0 / mu
             dense = False
         finite = np.isfinite(vals)

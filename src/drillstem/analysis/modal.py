@@ -206,17 +206,22 @@ def bar_modes(system: StringSystem, kind: str, count: int, orders: list[float]) 
 
 # -- lateral ------------------------------------------------------------------------------------
 def lateral_modes(
-    system: StringSystem, count: int, spin: float, scope: str, orders: list[float]
+    system: StringSystem,
+    count: int,
+    spin: float,
+    scope: str,
+    orders: list[float],
+    solver=None,
 ) -> list[Mode]:
     """Lateral modes of ``system`` at spin speed ``spin`` (rad/s): ``count`` frequencies.
 
     Without spin (or without gyroscopic terms) one plane is solved and each mode has
     multiplicity 2; with spin both planes are solved and forward/backward whirl is reported.
+    ``solver`` (a :class:`~.reduced.ReducedLateral` of this system) solves the rotating problem
+    in its checked modal basis instead of the full sparse solve.
     """
     mesh = system.mesh
-    force = system.axial_force()
-    K1, M1, C1 = system.plane_block(force)
-    gyro = system.fe.lateral_gyroscopic()
+    gyro = solver.G if solver is not None else system.fe.lateral_gyroscopic()
     rotating = spin != 0.0 and not _is_zero(gyro)
     element_mass = (
         system.fe.bending.mass
@@ -224,6 +229,7 @@ def lateral_modes(
     )
     modes: list[Mode] = []
     if not rotating:
+        K1, M1, C1 = system.plane_block(system.axial_force())
         cons = system.lateral_constraints(planes=1)
         lam, vecs = _solve(cons.reduce(K1), cons.reduce(M1), cons.reduce(C1), count)
         for j in range(len(lam)):
@@ -237,15 +243,22 @@ def lateral_modes(
             if spin != 0.0:
                 modes[-1].whirl = "planar"
         return modes
-    K, M, D = system.lateral_block(force, spin)
-    cons = system.lateral_constraints(planes=2)
-    lam, vecs = _solve(cons.reduce(K), cons.reduce(M), cons.reduce(D), 2 * count)
-    weights = system.translational_mass_weights()
+    if solver is not None:
+        cons = solver.cons
+        lam, vecs = solver.solve(spin, 2 * count)
+        weights = solver.weights
+    else:
+        K, M, D = system.lateral_block(system.axial_force(), spin)
+        cons = system.lateral_constraints(planes=2)
+        lam, vecs = _solve(cons.reduce(K), cons.reduce(M), cons.reduce(D), 2 * count)
+        weights = system.translational_mass_weights()
+    fulls = cons.expand(vecs)  # all roots at once: (4 n_nodes, k)
+    ne = element_mass.shape[0]
+    element_dofs = np.arange(ne)[:, None] * 2 + np.arange(4)[None, :]
     j = 0
     while j < len(lam):
-        full = cons.expand(vecs[:, j : j + 1])[:, 0].reshape(-1, 4)
         shape = np.zeros((mesh.n_nodes, 6), complex)
-        shape[:, 1:5] = full
+        shape[:, 1:5] = fulls[:, j].reshape(-1, 4)
         shape = _normalise(shape, (1, 3))
         v, w = shape[:, 1], shape[:, 3]
         s = np.sum(weights * np.imag(v * np.conj(w))) / np.sum(
@@ -255,9 +268,11 @@ def lateral_modes(
         multiplicity = 1
         if j + 1 < len(lam) and abs(lam[j + 1].imag - lam[j].imag) < EQUAL_FREQUENCY * lam[j].imag:
             multiplicity, whirl = 2, "planar"
-        energy = _element_energy(np.ravel(shape[:, 1:3]), element_mass, 2) + _element_energy(
-            np.ravel(shape[:, 3:5]), element_mass, 2
+        # kinetic energy per element of both planes (as _element_energy, in one product)
+        local = np.stack(
+            [np.ravel(shape[:, 1:3])[element_dofs], np.ravel(shape[:, 3:5])[element_dofs]]
         )
+        energy = np.real(np.einsum("pei,eij,pej->e", local.conj(), element_mass, local))
         modes.append(
             _lateral_mode(system, lam[j], shape, energy, multiplicity, whirl, scope, orders)
         )

@@ -90,9 +90,13 @@ def _load(path: Path):
 
 
 def _run(action):
-    """Run ``action`` and turn input errors into a message and exit code 2 (no traceback)."""
+    """Run ``action`` with one BLAS thread (small dense solves: threads only contend, and the
+    last bits would depend on them) and turn input errors into a message and exit code 2."""
+    from .._blas import single_threaded_blas
+
     try:
-        return action()
+        with single_threaded_blas():
+            return action()
     except CaseError as exc:
         fail("; ".join(exc.messages))
     except (ValueError, KeyError) as exc:
