@@ -5,21 +5,29 @@ from __future__ import annotations
 import math
 import re
 from functools import lru_cache
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
-import pint
 from pydantic import BeforeValidator
 
 from .errors import shown
+
+if TYPE_CHECKING:  # pint is imported with the first unit string (plain numbers do without)
+    import pint
 
 
 @lru_cache(maxsize=1)
 def registry() -> pint.UnitRegistry:
     """The package's unit registry (pint's defaults; ``rpm`` is revolutions per minute).
 
-    Adds the drillers' tonne of force (``"7 tonne_force"``, ``"7 tf"``: 1000 kgf).
+    Adds the drillers' tonne of force (``"7 tonne_force"``, ``"7 tf"``: 1000 kgf). pint's
+    definition cache (in the user's cache folder) makes the second start fast.
     """
-    ureg = pint.UnitRegistry()
+    import pint
+
+    try:
+        ureg = pint.UnitRegistry(cache_folder=":auto:")
+    except Exception:  # no writable cache folder: parse the definitions each time
+        ureg = pint.UnitRegistry()
     ureg.define("tonne_force = 1000 * kilogram_force = tf")
     return ureg
 
@@ -166,7 +174,7 @@ def rpm_value(value: Any) -> float:
             return _magnitude(quantity, "rpm", value, expected)
         # a plain frequency (Hz, 1/min) counts revolutions
         return _magnitude(quantity, "1 / minute", value, expected)
-    except pint.DimensionalityError:
+    except Exception:  # pint.DimensionalityError: not a speed
         raise ValueError(
             f"{shown(value)} is not a rotary speed; expected {_RPM_EXPECTED}"
         ) from None

@@ -5,15 +5,19 @@ from __future__ import annotations
 import json
 import sys
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
-import numpy as np
 import typer
 from rich.console import Console
 from rich.text import Text
 
 from ..case.errors import CaseError
-from ..case.loader import load_case, read_mapping
+
+if TYPE_CHECKING:
+    import numpy as np
+
+# numpy, pydantic, pint, scipy and the rest are imported inside the commands that use them,
+# so that ``drillstem --help`` costs little more than Python, typer and rich
 
 app = typer.Typer(
     help="Drill-string vibration analysis: statics, modes, critical speeds.",
@@ -68,6 +72,8 @@ def _csv_out(csv: Path | None) -> tuple[str, Path | None, tuple[str, ...]]:
 
 def parse_range(text: str, name: str) -> np.ndarray:
     """``START:STOP:STEP`` (stop included) → array; a single number → one value."""
+    import numpy as np
+
     try:
         parts = [float(p) for p in text.split(":")]
     except ValueError:
@@ -82,6 +88,8 @@ def parse_range(text: str, name: str) -> np.ndarray:
 
 
 def _load(path: Path):
+    from ..case.loader import load_case
+
     try:
         return load_case(path)
     except CaseError as exc:
@@ -405,6 +413,7 @@ def field_command(
     ] = None,
 ) -> None:
     """Field analysis of a log: stick-slip, severity classes, formations, t-test, ROP fit."""
+    from ..case.loader import read_mapping
     from ..study.field import analyse_field
     from ..study.logs import read_log, read_tops
 
@@ -479,6 +488,7 @@ def examples_list() -> None:
     """List the bundled example cases."""
     from rich.table import Table
 
+    from ..case.loader import load_case
     from ..examples import EXAMPLES, example_path
 
     table = Table(title="bundled examples")
