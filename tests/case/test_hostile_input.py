@@ -463,3 +463,25 @@ def test_the_cli_refuses_an_alias_bomb_with_exit_2(tmp_path):
     )
     assert result.returncode == 2
     assert "expands to more than" in result.stderr and "Traceback" not in result.stderr
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    content=st.binary(max_size=300)
+    | st.sampled_from([BILLION_LAUGHS, "a: " + "[" * 3000, "string: [{od: '9**9**9 N'}]"]).map(
+        str.encode
+    ),
+    suffix=st.sampled_from([".yaml", ".json", ".toml"]),
+)
+def test_the_cli_check_ends_in_exit_0_or_2(tmp_path_factory, content, suffix):
+    from typer.testing import CliRunner
+
+    from drillstem.cli.main import app
+
+    path = tmp_path_factory.mktemp("cli") / ("case" + suffix)
+    path.write_bytes(content)
+    start = time.monotonic()
+    result = CliRunner().invoke(app, ["check", str(path)])
+    assert result.exit_code in (0, 2), result.output
+    assert result.exception is None or isinstance(result.exception, SystemExit)
+    assert time.monotonic() - start < BUDGET_S
