@@ -205,3 +205,34 @@ def test_ctrl_c_writes_the_rows_done_and_exits_130(tmp_path, workers):
     # every depth done has its lateral (BHA) rows as well as axial and torsional ones
     assert any(",lateral," in line for line in lines)
     assert Path(csv).stat().st_size > 0
+
+
+def test_dissertation_pressure_load_rows_have_their_own_lateral_modes():
+    # each point solves its own BHA model (the pressures depend on depth); it was left out
+    from drillstem.analysis.modal import bha_lateral_modes
+    from drillstem.case import load_case, read_mapping
+    from drillstem.study.sweep import case_at_depth
+
+    data = read_mapping(example_path("C6"))
+    data["fluid"]["bit_pressure_load"] = "dissertation"
+    total = sum(float(c["length"]) for c in data["string"])
+    table = critical_speeds(data, depths=[total - 200.0, total])
+    first = [[m["frequency_hz"] for m in r["modes"] if m["type"] == "lateral"] for r in table.rows]
+    assert first[0][0] != pytest.approx(first[1][0], rel=1e-3)  # depth-dependent, as it should be
+    for row in table.rows:
+        lateral = [m for m in row["modes"] if m["type"] == "lateral"]
+        assert row["error"] is None and lateral
+        case = load_case(
+            case_at_depth(
+                load_case(data).model_dump(exclude_none=True),
+                row["depth_m"],
+                row["wob_n"],
+                row["rpm"],
+            )
+        )
+        expected = bha_lateral_modes(
+            case, case.analysis.modes_per_type, row["rpm"] * 3.141592653589793 / 30
+        )
+        assert [m["frequency_hz"] for m in lateral] == pytest.approx(
+            sorted(m.frequency_hz for m in expected), rel=1e-9
+        )

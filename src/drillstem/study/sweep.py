@@ -117,6 +117,13 @@ def _string_point(data, depth, wob, rpm, mode_types, count) -> dict:
                 f"buckled: buckling WOB {state.buckling_wob_n:.0f} N, span "
                 f"{state.buckled_span[0]:.1f}–{state.buckled_span[1]:.1f} m"
             )
+        elif "lateral" in mode_types and case.fluid.bit_pressure_load == "dissertation":
+            # the pressures depend on depth: this point's own BHA model (not shared by key)
+            if case.bha_top_depth >= case.total_length - 1e-9:
+                row["lateral"] = "no BHA below the drill pipe"
+            else:
+                modes = bha_lateral_modes(case, count, rpm * RPM_TO_RAD_S)
+                row["lateral"] = _mode_dicts(modes)
     except (CaseError, ValueError) as exc:
         row["error"] = str(exc)
     return row
@@ -129,6 +136,7 @@ def _string_points(data, points, mode_types, count) -> list[dict]:
 def _finish(row: dict, lateral, mode_types, margin) -> dict:
     """Add the BHA's lateral modes (unless buckled or failed), sort, flag unsafe speeds."""
     row = dict(row)
+    lateral = row.pop("lateral", lateral)  # a point that solved its own BHA model
     buckled = row.pop("buckled", False)
     failed = row["error"] is not None and not buckled
     modes = list(row["modes"])
