@@ -8,7 +8,7 @@ import numpy as np
 from scipy.optimize import brentq, linear_sum_assignment
 
 from ..case.loader import load_case
-from ..case.model import Case
+from ..case.model import MAX_RPM, Case
 from .modal import RPM_TO_RAD_S, Mode, bar_modes, lateral_modes
 from .statics import static_state
 from .system import bha_system, full_system
@@ -101,8 +101,15 @@ def campbell(
     """
     case = load_case(case)
     rpm = np.asarray(rpm, dtype=float)
-    if rpm.ndim != 1 or len(rpm) < 2 or np.any(np.diff(rpm) <= 0) or rpm[0] < 0:
-        raise ValueError("rpm: expected at least two ascending rotary speeds ≥ 0")
+    if (
+        rpm.ndim != 1
+        or len(rpm) < 2
+        or not np.all(np.diff(rpm) > 0)
+        or not (0 <= rpm[0] and rpm[-1] <= MAX_RPM)
+    ):
+        raise ValueError(
+            f"rpm: expected at least two ascending rotary speeds from 0 to {MAX_RPM:g}"
+        )
     count = modes_per_type or min(case.analysis.modes_per_type, 6)
     orders = case.excitation_orders()
     full = full_system(case)

@@ -8,7 +8,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from ..case.loader import load_case
-from ..case.model import Case
+from ..case.model import MAX_RPM, Case
 from .eigen import first_order_modes, undamped_modes
 from .statics import StaticsResult, static_state
 from .system import StringSystem, bha_system, full_system
@@ -361,8 +361,8 @@ def modal(
     case = _with_theory(load_case(case), theory)
     count = modes_per_type or case.analysis.modes_per_type
     rpm = case.operation.rpm if rpm is None else float(rpm)
-    if rpm < 0:
-        raise ValueError(f"rpm: {rpm:g} — expected a rotary speed ≥ 0")
+    if not 0 <= rpm <= MAX_RPM:  # NaN and inf fail too
+        raise ValueError(f"rpm: {rpm:g} — expected a rotary speed from 0 to {MAX_RPM:g}")
     spin = rpm * RPM_TO_RAD_S
     orders = case.excitation_orders()
     system = full_system(case)

@@ -9,7 +9,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from ..case.loader import load_case
-from ..case.model import Case
+from ..case.model import MAX_RPM, Case
 from .excitation import bit_excitation_kind, has_unbalance, unbalance_amplitude
 from .modal import RPM_TO_RAD_S
 from .statics import require_stable, static_state
@@ -114,8 +114,8 @@ def harmonic_response(case: Case | dict | str, rpm, probes=None) -> ResponseResu
     """
     case = load_case(case)
     rpm = np.asarray(rpm, dtype=float)
-    if np.any(rpm < 0):
-        raise ValueError("rpm: expected rotary speeds ≥ 0")
+    if not np.all((rpm >= 0) & (rpm <= MAX_RPM)):  # NaN and inf fail too
+        raise ValueError(f"rpm: expected rotary speeds from 0 to {MAX_RPM:g}")
     full = full_system(case)
     state = static_state(full)
     require_stable(state, "a forced response")

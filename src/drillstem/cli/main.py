@@ -47,6 +47,14 @@ def warn(lines: list[str]) -> None:
         err.print(Text("warning: ", style="yellow") + Text(line), highlight=False)
 
 
+def _check_rpm(rpm: float | None) -> None:
+    """``--rpm``: finite, from 0 to the case files' bound (NaN fails the comparison)."""
+    from ..case.model import MAX_RPM
+
+    if rpm is not None and not 0 <= rpm <= MAX_RPM:
+        fail(f"--rpm: {rpm} — expected a rotary speed from 0 to {MAX_RPM:g} rpm")
+
+
 def _check_outputs(*outputs: tuple[str, Path | None, tuple[str, ...]]) -> None:
     """Refuse unusable output paths (``(option, path, suffixes)``) before any computation."""
     from .outputs import output_problem
@@ -70,19 +78,29 @@ def _csv_out(csv: Path | None) -> tuple[str, Path | None, tuple[str, ...]]:
     return ("--csv", csv, CSV_SUFFIXES)
 
 
+#: points in a START:STOP:STEP range
+MAX_POINTS = 100_000
+
+
 def parse_range(text: str, name: str) -> np.ndarray:
     """``START:STOP:STEP`` (stop included) → array; a single number → one value."""
+    import math
+
     import numpy as np
 
     try:
         parts = [float(p) for p in text.split(":")]
     except ValueError:
         fail(f"{name}: {text!r} — expected START:STOP:STEP, e.g. 0:300:10")
+    if not all(math.isfinite(p) for p in parts):
+        fail(f"{name}: {text!r} — expected finite numbers")
     if len(parts) == 1:
         return np.array(parts)
     if len(parts) != 3 or parts[2] <= 0 or parts[1] < parts[0]:
         fail(f"{name}: {text!r} — expected START:STOP:STEP with STEP > 0 and STOP ≥ START")
     start, stop, step = parts
+    if (stop - start) / step > MAX_POINTS:
+        fail(f"{name}: {text!r} — more than {MAX_POINTS} points; give a larger STEP")
     n = int(np.floor((stop - start) / step + 1e-9)) + 1
     return start + step * np.arange(n)
 
@@ -174,6 +192,7 @@ def modal_command(
     if theory is not None and theory not in ("euler-bernoulli", "timoshenko"):
         fail(f"--theory: {theory!r} — expected euler-bernoulli or timoshenko")
     _check_outputs(_plot_out(plot))
+    _check_rpm(rpm)
     case = _load(case_file)
     result = _run(lambda: modal(case, rpm=rpm, all_lateral=all_lateral, theory=theory))
     if _deliver(result, result.warnings, plot, json_out):
@@ -362,6 +381,7 @@ def study_command(
     from ..study.vary import study
 
     _check_outputs(_csv_out(csv), _plot_out(plot))
+    _check_rpm(rpm)
     case = _load(case_file)
     result = _run(lambda: study(case, vary, all_lateral=all_lateral, rpm=rpm))
     warn([f"{p['values']}: {p['error']}" for p in result.points if p["error"]])
