@@ -485,3 +485,8 @@ def test_the_cli_check_ends_in_exit_0_or_2(tmp_path_factory, content, suffix):
     assert result.exit_code in (0, 2), result.output
     assert result.exception is None or isinstance(result.exception, SystemExit)
     assert time.monotonic() - start < BUDGET_S
+
+
+def test_an_apostrophe_in_plain_text_does_not_hide_deep_brackets(tmp_path):
+    text = "description: it's a BHA\nname: " + "[" * 3000 + "]" * 3000 + "\n"
+    assert "levels deep" in str(_refused(_write(tmp_path, "case.yaml", text)))

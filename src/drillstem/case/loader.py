@@ -121,7 +121,9 @@ def _bracket_depth(text: str) -> int:
         if comment:
             comment = char != "\n"
         elif quote:
-            if char == quote and previous != "\\":
+            # quotes end at their line's end here: an apostrophe in plain text must not hide
+            # the rest of the file (a multi-line quoted scalar is only scanned more strictly)
+            if (char == quote and previous != "\\") or char == "\n":
                 quote = ""
         elif char in "\"'":
             quote = char
@@ -132,8 +134,6 @@ def _bracket_depth(text: str) -> int:
             deepest = max(deepest, depth)
         elif char in "]}":
             depth = max(0, depth - 1)
-        elif char == "\n":
-            quote = ""
         previous = char
     return deepest
 
