@@ -187,7 +187,7 @@ def test_ctrl_c_writes_the_rows_done_and_exits_130(tmp_path, workers):
     startup = time.monotonic() - start
     csv = tmp_path / "partial.csv"
     args = [sys.executable, "-m", "drillstem.cli", "critical-speeds", WELL_A]
-    args += ["--depths", "485:1295:1", "--csv", str(csv)]
+    args += ["--depths", "485:1295:0.5", "--csv", str(csv)]  # 1621 depths: ~20 s serial
     if workers:
         args += ["--workers", workers]
     process = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
@@ -201,7 +201,7 @@ def test_ctrl_c_writes_the_rows_done_and_exits_130(tmp_path, workers):
     depths_done = {line.split(",")[0] for line in lines[1:] if not line.endswith("interrupted")}
     interrupted = [line for line in lines[1:] if line.endswith("interrupted")]
     assert depths_done and interrupted
-    assert len(depths_done) + len(interrupted) == 811
+    assert len(depths_done) + len(interrupted) == 1621
     # every depth done has its lateral (BHA) rows as well as axial and torsional ones
     assert any(",lateral," in line for line in lines)
     assert Path(csv).stat().st_size > 0

@@ -106,7 +106,8 @@ def _string_point(data, depth, wob, rpm, mode_types, count) -> dict:
     try:
         case = load_case(case_at_depth(data, depth, wob, rpm))
         system = full_system(case)
-        state = static_state(system)
+        # the buckling WOB is searched for only to name it in a buckled row
+        state = static_state(system, find_buckling_wob=False)
         orders = case.excitation_orders()
         for kind in ("axial", "torsional"):
             if kind in mode_types:
