@@ -112,10 +112,10 @@ def test_runge_kutta_counts_the_solver_s_own_steps(rk_method):
 
 
 def test_simulation_section_takes_the_rk_method_and_tolerances():
-    data = _collar_rotor(ecc=1e-3, hole=0.6, method="runge-kutta", rk_method="Radau", rtol=1e-5)
-    data["simulation"]["duration"] = 1.0
+    data = _collar_rotor(ecc=1e-3, hole=0.6, method="runge-kutta", rk_method="LSODA", rtol=1e-5)
+    data["simulation"]["duration"] = 0.5
     run = simulate(data).to_dict()
-    assert run["rk_method"] == "Radau" and run["rtol"] == 1e-5 and run["atol"] == 1e-9
+    assert run["rk_method"] == "LSODA" and run["rtol"] == 1e-5 and run["atol"] == 1e-9
     assert run["steps"] > 0
     data["simulation"]["rk_method"] = "Euler"
     with pytest.raises(CaseError, match="simulation.rk_method"):
