@@ -4,14 +4,45 @@ Finite-element statics, modal analysis and critical speeds of drill strings, ver
 exact solutions and published cases. SI units inside; rotary speeds in rpm at the interface.
 """
 
-from . import study  # the subpackage; calling it is the deprecated alias of parameter_study
-from .analysis import assemble, campbell, modal, statics
-from .case import Case, CaseError, load_case
-from .study.sweep import critical_speeds
-from .study.vary import parameter_study
-from .well.api import broomstick, survey, torque_drag
+from importlib import import_module
+from typing import TYPE_CHECKING, Any
+
+from .case.errors import CaseError
+
+if TYPE_CHECKING:  # imported on first use (``drillstem --help`` stays fast)
+    from . import study  # the subpackage; calling it is the deprecated alias of parameter_study
+    from .analysis import assemble, campbell, modal, statics
+    from .case import Case, load_case
+    from .study.sweep import critical_speeds
+    from .study.vary import parameter_study
+    from .well.api import broomstick, survey, torque_drag
 
 __version__ = "0.1.0"
+
+_LAZY = {
+    "assemble": ".analysis",
+    "campbell": ".analysis",
+    "modal": ".analysis",
+    "statics": ".analysis",
+    "Case": ".case",
+    "load_case": ".case",
+    "critical_speeds": ".study.sweep",
+    "parameter_study": ".study.vary",
+    "broomstick": ".well.api",
+    "survey": ".well.api",
+    "torque_drag": ".well.api",
+}
+
+
+def __getattr__(name: str) -> Any:
+    if name == "study":  # the subpackage itself (callable: the deprecated parameter_study)
+        return import_module(".study", __name__)
+    if name in _LAZY:
+        value = getattr(import_module(_LAZY[name], __name__), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
 
 __all__ = [
     "Case",

@@ -5,14 +5,19 @@ from __future__ import annotations
 import json
 import sys
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
-import numpy as np
 import typer
 from rich.console import Console
+from rich.text import Text
 
 from ..case.errors import CaseError
-from ..case.loader import load_case, read_mapping
+
+if TYPE_CHECKING:
+    import numpy as np
+
+# numpy, pydantic, pint, scipy and the rest are imported inside the commands that use them,
+# so that ``drillstem --help`` costs little more than Python, typer and rich
 
 app = typer.Typer(
     help="Drill-string vibration analysis: statics, modes, critical speeds.",
@@ -32,31 +37,77 @@ PlotOpt = Annotated[Path | None, typer.Option("--plot", help="Write a figure to 
 
 
 def fail(message: str, code: int = 2) -> None:
-    err.print(f"[red]error:[/] {message}", highlight=False)
+    # the message is printed as it is: console markup would eat "[mass]" or "[0]"
+    err.print(Text("error: ", style="red") + Text(message), highlight=False)
     raise typer.Exit(code)
 
 
 def warn(lines: list[str]) -> None:
     for line in lines:
-        err.print(f"[yellow]warning:[/] {line}", highlight=False)
+        err.print(Text("warning: ", style="yellow") + Text(line), highlight=False)
+
+
+def _check_rpm(rpm: float | None) -> None:
+    """``--rpm``: finite, from 0 to the case files' bound (NaN fails the comparison)."""
+    from ..case.model import MAX_RPM
+
+    if rpm is not None and not 0 <= rpm <= MAX_RPM:
+        fail(f"--rpm: {rpm} — expected a rotary speed from 0 to {MAX_RPM:g} rpm")
+
+
+def _check_outputs(*outputs: tuple[str, Path | None, tuple[str, ...]]) -> None:
+    """Refuse unusable output paths (``(option, path, suffixes)``) before any computation."""
+    from .outputs import output_problem
+
+    for option, path, suffixes in outputs:
+        if path is not None:
+            problem = output_problem(path, option, suffixes)
+            if problem is not None:
+                fail(problem)
+
+
+def _plot_out(plot: Path | None) -> tuple[str, Path | None, tuple[str, ...]]:
+    from .outputs import PLOT_SUFFIXES
+
+    return ("--plot", plot, PLOT_SUFFIXES)
+
+
+def _csv_out(csv: Path | None) -> tuple[str, Path | None, tuple[str, ...]]:
+    from .outputs import CSV_SUFFIXES
+
+    return ("--csv", csv, CSV_SUFFIXES)
+
+
+#: points in a START:STOP:STEP range
+MAX_POINTS = 100_000
 
 
 def parse_range(text: str, name: str) -> np.ndarray:
     """``START:STOP:STEP`` (stop included) → array; a single number → one value."""
+    import math
+
+    import numpy as np
+
     try:
         parts = [float(p) for p in text.split(":")]
     except ValueError:
         fail(f"{name}: {text!r} — expected START:STOP:STEP, e.g. 0:300:10")
+    if not all(math.isfinite(p) for p in parts):
+        fail(f"{name}: {text!r} — expected finite numbers")
     if len(parts) == 1:
         return np.array(parts)
     if len(parts) != 3 or parts[2] <= 0 or parts[1] < parts[0]:
         fail(f"{name}: {text!r} — expected START:STOP:STEP with STEP > 0 and STOP ≥ START")
     start, stop, step = parts
+    if (stop - start) / step > MAX_POINTS:
+        fail(f"{name}: {text!r} — more than {MAX_POINTS} points; give a larger STEP")
     n = int(np.floor((stop - start) / step + 1e-9)) + 1
     return start + step * np.arange(n)
 
 
 def _load(path: Path):
+    from ..case.loader import load_case
+
     try:
         return load_case(path)
     except CaseError as exc:
@@ -65,9 +116,13 @@ def _load(path: Path):
 
 
 def _run(action):
-    """Run ``action`` and turn input errors into a message and exit code 2 (no traceback)."""
+    """Run ``action`` with one BLAS thread (small dense solves: threads only contend, and the
+    last bits would depend on them) and turn input errors into a message and exit code 2."""
+    from .._blas import single_threaded_blas
+
     try:
-        return action()
+        with single_threaded_blas():
+            return action()
     except CaseError as exc:
         fail("; ".join(exc.messages))
     except (ValueError, KeyError) as exc:
@@ -101,7 +156,7 @@ def check(case_file: CaseArg) -> None:
     out.print(f"BHA length: {bha:.2f} m (top of BHA at {case.bha_top_depth:.2f} m)")
     if case.stabilizers:
         out.print(stabilizer_table(case))
-    out.print(f"[green]{case_file}: valid[/]")
+    out.print(Text(f"{case_file}: valid", style="green"))
 
 
 @app.command("statics")
@@ -110,6 +165,7 @@ def statics_command(case_file: CaseArg, json_out: JsonOpt = False, plot: PlotOpt
     from ..analysis.statics import statics
     from ..report.tables import statics_table
 
+    _check_outputs(_plot_out(plot))
     case = _load(case_file)
     result = _run(lambda: statics(case))
     if not _deliver(result, result.warnings, plot, json_out, result.to_dict(profile=True)):
@@ -135,6 +191,8 @@ def modal_command(
 
     if theory is not None and theory not in ("euler-bernoulli", "timoshenko"):
         fail(f"--theory: {theory!r} — expected euler-bernoulli or timoshenko")
+    _check_outputs(_plot_out(plot))
+    _check_rpm(rpm)
     case = _load(case_file)
     result = _run(lambda: modal(case, rpm=rpm, all_lateral=all_lateral, theory=theory))
     if _deliver(result, result.warnings, plot, json_out):
@@ -156,6 +214,7 @@ def campbell_command(
     from ..analysis.campbell import campbell
     from ..report.tables import crossings_table
 
+    _check_outputs(_plot_out(plot))
     speeds = parse_range(rpm, "--rpm")
     case = _load(case_file)
     diagram = _run(lambda: campbell(case, speeds))
@@ -172,6 +231,7 @@ def hydraulics_command(case_file: CaseArg, json_out: JsonOpt = False, plot: Plot
     from ..hydraulics.profile import hydraulics
     from ..report.tables import hydraulics_tables
 
+    _check_outputs(_plot_out(plot))
     case = _load(case_file)
     result = _run(lambda: hydraulics(case))
     if _deliver(result, result.notes, plot, json_out):
@@ -196,6 +256,7 @@ def response_command(
     from ..analysis.response import harmonic_response
     from ..report.tables import peaks_table
 
+    _check_outputs(_plot_out(plot))
     speeds = parse_range(rpm, "--rpm")
     case = _load(case_file)
     result = _run(lambda: harmonic_response(case, speeds, probes=probe or None))
@@ -218,10 +279,10 @@ def simulate_command(
 
     from ..analysis.simulation import simulate
     from ..report.tables import simulation_table
+    from .outputs import SERIES_SUFFIXES
 
+    _check_outputs(("--out", out_file, SERIES_SUFFIXES), _plot_out(plot))
     case = _load(case_file)
-    if out_file.suffix.lower() not in (".csv", ".parquet"):
-        fail(f"--out: {out_file.name!r} — expected a .csv or .parquet file")
     with Progress(console=err, transient=True, disable=not sys.stderr.isatty()) as bar:
         task = bar.add_task("simulating", total=1.0)
         result = _run(lambda: simulate(case, progress=lambda f: bar.update(task, completed=f)))
@@ -242,6 +303,9 @@ def critical_speeds_command(
     depths: Annotated[str | None, typer.Option(help="Bit depths START:STOP:STEP, m.")] = None,
     workers: Annotated[int | None, typer.Option(help="Run on a local Dask cluster.")] = None,
     scheduler: Annotated[str | None, typer.Option(help="Address of a Dask scheduler.")] = None,
+    connect_timeout: Annotated[
+        float, typer.Option(help="Seconds to wait for the --scheduler (or a local cluster).")
+    ] = 10.0,
     csv: Annotated[
         Path | None, typer.Option("--csv", help="Write the table to a CSV file.")
     ] = None,
@@ -258,6 +322,7 @@ def critical_speeds_command(
         fail("--workers and --scheduler: give one of them")
     if workers is not None and workers < 1:
         fail(f"--workers: {workers} — expected at least 1")
+    _check_outputs(_csv_out(csv), _plot_out(plot))
     grid = parse_range(depths, "--depths") if depths is not None else None
     case = _load(case_file)
     with Progress(console=err, transient=True, disable=not sys.stderr.isatty()) as bar:
@@ -269,6 +334,7 @@ def critical_speeds_command(
                 workers=workers,
                 scheduler=scheduler,
                 progress=lambda f: bar.update(task, completed=f),
+                connect_timeout=connect_timeout,
             )
         )
     warn(table.warnings)
@@ -283,6 +349,8 @@ def critical_speeds_command(
         table.plot(plot)
     if json_out:
         _emit_json(table.to_dict())
+        if table.interrupted:
+            raise typer.Exit(130)
         return
     out.print(critical_speeds_table(table))
     for kind, where in table.unsafe_depths().items():
@@ -291,6 +359,8 @@ def critical_speeds_command(
     for target, label in ((csv, "table"), (plot, "plot")):
         if target is not None:
             out.print(f"{label} written to {target}")
+    if table.interrupted:
+        raise typer.Exit(130)  # the shell's code for Ctrl-C, after the rows done are written
 
 
 @app.command("study")
@@ -310,6 +380,8 @@ def study_command(
     """Parameter study: frequencies and critical speeds over a grid of case fields."""
     from ..study.vary import parameter_study as study
 
+    _check_outputs(_csv_out(csv), _plot_out(plot))
+    _check_rpm(rpm)
     case = _load(case_file)
     result = _run(lambda: study(case, vary, all_lateral=all_lateral, rpm=rpm))
     warn([f"{p['values']}: {p['error']}" for p in result.points if p["error"]])
@@ -375,6 +447,7 @@ def field_command(
 ) -> None:
     """Field analysis of a log: stick-slip, severity classes, formations, t-test, ROP fit, MSE;
     per section when the depth restarts."""
+    from ..case.loader import read_mapping
     from ..case.units import to_si
     from ..field_data.field_report import analyse_sections, sections_to_dict, write_reports
     from ..field_data.logs import read_log
@@ -444,6 +517,7 @@ def window_command(
 
     if margin is not None and not 0 < margin < 1:
         fail(f"--margin: {margin} — expected a fraction between 0 and 1")
+    _check_outputs(_plot_out(plot))
     case = _load(case_file)
     zone_values = _interval(zone, "--zone") if zone else None
     wobs = parse_range(wob, "--wob") if wob else None
@@ -490,6 +564,7 @@ def examples_list() -> None:
     """List the bundled example cases."""
     from rich.table import Table
 
+    from ..case.loader import load_case
     from ..examples import EXAMPLES, example_path
 
     table = Table(title="bundled examples")

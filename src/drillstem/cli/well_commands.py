@@ -8,7 +8,20 @@ from typing import Annotated
 import typer
 from rich.table import Table
 
-from .main import CaseArg, JsonOpt, PlotOpt, _deliver, _load, _run, app, fail, out, parse_range
+from .main import (
+    CaseArg,
+    JsonOpt,
+    PlotOpt,
+    _check_outputs,
+    _deliver,
+    _load,
+    _plot_out,
+    _run,
+    app,
+    fail,
+    out,
+    parse_range,
+)
 
 OPERATION_NAMES = ("trip_out", "trip_in", "rotating_off_bottom", "drilling")
 
@@ -43,6 +56,7 @@ def survey_command(case_file: CaseArg, json_out: JsonOpt = False, plot: PlotOpt 
     """The well path: stations with TVD, north, east and dogleg severity; section and plan."""
     from ..well.survey_io import path_or_vertical, trajectory
 
+    _check_outputs(_plot_out(plot))
     case = _load(case_file)
     path = _run(lambda: path_or_vertical(case))
     notes = []
@@ -137,6 +151,7 @@ def torque_drag_command(
         fail(f"--log-operation: {log_operation!r} — expected one of {', '.join(OPERATION_NAMES)}")
     if calibrate and log is None:
         fail("--calibrate needs --log (the measured hook loads and torques)")
+    _check_outputs(_plot_out(plot))
     case = _load(case_file)
     measured = _run(lambda: _read_measurements(log, map_file)) if log is not None else None
     if depths is None and measured is not None:

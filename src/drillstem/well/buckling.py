@@ -59,8 +59,12 @@ def mitchell_wall_force(ei, r, compression):
 
 
 def buckle_wavelength(ei, w, r, inclination):
-    """Wavelength of the sinusoidal buckle at the Dawson–Paslay load, m."""
-    return 2.0 * np.pi * (ei * r / (w * np.sin(inclination))) ** 0.25
+    """Wavelength of the sinusoidal buckle at the Dawson–Paslay load, m (inf without a lateral
+    weight)."""
+    lateral = w * np.sin(inclination)
+    if not lateral > 0:
+        return float("inf")
+    return 2.0 * np.pi * (ei * r / lateral) ** 0.25
 
 
 @dataclass(frozen=True)
