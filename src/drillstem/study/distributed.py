@@ -18,6 +18,7 @@ DEFAULT_CONNECT_TIMEOUT_S = 10.0
 TASK_RETRIES = 3
 #: most points in one task
 CHUNK_POINTS = 16
+_PINNED = False  # this process's BLAS pinned to one thread (set on a worker by its first task)
 
 
 def connect(workers: int | None, scheduler: str | None, threads: bool, timeout: float):
@@ -93,7 +94,10 @@ def pinned(function: Callable) -> Callable:
     """``function`` run with one BLAS thread (on a worker the setting simply stays)."""
 
     def run(*args):
-        set_blas_threads(1)
+        global _PINNED
+        if not _PINNED:  # once per worker process (it reads /proc/self/maps)
+            set_blas_threads(1)
+            _PINNED = True
         return function(*args)
 
     run.__name__ = run.__qualname__ = f"pinned_{function.__name__}"
