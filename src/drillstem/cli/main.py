@@ -51,9 +51,9 @@ def parse_range(text: str, name: str) -> np.ndarray:
         return np.array(parts)
     if len(parts) != 3 or parts[2] <= 0 or parts[1] < parts[0]:
         fail(f"{name}: {text!r} — expected START:STOP:STEP with STEP > 0 and STOP ≥ START")
-    start, stop, step = parts
-    n = int(np.floor((stop - start) / step + 1e-9)) + 1
-    return start + step * np.arange(n)
+    from ..report.analyses import grid
+
+    return grid(*parts)
 
 
 def _load(path: Path):
@@ -108,11 +108,12 @@ def check(case_file: CaseArg) -> None:
 def statics_command(case_file: CaseArg, json_out: JsonOpt = False, plot: PlotOpt = None) -> None:
     """Static state: effective axial force, neutral point, hook load, buckling."""
     from ..analysis.statics import statics
+    from ..report.analyses import analysis_json
     from ..report.tables import statics_table
 
     case = _load(case_file)
     result = _run(lambda: statics(case))
-    if not _deliver(result, result.warnings, plot, json_out, result.to_dict(profile=True)):
+    if not _deliver(result, result.warnings, plot, json_out, analysis_json("statics", result)):
         out.print(statics_table(result))
 
 
@@ -460,3 +461,6 @@ def examples_copy(
 
 def main() -> None:  # pragma: no cover - entry point
     app()
+
+
+from . import serve_report  # noqa: E402,F401  (registers report and serve on the app)

@@ -1,0 +1,77 @@
+"""``drillstem report`` and ``drillstem serve`` (heavy imports inside the commands)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from .main import CaseArg, _load, _run, app, fail, out, parse_range, warn
+
+
+@app.command("report")
+def report_command(
+    case_file: CaseArg,
+    output: Annotated[Path, typer.Option("-o", "--output", help="The HTML report to write.")],
+    pdf: Annotated[Path | None, typer.Option("--pdf", help="Also print it to this PDF.")] = None,
+    units: Annotated[str, typer.Option(help="Units shown: field or si.")] = "field",
+    campbell_rpm: Annotated[
+        str | None,
+        typer.Option("--campbell-rpm", help="Campbell speeds START:STOP:STEP (default 0:300:20)."),
+    ] = None,
+) -> None:
+    """One self-contained HTML report of a case: every analysis, warnings first, the case file
+    in an appendix."""
+    if units not in ("field", "si"):
+        fail(f"--units: {units!r} — expected field or si")
+    if output.suffix.lower() not in (".html", ".htm"):
+        fail(f"-o: {output.name!r} — expected an .html file")
+    if pdf is not None and pdf.suffix.lower() != ".pdf":
+        fail(f"--pdf: {pdf.name!r} — expected a .pdf file")
+    rpm = parse_range(campbell_rpm, "--campbell-rpm") if campbell_rpm else None
+    _load(case_file)  # a case that does not load: the loader's message, exit 2
+    from ..report.html import write_report
+
+    try:
+        written = _run(lambda: write_report(case_file, output, pdf, units, rpm))
+    except RuntimeError as exc:
+        fail(str(exc))
+    out.print(f"report written to {written}")
+    if pdf is not None:
+        out.print(f"PDF written to {pdf}")
+
+
+@app.command("serve")
+def serve_command(
+    host: Annotated[str, typer.Option(help="Address to bind (default: this machine only).")] = (
+        "127.0.0.1"
+    ),
+    port: Annotated[int, typer.Option(help="Port.")] = 8050,
+    scheduler: Annotated[
+        str | None, typer.Option(help="Run the jobs on this Dask scheduler.")
+    ] = None,
+    max_jobs: Annotated[int, typer.Option(help="Jobs running at once.")] = 2,
+    job_time_limit: Annotated[
+        float, typer.Option(help="Seconds a job may run before it is stopped.")
+    ] = 300.0,
+) -> None:
+    """The web page and its JSON API: build a case, check it, run analyses, download results."""
+    if max_jobs < 1:
+        fail(f"--max-jobs: {max_jobs} — expected at least 1")
+    if job_time_limit <= 0:
+        fail(f"--job-time-limit: {job_time_limit} — expected a positive number of seconds")
+    if not 0 < port < 65536:
+        fail(f"--port: {port} — expected 1 to 65535")
+    if host not in ("127.0.0.1", "localhost", "::1"):
+        warn([f"--host {host}: the page is reachable from other machines"])
+    import uvicorn
+
+    from ..web.app import create_app
+    from ..web.settings import Settings
+
+    settings = Settings(max_jobs=max_jobs, job_time_limit_s=job_time_limit, scheduler=scheduler)
+    application = create_app(settings)
+    shown = f"[{host}]" if ":" in host else host
+    out.print(f"drillstem serve: open http://{shown}:{port}/  (Ctrl+C to stop)")
+    uvicorn.run(application, host=host, port=port, log_level="warning")

@@ -1,0 +1,440 @@
+"""Interactive figures (plotly.js figure specifications as plain dicts) of the analysis results,
+for the HTML report and the web page. Values are the results' own; only the display unit of
+depths and forces changes."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .units import SI, Units
+
+COLOURS = {"axial": "#2ca02c", "torsional": "#d62728", "lateral": "#1f77b4"}
+MAX_POINTS = 4000  # longer series are thinned for display (every k-th sample)
+
+
+def _floats(values) -> list[float | None]:
+    """JSON-safe list: NaN and inf become None (plotly leaves a gap)."""
+    array = np.asarray(values, dtype=float)
+    return [float(v) if np.isfinite(v) else None for v in array]
+
+
+def _layout(title: str, x: str, y: str, depth_axis: bool = False, **extra) -> dict:
+    layout = {
+        "title": {"text": title, "font": {"size": 14}},
+        "xaxis": {"title": {"text": x}, "zeroline": True},
+        "yaxis": {"title": {"text": y}},
+        "margin": {"l": 60, "r": 20, "t": 40, "b": 50},
+        "legend": {"font": {"size": 10}},
+        "height": 460,
+    }
+    if depth_axis:
+        layout["yaxis"]["autorange"] = "reversed"
+    layout.update(extra)
+    return layout
+
+
+def _hline(y: float, colour: str, dash: str = "dash", xref: str = "paper", yref: str = "y") -> dict:
+    return {
+        "type": "line",
+        "xref": xref,
+        "x0": 0,
+        "x1": 1,
+        "yref": yref,
+        "y0": y,
+        "y1": y,
+        "line": {"color": colour, "dash": dash, "width": 1},
+    }
+
+
+def statics_figure(result, stabilizer_depths: list[float], u: Units = SI) -> dict:
+    """Effective axial force against depth; neutral point, top of BHA, stabilizers, the buckled
+    span shaded."""
+    d = u.length[0]
+    f = u.force[0]
+    data = [
+        {
+            "type": "scatter",
+            "mode": "lines",
+            "name": "effective axial force",
+            "x": _floats(result.axial_force_n / f),
+            "y": _floats(result.depth_m / d),
+            "line": {"color": "#1f77b4"},
+        }
+    ]
+    shapes = []
+    annotations = []
+    if result.neutral_point_depth_m is not None:
+        shapes.append(_hline(result.neutral_point_depth_m / d, "#ff7f0e"))
+        annotations.append(_note(result.neutral_point_depth_m / d, "neutral point"))
+    if result.bha_top_depth_m > 0:
+        shapes.append(_hline(result.bha_top_depth_m / d, "#2ca02c", "dot"))
+        annotations.append(_note(result.bha_top_depth_m / d, "top of BHA"))
+    for depth in stabilizer_depths:
+        shapes.append(_hline(depth / d, "#7f7f7f", "dashdot"))
+    if result.buckled_span is not None:
+        top, bottom = result.buckled_span
+        shapes.append(
+            {
+                "type": "rect",
+                "xref": "paper",
+                "x0": 0,
+                "x1": 1,
+                "y0": top / d,
+                "y1": bottom / d,
+                "fillcolor": "rgba(214,39,40,0.15)",
+                "line": {"width": 0},
+            }
+        )
+        annotations.append(_note(top / d, "buckled span"))
+    title = f"{result.case_name}: WOB {u.show('force', result.wob_n, 1)}"
+    if result.buckled:
+        title += " — BUCKLED"
+    layout = _layout(
+        title,
+        f"axial force, {u.label('force')} (tension > 0)",
+        f"depth, {u.label('length')}",
+        depth_axis=True,
+        shapes=shapes,
+        annotations=annotations,
+    )
+    return {"data": data, "layout": layout}
+
+
+def _note(y: float, text: str) -> dict:
+    return {
+        "xref": "paper",
+        "x": 1,
+        "xanchor": "right",
+        "y": y,
+        "text": text,
+        "showarrow": False,
+        "font": {"size": 10},
+        "yanchor": "bottom",
+    }
+
+
+def _mode_amplitude(mode) -> np.ndarray:
+    """The plotted amplitude (real part, normalised) of a mode shape, as the matplotlib plot."""
+    if mode.type == "lateral":
+        v, w = mode.shape[:, 1], mode.shape[:, 3]
+        return (v if np.abs(v).max() >= np.abs(w).max() else w).real
+    return mode.shape[:, 0 if mode.type == "axial" else 5].real
+
+
+def modes_figure(result, stabilizer_depths: list[float], u: Units = SI, count: int = 4) -> dict:
+    """Mode shapes against depth, one panel per mode type, stabilizers marked."""
+    kinds = [k for k in ("axial", "torsional", "lateral") if result.of_type(k)] or ["axial"]
+    d = u.length[0]
+    data = []
+    layout = _layout(
+        f"{result.case_name}: mode shapes ({result.theory}, {result.rpm:.1f} rpm)", "", ""
+    )
+    layout["height"] = 520
+    shapes = []
+    width = 1.0 / len(kinds)
+    for i, kind in enumerate(kinds):
+        axis = "" if i == 0 else str(i + 1)
+        modes = result.of_type(kind)
+        if kind == "lateral":
+            modes = [m for m in modes if m.scope == "bha"] or modes
+            modes = [m for m in modes if m.whirl != "backward"] or modes
+        for mode in modes[:count]:
+            label = f"{kind} {mode.frequency_hz:.3g} Hz"
+            if mode.whirl and mode.whirl != "planar":
+                label += f" {mode.whirl}"
+            data.append(
+                {
+                    "type": "scatter",
+                    "mode": "lines",
+                    "name": label,
+                    "x": _floats(_mode_amplitude(mode)),
+                    "y": _floats(mode.depth_m / d),
+                    "xaxis": f"x{axis}",
+                    "yaxis": f"y{axis}",
+                }
+            )
+        layout[f"xaxis{axis}"] = {
+            "domain": [i * width + 0.04, (i + 1) * width - 0.02],
+            "title": {"text": f"{kind}, normalised"},
+            "anchor": f"y{axis}",
+        }
+        layout[f"yaxis{axis}"] = {
+            "autorange": "reversed",
+            "anchor": f"x{axis}",
+            "title": {"text": f"depth, {u.label('length')}" if i == 0 else ""},
+        }
+        top = min((float(m.depth_m.min()) for m in modes[:count]), default=0.0)
+        for depth in stabilizer_depths:
+            if depth >= top:
+                shapes.append(
+                    {
+                        "type": "line",
+                        "xref": f"x{axis} domain",
+                        "x0": 0,
+                        "x1": 1,
+                        "yref": f"y{axis}",
+                        "y0": depth / d,
+                        "y1": depth / d,
+                        "line": {"color": "#7f7f7f", "dash": "dashdot", "width": 1},
+                    }
+                )
+    layout["shapes"] = shapes
+    if shapes:
+        layout["title"]["text"] += " — dash-dot lines: stabilizers"
+    return {"data": data, "layout": layout}
+
+
+def campbell_figure(diagram) -> dict:
+    """Frequencies against rpm, the order lines and the crossings (critical speeds)."""
+    rpm = np.asarray(diagram.rpm, dtype=float)
+    dashes = {"forward": "solid", "backward": "dash", "planar": "dashdot", None: "solid"}
+    data = []
+    seen = set()
+    for branch in diagram.branches:
+        label = f"{branch.type} {branch.whirl or ''}".strip()
+        data.append(
+            {
+                "type": "scatter",
+                "mode": "lines",
+                "name": label,
+                "legendgroup": label,
+                "showlegend": label not in seen,
+                "x": _floats(rpm),
+                "y": _floats(branch.frequency_hz),
+                "line": {"color": COLOURS[branch.type], "dash": dashes.get(branch.whirl)},
+            }
+        )
+        seen.add(label)
+    finite = [
+        np.nanmax(b.frequency_hz) for b in diagram.branches if np.any(np.isfinite(b.frequency_hz))
+    ]
+    top = (max(finite) if finite else 1.0) * 1.1
+    for order in diagram.orders:
+        data.append(
+            {
+                "type": "scatter",
+                "mode": "lines",
+                "name": f"{order:g}× rpm",
+                "x": _floats(rpm),
+                "y": _floats(order * rpm / 60),
+                "line": {"color": "#555", "dash": "dot", "width": 1},
+            }
+        )
+    if diagram.crossings:
+        data.append(
+            {
+                "type": "scatter",
+                "mode": "markers",
+                "name": "crossings",
+                "x": [c["rpm"] for c in diagram.crossings],
+                "y": [c["frequency_hz"] for c in diagram.crossings],
+                "text": [
+                    f"{c['type']} {c['whirl'] or ''} order {c['order']:g}"
+                    for c in diagram.crossings
+                ],
+                "marker": {"color": "#ff7f0e", "size": 8},
+            }
+        )
+    layout = _layout(
+        f"Campbell diagram — {diagram.case_name}", "rotary speed, rpm", "frequency, Hz"
+    )
+    layout["yaxis"]["range"] = [0, top]
+    return {"data": data, "layout": layout}
+
+
+def critical_speeds_figure(table, u: Units = SI) -> dict:
+    """Critical rpm against bit depth with the ± margin bands (unsafe), and the applied rpm."""
+    d = u.length[0]
+    rows = [r for r in table.rows if r["modes"]]
+    applied = max((r["rpm"] for r in table.rows), default=100.0)
+    limit = max(300.0, 2.0 * applied)
+    depths = np.array([r["depth_m"] for r in rows], dtype=float) / d
+    data = []
+    for kind in table.mode_types:
+        counts = [sum(1 for m in r["modes"] if m["type"] == kind) for r in rows]
+        for k in range(max(counts, default=0)):
+            series = []
+            for r in rows:
+                modes = [m for m in r["modes"] if m["type"] == kind]
+                crit = modes[k]["critical_rpm"] if k < len(modes) else []
+                series.append(crit[0] if crit else np.nan)
+            series = np.array(series, dtype=float)
+            if np.all(np.isnan(series)) or np.nanmin(series) > limit:
+                continue
+            band_x = list(series * (1 - table.margin)) + list(series * (1 + table.margin))[::-1]
+            data.append(
+                {
+                    "type": "scatter",
+                    "mode": "lines",
+                    "fill": "toself",
+                    "fillcolor": _rgba(COLOURS[kind], 0.15),
+                    "line": {"width": 0},
+                    "name": f"{kind} unsafe band (±{100 * table.margin:.0f} %)",
+                    "legendgroup": f"{kind}-band",
+                    "showlegend": k == 0,
+                    "hoverinfo": "skip",
+                    "x": _floats(band_x),
+                    "y": _floats(list(depths) + list(depths)[::-1]),
+                }
+            )
+            data.append(
+                {
+                    "type": "scatter",
+                    "mode": "lines+markers",
+                    "name": f"{kind} critical rpm",
+                    "legendgroup": kind,
+                    "showlegend": k == 0,
+                    "x": _floats(series),
+                    "y": _floats(depths),
+                    "line": {"color": COLOURS[kind]},
+                    "marker": {"size": 5},
+                }
+            )
+    data.append(
+        {
+            "type": "scatter",
+            "mode": "lines+markers",
+            "name": "applied rpm",
+            "x": [r["rpm"] for r in table.rows],
+            "y": [r["depth_m"] / d for r in table.rows],
+            "line": {"color": "black", "width": 3},
+        }
+    )
+    unsafe = [r for r in table.rows if r["unsafe"]]
+    if unsafe:
+        data.append(
+            {
+                "type": "scatter",
+                "mode": "markers",
+                "name": "unsafe",
+                "x": [r["rpm"] for r in unsafe],
+                "y": [r["depth_m"] / d for r in unsafe],
+                "marker": {"color": "red", "symbol": "x", "size": 11},
+            }
+        )
+    layout = _layout(
+        f"{table.case_name}: critical speeds against bit depth",
+        "rotary speed, rpm",
+        f"bit depth, {u.label('length')}",
+        depth_axis=True,
+    )
+    layout["xaxis"]["range"] = [0, limit]
+    return {"data": data, "layout": layout}
+
+
+def _rgba(hex_colour: str, alpha: float) -> str:
+    r, g, b = (int(hex_colour[i : i + 2], 16) for i in (1, 3, 5))
+    return f"rgba({r},{g},{b},{alpha})"
+
+
+def hydraulics_figure(result, u: Units = SI) -> dict:
+    """Pressure inside the string and in the annulus against depth."""
+    depth = np.linspace(0.0, result.depth_m, 200)
+    p = u.pressure[0]
+    d = u.length[0]
+    data = [
+        {
+            "type": "scatter",
+            "mode": "lines",
+            "name": name,
+            "x": _floats(values / p),
+            "y": _floats(depth / d),
+        }
+        for name, values in (
+            ("inside the string", result.inside_pressure(depth)),
+            ("annulus", result.outside_pressure(depth)),
+        )
+    ]
+    layout = _layout(
+        f"{result.case_name}: pressures (pump {u.show('pressure', result.pump_pressure_pa, 0)})",
+        f"pressure, {u.label('pressure')} (gauge)",
+        f"depth, {u.label('length')}",
+        depth_axis=True,
+    )
+    return {"data": data, "layout": layout}
+
+
+def window_figure(result) -> dict:
+    """Predicted ROP over WOB × RPM, the unsafe cells hatched out (shown blank)."""
+    rop = np.where(result.unsafe, np.nan, result.rop_m_s * 3600.0)
+    data = [
+        {
+            "type": "heatmap",
+            "x": _floats(result.rpm),
+            "y": _floats(result.wob_n / 1e3),
+            "z": [_floats(row) for row in np.atleast_2d(rop)],
+            "colorbar": {"title": {"text": "ROP m/h"}},
+            "name": "ROP (safe cells)",
+        }
+    ]
+    if result.best:
+        data.append(
+            {
+                "type": "scatter",
+                "mode": "markers",
+                "name": "best",
+                "x": [result.best.get("rpm")],
+                "y": [(result.best.get("wob_n") or 0) / 1e3],
+                "marker": {
+                    "color": "white",
+                    "size": 12,
+                    "symbol": "star",
+                    "line": {"color": "black", "width": 1},
+                },
+            }
+        )
+    layout = _layout(
+        f"{result.case_name}: operating window (blank: unsafe)", "rotary speed, rpm", "WOB, kN"
+    )
+    return {"data": data, "layout": layout}
+
+
+def simulation_figure(result) -> dict:
+    """Lateral acceleration and rotary speed against time at each probe (two panels)."""
+    step = max(1, len(result.t) // MAX_POINTS)
+    t = _floats(result.t[::step])
+    data = []
+    for probe in result.probes:
+        tag = f"{probe.depth_m:.0f} m"
+        data.append(
+            {
+                "type": "scatter",
+                "mode": "lines",
+                "name": f"lateral g, {tag}",
+                "x": t,
+                "y": _floats(probe.lateral_g[::step]),
+            }
+        )
+        data.append(
+            {
+                "type": "scatter",
+                "mode": "lines",
+                "name": f"rpm, {tag}",
+                "x": t,
+                "y": _floats(probe.rpm[::step]),
+                "xaxis": "x2",
+                "yaxis": "y2",
+            }
+        )
+    layout = _layout(f"{result.case_name}: time run ({result.method})", "", "")
+    layout["xaxis"] = {"domain": [0, 0.46], "title": {"text": "time, s"}}
+    layout["yaxis"] = {"title": {"text": "lateral acceleration, g"}}
+    layout["xaxis2"] = {"domain": [0.54, 1], "title": {"text": "time, s"}, "anchor": "y2"}
+    layout["yaxis2"] = {"title": {"text": "rotary speed, rpm"}, "anchor": "x2"}
+    return {"data": data, "layout": layout}
+
+
+def figure(name: str, result, case=None, u: Units = SI) -> dict | None:
+    """The figure of analysis ``name`` (None where it has none)."""
+    stabilizers = case.stabilizer_depths() if case is not None else []
+    builders = {
+        "statics": lambda: statics_figure(result, stabilizers, u),
+        "modal": lambda: modes_figure(result, stabilizers, u),
+        "campbell": lambda: campbell_figure(result),
+        "critical-speeds": lambda: critical_speeds_figure(result, u),
+        "hydraulics": lambda: hydraulics_figure(result, u),
+        "window": lambda: window_figure(result),
+        "simulate": lambda: simulation_figure(result),
+    }
+    build = builders.get(name)
+    return None if build is None else build()

@@ -1,0 +1,410 @@
+"""The sections of the case report, in order, each built from an analysis outcome.
+
+A section is a plain dict the template renders: ``id``, ``title``, ``tables`` (title, columns,
+rows of text), ``figure`` (plotly spec or None), ``image`` (static PNG fallback, base64 or None),
+``notes`` and ``reason`` (why it was not computed, or None).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from ..case.model import Case
+from .analyses import Outcome
+from .figures import figure
+from .tables import string_rows
+from .units import Units
+
+
+def section(id: str, title: str, **fields) -> dict:
+    out = {"id": id, "title": title, "tables": [], "figure": None, "image": None}
+    out.update({"notes": [], "reason": None})
+    out.update(fields)
+    return out
+
+
+def table(title: str, columns: list[str], rows: list[list]) -> dict:
+    return {"title": title, "columns": columns, "rows": [[str(c) for c in r] for r in rows]}
+
+
+def summary_section(case: Case, u: Units) -> dict:
+    """The string from top to bit, stabilizers, bit, fluid and operating point."""
+    rows = string_rows(case)
+    string = table(
+        "string, top to bit",
+        [
+            "#",
+            "component",
+            f"length {u.label('length')}",
+            f"OD {u.label('diameter')}",
+            f"ID {u.label('diameter')}",
+            f"top {u.label('length')}",
+            f"bottom {u.label('length')}",
+            f"weight in air {u.label('force')}",
+            f"buoyed weight {u.label('force')}",
+        ],
+        [
+            [
+                i,
+                r["kind"].replace("_", " "),
+                f"{u.number('length', r['length_m']):.2f}",
+                f"{u.number('diameter', r['od_m']):.3f}",
+                f"{u.number('diameter', r['id_m']):.3f}",
+                f"{u.number('length', r['top_m']):.2f}",
+                f"{u.number('length', r['bottom_m']):.2f}",
+                f"{u.number('force', r['weight_air_n']):.1f}",
+                f"{u.number('force', r['weight_buoyed_n']):.1f}",
+            ]
+            for i, r in enumerate(rows)
+        ]
+        + [
+            [
+                "",
+                "total",
+                f"{u.number('length', case.total_length):.2f}",
+                "",
+                "",
+                "",
+                "",
+                f"{u.number('force', sum(r['weight_air_n'] for r in rows)):.1f}",
+                f"{u.number('force', sum(r['weight_buoyed_n'] for r in rows)):.1f}",
+            ]
+        ],
+    )
+    hole = case.wellbore.diameter or case.bit.diameter
+    gauge = "full gauge" if hole is None else f"full gauge, {u.show('diameter', hole, 3)}"
+    stabilizers = table(
+        "stabilizers",
+        ["#", "name", f"depth {u.label('length')}", f"above the bit {u.label('length')}", "gauge"],
+        [
+            [
+                i,
+                s.name or "",
+                f"{u.number('length', depth):.2f}",
+                f"{u.number('length', case.total_length - depth):.2f}",
+                gauge,
+            ]
+            for i, (s, depth) in enumerate(
+                zip(case.stabilizers, case.stabilizer_depths(), strict=True)
+            )
+        ],
+    )
+    fluid = case.fluid
+    if fluid.total_flow_area is not None:
+        nozzles = f"TFA {fluid.total_flow_area / 0.0254**2:.4f} in²"
+    elif fluid.bit_nozzles:
+        nozzles = " × ".join(f"{n:g}" for n in fluid.bit_nozzles) + " /32 in"
+    else:
+        nozzles = "—"
+    point = table(
+        "bit, fluid and operating point",
+        ["quantity", "value"],
+        [
+            ["bit", f"{case.bit.type}, {u.show('diameter', case.bit.diameter, 3)}"],
+            ["hole", u.show("diameter", case.wellbore.diameter, 3)],
+            ["fluid model", fluid.resolved_model],
+            ["fluid density", u.show("density", fluid.density or None, 2)],
+            ["flow rate", u.show("flow", fluid.flow_rate, 0)],
+            ["bit nozzles", nozzles],
+            ["WOB", u.show("force", case.operation.wob, 1)],
+            ["rotary speed", f"{case.operation.rpm:g} rpm"],
+            ["BHA length", u.show("length", case.total_length - case.bha_top_depth, 2)],
+        ],
+    )
+    tables = [string, point] + ([stabilizers] if case.stabilizers else [])
+    notes = [case.description.strip()] if case.description.strip() else []
+    return section("summary", "Case summary", tables=tables, notes=notes)
+
+
+def survey_section(case: Case, u: Units) -> dict | None:
+    """Survey and torque and drag: shown only when the case has a survey.
+
+    Hook for the ``well`` package: until it fills this section, a case with a survey gets a
+    section saying that the survey is not yet analysed; a case without one gets no section.
+    """
+    survey = getattr(case, "survey", None)
+    if survey is None:
+        return None
+    builder = SURVEY_BUILDER
+    if builder is None:
+        return section(
+            "survey",
+            "Survey and torque and drag",
+            reason="this version of drillstem does not analyse the survey yet",
+        )
+    return builder(case, u)
+
+
+#: set by the well package: ``(case, units) -> section dict``
+SURVEY_BUILDER: Callable[[Case, Units], dict] | None = None
+
+
+def _failed(id: str, title: str, outcome: Outcome) -> dict:
+    return section(id, title, reason=outcome.reason)
+
+
+def statics_section(outcome: Outcome, case: Case, u: Units) -> dict:
+    if not outcome.ok:
+        return _failed("statics", "Statics", outcome)
+    r = outcome.result
+    span = r.buckled_span
+    quantities = table(
+        f"static state at WOB {u.show('force', r.wob_n, 1)}",
+        ["quantity", "value"],
+        [
+            ["hook load", u.show("force", r.hook_load_n, 1)],
+            ["true tension, top joint", u.show("force", r.true_tension_top_n, 1)],
+            ["axial force at top", u.show("force", r.axial_force_top_n, 1)],
+            ["axial force at bit", u.show("force", r.axial_force_bit_n, 1)],
+            ["neutral point", u.show("length", r.neutral_point_depth_m, 1)],
+            ["buckled", "YES" if r.buckled else "no"],
+            [
+                "buckled span",
+                "—"
+                if span is None
+                else f"{u.show('length', span[0], 1)} – {u.show('length', span[1], 1)}",
+            ],
+            [
+                "buckling WOB",
+                "none up to the buoyed weight"
+                if r.buckling_wob_n is None
+                else u.show("force", r.buckling_wob_n, 1),
+            ],
+        ],
+    )
+    contacts = [
+        [f"stabilizer {i}", u.show("length", d, 2), u.show("length", case.total_length - d, 2)]
+        for i, d in enumerate(case.stabilizer_depths())
+    ]
+    contacts.append(["bit", u.show("length", case.total_length, 2), u.show("length", 0.0, 2)])
+    contact = table(
+        "contact points of the lateral model (stabilizers and bit, pinned)",
+        ["where", "depth", "above the bit"],
+        contacts,
+    )
+    return section(
+        "statics",
+        "Statics",
+        tables=[quantities, contact],
+        figure=figure("statics", r, case, u),
+    )
+
+
+def modes_section(outcome: Outcome, case: Case, u: Units) -> dict:
+    if not outcome.ok:
+        return _failed("modes", "Modes", outcome)
+    r = outcome.result
+    rows = [
+        [
+            m.index,
+            m.type,
+            m.scope,
+            f"{m.frequency_hz:.4f}",
+            ", ".join(f"{c:.1f}" for c in m.critical_rpm) or "—",
+            f"{m.damping_ratio:.4f}",
+            m.whirl or "—",
+            "yes" if m.stable else "NO",
+            f"{m.bha_energy_share:.2f}",
+            u.show("length", m.peak_depth_m, 1),
+        ]
+        for m in r.modes
+    ]
+    columns = ["#", "type", "scope", "f Hz", "critical rpm", "ζ", "whirl", "stable", "BHA share"]
+    modes = table(f"modes ({r.theory}, {r.rpm:g} rpm)", columns + ["peak depth"], rows)
+    return section("modes", "Modes", tables=[modes], figure=figure("modal", r, case, u))
+
+
+def campbell_section(outcome: Outcome, case: Case, u: Units) -> dict:
+    if not outcome.ok:
+        return _failed("campbell", "Campbell diagram", outcome)
+    d = outcome.result
+    crossings = table(
+        "crossings with the excitation orders (critical speeds)",
+        ["type", "whirl", "order", "rpm", "f Hz"],
+        [
+            [
+                c["type"],
+                c["whirl"] or "—",
+                f"{c['order']:g}",
+                f"{c['rpm']:.1f}",
+                f"{c['frequency_hz']:.4f}",
+            ]
+            for c in d.crossings
+        ],
+    )
+    return section(
+        "campbell",
+        "Campbell diagram",
+        tables=[crossings],
+        figure=figure("campbell", d, case, u),
+        notes=[f"rotary speeds {d.rpm[0]:g} to {d.rpm[-1]:g} rpm, {len(d.rpm)} points"],
+    )
+
+
+def critical_speeds_section(outcome: Outcome, case: Case, u: Units) -> dict:
+    title = "Critical speeds along the well"
+    if not outcome.ok:
+        return _failed("critical-speeds", title, outcome)
+    t = outcome.result
+    rows = []
+    for r in t.rows:
+        cells = []
+        for kind in ("axial", "torsional", "lateral"):
+            crit = sorted(
+                {round(c, 1) for m in r["modes"] if m["type"] == kind for c in m["critical_rpm"]}
+            )
+            cells.append(", ".join(f"{c:g}" for c in crit[:4]) or "—")
+        unsafe = ", ".join(f"{x['type']} {x['critical_rpm']:.0f}" for x in r["unsafe"])
+        rows.append(
+            [
+                u.show("length", r["depth_m"], 0),
+                u.show("force", r["wob_n"], 1),
+                f"{r['rpm']:.0f}",
+                *cells,
+                unsafe or (r["error"] or "safe"),
+            ]
+        )
+    depths = table(
+        f"critical rpm against bit depth (unsafe: applied rpm within ±{100 * t.margin:.0f} %)",
+        [
+            "bit depth",
+            "WOB",
+            "rpm",
+            "axial crit. rpm",
+            "torsional crit. rpm",
+            "lateral crit. rpm",
+            "unsafe",
+        ],
+        rows,
+    )
+    notes = []
+    for kind, where in t.unsafe_depths().items():
+        shown = ", ".join(u.show("length", d, 0) for d in where) or "none"
+        notes.append(f"unsafe depths ({kind}): {shown}")
+    return section(
+        "critical-speeds",
+        title,
+        tables=[depths],
+        notes=notes,
+        figure=figure("critical-speeds", t, case, u),
+    )
+
+
+def hydraulics_section(outcome: Outcome, case: Case, u: Units) -> dict:
+    if not outcome.ok:
+        return _failed("hydraulics", "Hydraulics", outcome)
+    h = outcome.result
+    sections = table(
+        f"pressure losses at {u.show('flow', h.flow_rate, 0)}, "
+        f"{u.show('density', h.density, 2)} ({h.rheology.model}, {h.law} law)",
+        ["where", "top", "bottom", "V m/s", "Re", "regime", "loss"],
+        [
+            [
+                s.where,
+                u.show("length", s.top_m, 1),
+                u.show("length", s.bottom_m, 1),
+                f"{s.flow.velocity_m_s:.3f}",
+                f"{s.flow.reynolds:.0f}",
+                s.flow.regime,
+                u.show("pressure", s.pressure_loss_pa, 1),
+            ]
+            for s in h.string + h.annulus
+        ],
+    )
+    ecd = float(h.ecd(h.depth_m))
+    totals = table(
+        "totals",
+        ["quantity", "value"],
+        [
+            ["string losses", u.show("pressure", h.string_loss_pa, 1)],
+            ["annulus losses", u.show("pressure", h.annulus_loss_pa, 1)],
+            ["bit pressure drop", u.show("pressure", h.bit.pressure_drop_pa, 1)],
+            ["surface losses", u.show("pressure", h.surface_loss_pa, 1)],
+            ["pump pressure", u.show("pressure", h.pump_pressure_pa, 1)],
+            ["nozzle velocity", f"{h.bit.nozzle_velocity_m_s:.1f} m/s"],
+            ["hydraulic power at the bit", f"{h.bit.hydraulic_power_w / 1e3:.1f} kW"],
+            ["ECD at the bit", u.show("density", ecd, 2)],
+        ],
+    )
+    return section(
+        "hydraulics",
+        "Hydraulics",
+        tables=[sections, totals],
+        figure=figure("hydraulics", h, case, u),
+    )
+
+
+def window_section(outcome: Outcome, case: Case, u: Units) -> dict | None:
+    if case.window is None:
+        return None
+    if not outcome.ok:
+        return _failed("window", "Operating window", outcome)
+    w = outcome.result
+    d = w.to_dict()
+    rows = []
+    for label, point in (("best safe point", d["best"]), ("drilled average", d["drilled_average"])):
+        if point:
+            rows.append(
+                [
+                    label,
+                    u.show("force", point["wob_n"], 1),
+                    f"{point['rpm']:.0f}",
+                    u.show("rop", point["rop_m_per_h"] / 3600, 1),
+                ]
+            )
+    points = table(
+        f"zone {u.show('length', w.zone[0], 0)} – {u.show('length', w.zone[1], 0)}",
+        ["point", "WOB", "rpm", "ROP"],
+        rows,
+    )
+    notes = []
+    if d.get("predicted_gain") is not None:
+        notes.append(f"predicted ROP gain over the drilled average: ×{d['predicted_gain']:.2f}")
+    if w.buckling_wob_n is not None:
+        notes.append(f"buckling WOB {u.show('force', w.buckling_wob_n, 1)}")
+    return section(
+        "window",
+        "Operating window",
+        tables=[points],
+        notes=notes,
+        figure=figure("window", w, case, u),
+    )
+
+
+def simulation_section(outcome: Outcome, case: Case, u: Units) -> dict | None:
+    if case.simulation is None:
+        return None
+    if not outcome.ok:
+        return _failed("simulation", "Time run", outcome)
+    s = outcome.result
+    d = s.to_dict()
+    probes = table(
+        f"{d['method']}, Δt {d['dt_s']:.3g} s, {d['steps']} steps; "
+        f"summary from {s.summary_start_s:g} s",
+        [
+            "probe depth",
+            "lateral RMS g",
+            "class",
+            "lateral peak g",
+            "class",
+            "rpm min",
+            "rpm max",
+            "stick-slip",
+            "class",
+        ],
+        [
+            [
+                u.show("length", p["depth_m"], 1),
+                f"{p['lateral_rms_g']:.3f}",
+                p["lateral_rms_class"],
+                f"{p['lateral_peak_g']:.3f}",
+                p["lateral_peak_class"],
+                f"{p['rpm_min']:.1f}",
+                f"{p['rpm_max']:.1f}",
+                f"{p['stick_slip']:.2f}",
+                p["stick_slip_class"],
+            ]
+            for p in d["probes"]
+        ],
+    )
+    return section("simulation", "Time run", tables=[probes], figure=figure("simulate", s, case, u))

@@ -1,0 +1,1 @@
+"""The web page and JSON API of drillstem (``drillstem serve``): FastAPI, run with uvicorn."""

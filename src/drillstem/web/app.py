@@ -1,0 +1,252 @@
+"""The FastAPI application: the page, its assets, and the JSON API under ``/api/``."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import tempfile
+from contextlib import asynccontextmanager
+from pathlib import Path
+from typing import Any, Literal
+
+from fastapi import FastAPI, HTTPException, Query, Request
+from fastapi.responses import FileResponse, HTMLResponse, JSONResponse
+from fastapi.staticfiles import StaticFiles
+from pydantic import BaseModel, ConfigDict, Field
+
+from ..case.errors import CaseError
+from ..examples import EXAMPLES
+from ..report.analyses import ANALYSES, OPTIONS, check_options
+from . import casework
+from .jobs import BusyError, JobManager
+from .limits import BodyLimit
+from .settings import Settings
+
+STATIC = Path(__file__).parent / "static"
+JOB_KINDS = {**ANALYSES, "report": "the HTML report of the case (every analysis)"}
+SECURITY_HEADERS = {
+    "x-content-type-options": "nosniff",
+    "x-frame-options": "DENY",
+    "referrer-policy": "no-referrer",
+    "content-security-policy": (
+        "default-src 'self'; script-src 'self'; style-src 'self' 'unsafe-inline'; "
+        "img-src 'self' data: blob:; connect-src 'self'; frame-ancestors 'none'"
+    ),
+}
+
+
+class JobRequest(BaseModel):
+    """``POST /api/jobs``: an analysis of a case given as content (never as a server path)."""
+
+    model_config = ConfigDict(extra="forbid")
+    analysis: str = Field(description=f"one of {', '.join(JOB_KINDS)}")
+    case: str = Field(description="the case file's content (YAML, TOML or JSON)")
+    format: Literal["yaml", "toml", "json"] | None = None
+    example: str | None = Field(None, description="bundled example whose logs go with the case")
+    options: dict[str, Any] = {}
+    units: Literal["si", "field"] = "si"
+
+
+def _case_error(exc: CaseError, status: int = 422) -> JSONResponse:
+    errors = [casework.split_message(m) for m in exc.messages]
+    return JSONResponse({"detail": "; ".join(exc.messages), "errors": errors}, status)
+
+
+def create_app(settings: Settings | None = None) -> FastAPI:
+    """The application with its own job folder (a fresh temporary folder, removed at exit)."""
+    settings = settings or Settings()
+    root = Path(tempfile.mkdtemp(prefix="drillstem-serve-"))
+    manager = JobManager(settings, root)
+
+    @asynccontextmanager
+    async def lifespan(_app):
+        yield
+        manager.close()
+        shutil.rmtree(root, ignore_errors=True)
+
+    app = FastAPI(
+        title="drillstem",
+        summary="Drill-string vibration analysis: build a case, check it, run analyses.",
+        lifespan=lifespan,
+    )
+    app.state.settings = settings
+    app.state.jobs = manager
+
+    @app.middleware("http")
+    async def security_headers(request: Request, call_next):
+        response = await call_next(request)
+        for key, value in SECURITY_HEADERS.items():
+            response.headers.setdefault(key, value)
+        return response
+
+    app.add_middleware(BodyLimit, max_bytes=settings.max_body_bytes)
+    app.mount("/static", StaticFiles(directory=STATIC), name="static")
+
+    @app.get("/", response_class=HTMLResponse, include_in_schema=False)
+    def page() -> HTMLResponse:
+        return HTMLResponse((STATIC / "index.html").read_text(encoding="utf-8"))
+
+    @app.get("/vendor/plotly.min.js", include_in_schema=False)
+    def plotly_bundle() -> FileResponse:
+        import importlib.util
+
+        spec = importlib.util.find_spec("plotly")
+        bundle = Path(spec.submodule_search_locations[0]) / "package_data" / "plotly.min.js"
+        headers = {"cache-control": "public, max-age=86400"}
+        return FileResponse(bundle, media_type="text/javascript", headers=headers)
+
+    listed: list[dict] = []
+
+    @app.get("/api/examples")
+    def list_examples() -> list[dict]:
+        """The bundled example cases: name, file, case name, description."""
+        if not listed:
+            from ..case.loader import load_case
+            from ..examples import example_path
+
+            for name, file in EXAMPLES.items():
+                case = load_case(example_path(name))
+                listed.append(
+                    {"name": name, "file": file, "case": case.name, "description": case.description}
+                )
+        return listed
+
+    @app.get("/api/component-kinds")
+    def component_kinds() -> list[str]:
+        """The kinds a string component may have (the page's table offers these)."""
+        from typing import get_args
+
+        from ..case.model import ComponentKind
+
+        return list(get_args(ComponentKind))
+
+    @app.get("/api/examples/{name}")
+    def get_example(name: str) -> dict:
+        """One bundled example by name (from the list only): its content and companion files."""
+        try:
+            own = casework.example_name(name)
+        except KeyError as exc:
+            raise HTTPException(404, str(exc).strip("'\"")) from None
+        files = casework.example_files(own)
+        file = EXAMPLES[own]
+        return {
+            "name": own,
+            "file": file,
+            "format": "yaml",
+            "content": files[file].decode("utf-8"),
+            "companions": sorted(n for n in files if n != file),
+        }
+
+    @app.get("/api/analyses")
+    def list_analyses() -> dict:
+        """What ``POST /api/jobs`` runs, with the options each takes."""
+        return {
+            k: {"description": v, "options": list(OPTIONS.get(k, ()))} for k, v in JOB_KINDS.items()
+        }
+
+    @app.post(
+        "/api/cases/validate",
+        openapi_extra={
+            "requestBody": {
+                "content": {"text/plain": {"schema": {"type": "string"}}},
+                "description": "the case file's content",
+            }
+        },
+    )
+    async def validate_case(
+        request: Request,
+        format: Literal["yaml", "toml", "json"] | None = Query(None),
+        example: str | None = Query(None, description="bundled example the case comes from"),
+    ) -> dict:
+        """Check a case (the body is the file's content): the loader's messages, each with the
+        field it names; the parsed case and its string when valid."""
+        text = _text(await request.body())
+        from starlette.concurrency import run_in_threadpool
+
+        try:
+            _check_example(example)
+            return await run_in_threadpool(casework.validate, text, format, example)
+        except CaseError as exc:
+            return {"valid": False, "errors": [casework.split_message(m) for m in exc.messages]}
+
+    @app.post("/api/cases/yaml")
+    def case_yaml(mapping: dict[str, Any]) -> dict:
+        """YAML text of a case mapping (the page's component table writes the file with it)."""
+        return {"content": casework.mapping_to_yaml(mapping), "format": "yaml"}
+
+    @app.post("/api/jobs", status_code=202)
+    def submit_job(body: JobRequest):
+        """Start an analysis of a case; poll ``GET /api/jobs/{id}`` for progress and result."""
+        job_id, folder = manager.new_folder()
+        try:
+            if body.analysis != "report":
+                check_options(body.analysis, body.options)
+            elif body.options:
+                raise CaseError("options: the report takes none")
+            _check_example(body.example)
+            _, _, file = casework.read_case(body.case, body.format, folder, body.example)
+        except CaseError as exc:
+            shutil.rmtree(folder, ignore_errors=True)
+            return _case_error(exc)
+        try:
+            job = manager.submit(job_id, folder, file.name, body.analysis, body.options, body.units)
+        except BusyError as exc:
+            return JSONResponse({"detail": str(exc)}, 429, headers={"retry-after": "2"})
+        return {**job.to_dict(), "url": f"/api/jobs/{job.id}"}
+
+    @app.get("/api/jobs/{job_id}")
+    def get_job(job_id: str) -> dict:
+        """Status, progress, warnings; when done the result (the CLI's ``--json``) and files."""
+        job = _job(job_id)
+        out = job.to_dict()
+        if job.status == "done" and "result.json" in job.files:
+            out["result"] = json.loads((job.folder / "result.json").read_text(encoding="utf-8"))
+        return out
+
+    @app.delete("/api/jobs/{job_id}")
+    def cancel_job(job_id: str) -> dict:
+        """Cancel a queued or running job (its process is stopped)."""
+        job = manager.cancel(job_id)
+        if job is None:
+            raise HTTPException(404, "no such job")
+        return job.to_dict()
+
+    @app.get("/api/jobs/{job_id}/figure")
+    def job_figure(job_id: str):
+        """The job's interactive figure (plotly.js data and layout)."""
+        job = _job(job_id)
+        if "figure.json" not in job.files:
+            raise HTTPException(404, "this job has no figure (yet)")
+        return FileResponse(job.folder / "figure.json", media_type="application/json")
+
+    @app.get("/api/jobs/{job_id}/files/{name}")
+    def job_file(job_id: str, name: str):
+        """Download one of the job's files (by name, from its list)."""
+        job = _job(job_id)
+        if name not in job.files:
+            raise HTTPException(404, f"no file {name!r} in this job; it has {job.files}")
+        stem = f"{job.analysis}-{job.id[:8]}"
+        return FileResponse(job.folder / name, filename=f"{stem}-{name}")
+
+    def _job(job_id: str):
+        job = manager.get(job_id)
+        if job is None:
+            raise HTTPException(404, "no such job")
+        return job
+
+    return app
+
+
+def _check_example(example: str | None) -> None:
+    if example is not None:
+        try:
+            casework.example_name(example)
+        except KeyError as exc:
+            raise CaseError(f"example: {str(exc).strip(chr(34) + chr(39))}") from None
+
+
+def _text(body: bytes) -> str:
+    try:
+        return body.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise HTTPException(400, f"the case file is not UTF-8 text ({exc.reason})") from None

@@ -1,0 +1,120 @@
+"""What a job runs, in its own process (or on a Dask worker): load the case from the job folder,
+run the analysis through the CLI's entry point, write its JSON, figure and CSV beside it.
+
+Imported by the fork server before any job starts, so that a job's process starts warm.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+# warm imports for the forked job processes (the analyses and their dependencies)
+import numpy  # noqa: F401
+import scipy.sparse.linalg  # noqa: F401
+
+from .._atomic import write_text_atomically
+from ..analysis import campbell, modal, statics  # noqa: F401
+from ..case.errors import CaseError
+from ..case.loader import load_case
+from ..report.analyses import analysis_frame, analysis_json, analysis_warnings, run_analysis
+from ..report.figures import figure
+from ..report.units import units as unit_system
+from ..study import sweep  # noqa: F401
+
+RESULT = "result.json"
+FIGURE = "figure.json"
+TABLE = "table.csv"
+SERIES = "series.csv"
+REPORT = "report.html"
+
+Send = Callable[[str, object], None]
+
+
+def _throttled(send: Send, interval: float = 0.1) -> Callable[[float], None]:
+    last = [0.0]
+
+    def progress(fraction: float) -> None:
+        now = time.monotonic()
+        if now - last[0] >= interval or fraction >= 1.0:
+            last[0] = now
+            send("progress", float(fraction))
+
+    return progress
+
+
+def execute(folder: Path, case_file: str, analysis: str, options: dict, units: str, send: Send):
+    """Run one job in ``folder``; returns {"warnings": [...], "files": [...]} or raises
+    ``CaseError`` (input) — any other exception is a failure of the program."""
+    case = load_case(folder / case_file)
+    if analysis == "report":
+        from ..report.html import write_report
+
+        send("progress", 0.05)
+        write_report(folder / case_file, folder / REPORT, system=units)
+        return {"warnings": [], "files": [REPORT]}
+    result = run_analysis(analysis, case, options, _throttled(send))
+    payload = analysis_json(analysis, result)
+    write_text_atomically(folder / RESULT, json.dumps(payload, allow_nan=False))
+    files = [RESULT]
+    spec = figure(analysis, result, case, unit_system(units))
+    if spec is not None:
+        write_text_atomically(folder / FIGURE, json.dumps(spec, allow_nan=False))
+        files.append(FIGURE)
+    frame = analysis_frame(analysis, result)
+    if analysis == "simulate":
+        result.write(folder / SERIES)
+        files.append(SERIES)
+    elif frame is not None:
+        write_text_atomically(folder / TABLE, frame.to_csv(index=False))
+        files.append(TABLE)
+    return {"warnings": analysis_warnings(analysis, result), "files": files}
+
+
+def run_in_process(folder, case_file, analysis, options, units, conn) -> None:
+    """Entry point of a job's own process: the outcome goes back through ``conn``."""
+
+    def send(kind: str, value) -> None:
+        conn.send((kind, value))
+
+    try:
+        outcome = execute(Path(folder), case_file, analysis, options, units, send)
+        send("done", outcome)
+    except CaseError as exc:
+        send("failed", "; ".join(exc.messages))
+    except (ValueError, KeyError) as exc:
+        send("failed", str(exc).strip("'\""))
+    except Exception as exc:  # noqa: BLE001 - a program error is reported, not hidden
+        send("failed", f"internal error: {type(exc).__name__}: {exc}")
+    finally:
+        conn.close()
+
+
+def run_on_dask(inputs: dict[str, bytes], case_file, analysis, options, units, progress_name):
+    """Entry point on a Dask worker: inputs as bytes, outputs returned as bytes (the worker may
+    be another machine); progress through a Dask ``Variable``."""
+    import tempfile
+
+    from distributed import Variable
+
+    variable = Variable(progress_name)
+
+    def send(kind: str, value) -> None:
+        if kind == "progress":
+            variable.set(value)
+
+    with tempfile.TemporaryDirectory(prefix="drillstem-job-") as tmp:
+        folder = Path(tmp)
+        for name, data in inputs.items():
+            (folder / name).write_bytes(data)
+        try:
+            outcome = execute(folder, case_file, analysis, options, units, send)
+        except CaseError as exc:
+            return {"status": "failed", "error": "; ".join(exc.messages)}
+        except (ValueError, KeyError) as exc:
+            return {"status": "failed", "error": str(exc).strip("'\"")}
+        outcome["outputs"] = {n: (folder / n).read_bytes() for n in outcome["files"]}
+        outcome["status"] = "done"
+        return outcome
