@@ -234,8 +234,8 @@ def static_state(
         span = check.span
         warnings.append(
             f"buckled: K + K_G is not positive definite at WOB {wob:.0f} N (buckling WOB "
-            f"{check.buckling_wob:.0f} N, span {span[0]:.1f}–{span[1]:.1f} m); until wall contact "
-            "is modelled, the BHA would lie on the wall there"
+            f"{_newtons(check.buckling_wob)}, span {span[0]:.1f}–{span[1]:.1f} m); until wall "
+            "contact is modelled, the BHA would lie on the wall there"
         )
     return StaticsResult(
         case_name=case.name,
@@ -278,10 +278,14 @@ def statics(case: Case | dict | str) -> StaticsResult:
     return static_state(full_system(case))
 
 
+def _newtons(value: float | None) -> str:
+    return "not found up to the buoyed weight" if value is None else f"{value:.0f} N"
+
+
 def require_stable(state: StaticsResult, what: str) -> None:
     """Refuse a dynamic analysis about a buckled static state, naming the buckling WOB."""
     if state.buckled:
         raise CaseError(
             f"operation.wob: the string is buckled at {state.wob_n:.0f} N (buckling WOB "
-            f"{state.buckling_wob_n:.0f} N); {what} needs a WOB below it"
+            f"{_newtons(state.buckling_wob_n)}); {what} needs a WOB below it"
         )

@@ -186,3 +186,7 @@ def attempt(name: str, case, options: dict | None = None, progress=None) -> Outc
         return Outcome(name, reason="; ".join(exc.messages))
     except (ValueError, KeyError) as exc:
         return Outcome(name, reason=str(exc).strip("'\""))
+    except Exception as exc:  # noqa: BLE001 - a program error: the report says so and goes on
+        return Outcome(
+            name, reason=f"internal error (please report it): {type(exc).__name__}: {exc}"
+        )

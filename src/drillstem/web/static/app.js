@@ -254,12 +254,22 @@ async function showResult(job, body) {
 
 const MAIN_LISTS = ["modes", "crossings", "rows", "sections", "probes", "unsafe_bands"];
 
+const ROW_VIEWS = {
+  // critical speeds: one line per depth, the unsafe modes named
+  rows: (r) => ({ depth_m: r.depth_m, wob_n: r.wob_n, rpm: r.rpm,
+    unsafe: r.unsafe.map((u) => `${u.type} ${u.critical_rpm.toFixed(0)}`).join(", ") || "safe",
+    error: r.error }),
+};
+
 function summaryTable(result) {
   const key = MAIN_LISTS.find((k) => Array.isArray(result[k]) && result[k].length);
-  const source = key ? result[key].slice(0, 40) : [Object.fromEntries(
+  const view = ROW_VIEWS[key] || ((r) => r);
+  const source = key ? result[key].slice(0, 40).map(view) : [Object.fromEntries(
     Object.entries(result).filter(([, v]) => v === null || typeof v !== "object"))];
   if (!source.length || !Object.keys(source[0]).length) return null;
-  const columns = Object.keys(source[0]).filter((c) => source.some((r) => r[c] === null || typeof r[c] !== "object" || Array.isArray(r[c])));
+  const plain = (v) => v === null || typeof v !== "object" ||
+    (Array.isArray(v) && v.every((x) => x === null || typeof x !== "object"));
+  const columns = Object.keys(source[0]).filter((c) => source.every((r) => plain(r[c])));
   const show = (v) => Array.isArray(v) ? v.map(show).join(", ")
     : typeof v === "number" ? (Number.isInteger(v) ? v : v.toPrecision(5)) : v === null ? "—" : v;
   return el("table", {}, el("tr", {}, ...columns.map((c) => el("th", {}, c))),
