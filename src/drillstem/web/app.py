@@ -68,6 +68,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         title="drillstem",
         summary="Drill-string vibration analysis: build a case, check it, run analyses.",
         lifespan=lifespan,
+        docs_url=None,  # the interactive docs load scripts from a CDN: the schema is enough
+        redoc_url=None,
     )
     app.state.settings = settings
     app.state.jobs = manager
