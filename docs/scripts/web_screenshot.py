@@ -15,9 +15,10 @@ sys.path.insert(0, str(ROOT / "tests"))
 
 
 def main() -> None:
-    from browser import launch
     from playwright.sync_api import sync_playwright
     from webtools import LiveServer
+
+    from browser import launch
 
     with LiveServer() as live, sync_playwright() as playwright:
         browser = launch(playwright)

@@ -148,3 +148,20 @@ def test_report_of_a_bad_case_names_the_field(tmp_path):
     assert result.exit_code == 2
     assert "string[0].length" in result.output
     assert not (tmp_path / "r.html").exists()
+
+
+def test_the_window_section_of_a_case_with_a_window():
+    from drillstem.report.analyses import attempt
+    from drillstem.report.sections_drilling import window_section
+    from drillstem.report.units import units
+
+    case = load_case(example_path("C7"))
+    outcome = attempt("window", case)
+    assert outcome.ok, outcome.reason
+    shown = window_section(outcome, case, units("field"))
+    assert shown["id"] == "window" and shown["figure"]["data"][0]["type"] == "heatmap"
+    best = outcome.result.best
+    row = shown["tables"][0]["rows"][0]
+    assert row[0] == "best safe point" and row[2] == f"{best['rpm']:.0f}"
+    no_window = load_case(example_path("C2"))
+    assert window_section(outcome, no_window, units("si")) is None

@@ -173,3 +173,12 @@ def test_serve_refuses_bad_limits(args, fragment):
     result = CliRunner().invoke(cli_app, ["serve", *args])
     assert result.exit_code == 2
     assert fragment in result.output
+
+
+def test_a_missing_file_is_named_without_the_server_folder(client):
+    text = example_text("C7").replace("log: c7_zone1.las", "log: other.las")
+    body = {"analysis": "window", "case": text, "example": "C7"}
+    done = wait(client, client.post("/api/jobs", json=body).json()["id"])
+    assert done["status"] == "failed"
+    assert "other.las" in done["error"]
+    assert "drillstem-serve" not in done["error"] and "/tmp" not in done["error"]

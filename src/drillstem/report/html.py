@@ -18,14 +18,12 @@ from .analyses import attempt, grid
 from .sections import (
     campbell_section,
     critical_speeds_section,
-    hydraulics_section,
     modes_section,
-    simulation_section,
     statics_section,
     summary_section,
     survey_section,
-    window_section,
 )
+from .sections_drilling import hydraulics_section, simulation_section, window_section
 from .units import units as unit_system
 
 TEMPLATES = Path(__file__).parent / "templates"

@@ -73,14 +73,24 @@ def execute(folder: Path, case_file: str, analysis: str, options: dict, units: s
     return {"warnings": analysis_warnings(analysis, result), "files": files}
 
 
+def _scrubbed(message: str, folder: Path) -> str:
+    """A message without the server's folder names (a case names its files by name only)."""
+    for shown in (str(folder.resolve()), str(folder)):
+        message = message.replace(shown + "/", "").replace(shown, ".")
+    return message
+
+
 def run_in_process(folder, case_file, analysis, options, units, conn) -> None:
     """Entry point of a job's own process: the outcome goes back through ``conn``."""
+    folder = Path(folder)
 
     def send(kind: str, value) -> None:
+        if kind == "failed":
+            value = _scrubbed(value, folder)
         conn.send((kind, value))
 
     try:
-        outcome = execute(Path(folder), case_file, analysis, options, units, send)
+        outcome = execute(folder, case_file, analysis, options, units, send)
         send("done", outcome)
     except CaseError as exc:
         send("failed", "; ".join(exc.messages))
@@ -112,9 +122,9 @@ def run_on_dask(inputs: dict[str, bytes], case_file, analysis, options, units, p
         try:
             outcome = execute(folder, case_file, analysis, options, units, send)
         except CaseError as exc:
-            return {"status": "failed", "error": "; ".join(exc.messages)}
+            return {"status": "failed", "error": _scrubbed("; ".join(exc.messages), folder)}
         except (ValueError, KeyError) as exc:
-            return {"status": "failed", "error": str(exc).strip("'\"")}
+            return {"status": "failed", "error": _scrubbed(str(exc).strip("'\""), folder)}
         outcome["outputs"] = {n: (folder / n).read_bytes() for n in outcome["files"]}
         outcome["status"] = "done"
         return outcome

@@ -1,0 +1,129 @@
+"""Report sections of the drilling side: hydraulics, the operating window, the time run."""
+
+from __future__ import annotations
+
+from ..case.model import Case
+from .analyses import Outcome
+from .figures import figure
+from .sections import _failed, section, table
+from .units import Units
+
+
+def hydraulics_section(outcome: Outcome, case: Case, u: Units) -> dict:
+    if not outcome.ok:
+        return _failed("hydraulics", "Hydraulics", outcome)
+    h = outcome.result
+    sections = table(
+        f"pressure losses at {u.show('flow', h.flow_rate, 0)}, "
+        f"{u.show('density', h.density, 2)} ({h.rheology.model}, {h.law} law)",
+        ["where", "top", "bottom", "V m/s", "Re", "regime", "loss"],
+        [
+            [
+                s.where,
+                u.show("length", s.top_m, 1),
+                u.show("length", s.bottom_m, 1),
+                f"{s.flow.velocity_m_s:.3f}",
+                f"{s.flow.reynolds:.0f}",
+                s.flow.regime,
+                u.show("pressure", s.pressure_loss_pa, 1),
+            ]
+            for s in h.string + h.annulus
+        ],
+    )
+    ecd = float(h.ecd(h.depth_m))
+    totals = table(
+        "totals",
+        ["quantity", "value"],
+        [
+            ["string losses", u.show("pressure", h.string_loss_pa, 1)],
+            ["annulus losses", u.show("pressure", h.annulus_loss_pa, 1)],
+            ["bit pressure drop", u.show("pressure", h.bit.pressure_drop_pa, 1)],
+            ["surface losses", u.show("pressure", h.surface_loss_pa, 1)],
+            ["pump pressure", u.show("pressure", h.pump_pressure_pa, 1)],
+            ["nozzle velocity", f"{h.bit.nozzle_velocity_m_s:.1f} m/s"],
+            ["hydraulic power at the bit", f"{h.bit.hydraulic_power_w / 1e3:.1f} kW"],
+            ["ECD at the bit", u.show("density", ecd, 2)],
+        ],
+    )
+    return section(
+        "hydraulics",
+        "Hydraulics",
+        tables=[sections, totals],
+        figure=figure("hydraulics", h, case, u),
+    )
+
+
+def window_section(outcome: Outcome, case: Case, u: Units) -> dict | None:
+    if case.window is None:
+        return None
+    if not outcome.ok:
+        return _failed("window", "Operating window", outcome)
+    w = outcome.result
+    d = w.to_dict()
+    rows = []
+    for label, point in (("best safe point", d["best"]), ("drilled average", d["drilled_average"])):
+        if point:
+            rows.append(
+                [
+                    label,
+                    u.show("force", point["wob_n"], 1),
+                    f"{point['rpm']:.0f}",
+                    u.show("rop", point["rop_m_per_h"] / 3600, 1),
+                ]
+            )
+    points = table(
+        f"zone {u.show('length', w.zone[0], 0)} – {u.show('length', w.zone[1], 0)}",
+        ["point", "WOB", "rpm", "ROP"],
+        rows,
+    )
+    notes = []
+    if d.get("predicted_gain") is not None:
+        notes.append(f"predicted ROP gain over the drilled average: ×{d['predicted_gain']:.2f}")
+    if w.buckling_wob_n is not None:
+        notes.append(f"buckling WOB {u.show('force', w.buckling_wob_n, 1)}")
+    return section(
+        "window",
+        "Operating window",
+        tables=[points],
+        notes=notes,
+        figure=figure("window", w, case, u),
+    )
+
+
+def simulation_section(outcome: Outcome, case: Case, u: Units) -> dict | None:
+    if case.simulation is None:
+        return None
+    if not outcome.ok:
+        return _failed("simulation", "Time run", outcome)
+    s = outcome.result
+    d = s.to_dict()
+    probes = table(
+        f"{d['method']}, Δt {d['dt_s']:.3g} s, {d['steps']} steps; "
+        f"summary from {s.summary_start_s:g} s",
+        [
+            "probe depth",
+            "lateral RMS g",
+            "class",
+            "lateral peak g",
+            "class",
+            "rpm min",
+            "rpm max",
+            "stick-slip",
+            "class",
+        ],
+        [
+            [
+                u.show("length", p["depth_m"], 1),
+                f"{p['lateral_rms_g']:.3f}",
+                p["lateral_rms_class"],
+                f"{p['lateral_peak_g']:.3f}",
+                p["lateral_peak_class"],
+                f"{p['rpm_min']:.1f}",
+                f"{p['rpm_max']:.1f}",
+                f"{p['stick_slip']:.2f}",
+                p["stick_slip_class"],
+            ]
+            for p in d["probes"]
+        ],
+    )
+    return section("simulation", "Time run", tables=[probes], figure=figure("simulate", s, case, u))
