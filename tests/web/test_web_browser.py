@@ -120,3 +120,13 @@ def test_a_failed_job_says_why(page):
     card = run_job(page, "hydraulics")
     assert card.get_attribute("data-status") == "failed"
     assert "fluid.flow_rate" in card.inner_text()
+
+
+def test_cancel_a_running_job_from_the_page(page):
+    open_example(page, "C5-A")
+    page.click("button[data-run=campbell]")  # 31 speeds of Well A: tens of seconds
+    card = page.locator(".job[data-analysis=campbell]").first
+    playwright_api.expect(card.locator(".state")).to_contain_text("running", timeout=TIMEOUT_MS)
+    card.locator("button", has_text="Cancel").click()
+    page.wait_for_selector(".job[data-analysis=campbell][data-status]", timeout=30_000)
+    assert card.get_attribute("data-status") == "cancelled"
