@@ -182,3 +182,11 @@ def test_a_missing_file_is_named_without_the_server_folder(client):
     assert done["status"] == "failed"
     assert "other.las" in done["error"]
     assert "drillstem-serve" not in done["error"] and "/tmp" not in done["error"]
+
+
+def test_deeply_nested_json_bodies_are_refused(client):
+    for path in ("/api/cases/yaml", "/api/jobs"):
+        response = client.post(
+            path, content="[" * 100_000, headers={"content-type": "application/json"}
+        )
+        assert response.status_code in (400, 422), (path, response.status_code)
