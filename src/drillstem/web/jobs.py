@@ -5,6 +5,7 @@ that it can be cancelled or stopped at its time limit), or on a Dask cluster; at
 from __future__ import annotations
 
 import multiprocessing
+import os
 import secrets
 import shutil
 import threading
@@ -15,6 +16,7 @@ from pathlib import Path
 from .settings import Settings
 
 FINISHED = ("done", "failed", "cancelled")
+MAIN_PATH_VARIABLE = "DRILLSTEM_FORK_SERVER_MAIN"
 
 
 class BusyError(Exception):
@@ -63,8 +65,16 @@ def fork_context():
     global _context
     with _context_lock:
         if _context is None:
+            from multiprocessing import spawn
+
+            # Python 3.11's fork server never imports the main script itself, so each child
+            # would run it again before its job; the warm-up tells the server's own __main__
+            # that it is that script, and the children skip it (see warm.py)
+            main_path = spawn.get_preparation_data("drillstem").get("init_main_from_path")
+            if main_path:
+                os.environ[MAIN_PATH_VARIABLE] = main_path
             context = multiprocessing.get_context("forkserver")
-            context.set_forkserver_preload(["__main__", "drillstem.web.warm"])
+            context.set_forkserver_preload(["drillstem.web.warm"])
             _context = context
         return _context
 

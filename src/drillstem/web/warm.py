@@ -4,7 +4,9 @@ process starts warm."""
 
 from __future__ import annotations
 
+import os
 import shutil
+import sys
 import tempfile
 from pathlib import Path
 
@@ -21,4 +23,15 @@ def warm_up() -> None:
         shutil.rmtree(folder, ignore_errors=True)
 
 
+def adopt_main() -> None:
+    """In the fork server: take the parent's main script as this process's __main__ file, so
+    that forked children do not run that script again (multiprocessing skips a main whose file
+    is already the one to import). Jobs never need anything from the main script."""
+    main_path = os.environ.get("DRILLSTEM_FORK_SERVER_MAIN")
+    main = sys.modules.get("__main__")
+    if main_path and main is not None and getattr(main, "__file__", None) is None:
+        main.__file__ = main_path
+
+
+adopt_main()
 warm_up()
