@@ -120,7 +120,11 @@ def test_cancel_a_job_mid_run(client):
     job = long_job(client)
     running = wait_running(client, job["id"])
     assert running["status"] == "running"
-    time.sleep(0.5)
+    end = time.monotonic() + 30
+    while running["progress"] == 0 and time.monotonic() < end:  # mid-run: some speeds done
+        time.sleep(0.05)
+        running = client.get(f"/api/jobs/{job['id']}").json()
+    assert 0 < running["progress"] < 0.9
     assert client.delete(f"/api/jobs/{job['id']}").status_code == 200
     done = wait(client, job["id"], timeout=20)
     assert done["status"] == "cancelled"

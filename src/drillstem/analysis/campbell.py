@@ -87,9 +87,16 @@ def _split(modes: list[Mode]) -> dict[str, list[Mode]]:
 
 
 def campbell(
-    case: Case | dict | str, rpm: np.ndarray | list[float], modes_per_type: int | None = None
+    case: Case | dict | str,
+    rpm: np.ndarray | list[float],
+    modes_per_type: int | None = None,
+    *,
+    progress=None,
 ) -> CampbellDiagram:
-    """Campbell diagram of a case over the rotary speeds ``rpm`` (rev/min, ascending)."""
+    """Campbell diagram of a case over the rotary speeds ``rpm`` (rev/min, ascending).
+
+    ``progress(fraction)``, if given, is called after each rotary speed's lateral modes.
+    """
     case = load_case(case)
     rpm = np.asarray(rpm, dtype=float)
     if rpm.ndim != 1 or len(rpm) < 2 or np.any(np.diff(rpm) <= 0) or rpm[0] < 0:
@@ -123,7 +130,11 @@ def campbell(
         warnings.append("the string has no BHA: no lateral branches")
         return CampbellDiagram(case.name, rpm, branches, _all_orders(orders), crossings, warnings)
     system = bha_system(case)
-    samples = [_split(_lateral_at(system, count, r)) for r in rpm]
+    samples = []
+    for i, r in enumerate(rpm):
+        samples.append(_split(_lateral_at(system, count, r)))
+        if progress is not None:
+            progress(0.9 * (i + 1) / len(rpm))  # the tracking and crossings take the rest
     for whirl in ("forward", "backward"):
         n_branches = min(len(s[whirl]) for s in samples)
         current = samples[0][whirl][:n_branches]

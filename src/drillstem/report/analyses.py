@@ -120,7 +120,8 @@ def run_analysis(
     if name == "campbell":
         from ..analysis.campbell import campbell
 
-        return campbell(case, _grid_option(options, "rpm", DEFAULT_CAMPBELL_RPM))
+        rpm = _grid_option(options, "rpm", DEFAULT_CAMPBELL_RPM)
+        return campbell(case, rpm, progress=progress)
     if name == "critical-speeds":
         from ..study.sweep import critical_speeds
 
