@@ -15,10 +15,13 @@ from .worker import execute
 
 
 def warm_up() -> None:
+    """One small job; a failure here only means colder jobs (it must not stop the server)."""
     folder = Path(tempfile.mkdtemp(prefix="drillstem-warm-"))
     try:
         shutil.copyfile(example_path("C2"), folder / "case.yaml")
         execute(folder, "case.yaml", "modal", {}, "si", lambda kind, value: None)
+    except Exception:  # noqa: BLE001, S110 - optional warm-up
+        pass
     finally:
         shutil.rmtree(folder, ignore_errors=True)
 
