@@ -272,9 +272,9 @@ def critical_speeds_command(
                 progress=lambda f: bar.update(task, completed=f),
             )
         )
-    warn(table.warnings)
-    failed = [r for r in table.rows if r["error"]]
-    warn([f"{r['depth_m']:g} m: {r['error']}" for r in failed])
+    from ..report.analyses import analysis_warnings
+
+    warn(analysis_warnings("critical-speeds", table))
     if csv is not None:
         from .._atomic import write_atomically
 
