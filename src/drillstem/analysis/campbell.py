@@ -92,12 +92,14 @@ def campbell(
     modes_per_type: int | None = None,
     *,
     full_solve: bool = False,
+    progress=None,
 ) -> CampbellDiagram:
     """Campbell diagram of a case over the rotary speeds ``rpm`` (rev/min, ascending).
 
     The rotating BHA problem is solved in a basis of its non-rotating modes, checked against the
     full solve at the top speed (:mod:`.reduced`); ``full_solve=True`` solves the full sparse
     problem at every speed instead (the reference the tests compare with).
+    ``progress(fraction)``, if given, is called after each rotary speed's lateral modes.
     """
     case = load_case(case)
     rpm = np.asarray(rpm, dtype=float)
@@ -144,7 +146,11 @@ def campbell(
         from .reduced import ReducedLateral
 
         solver = ReducedLateral(system, 2 * count, float(rpm[-1]) * RPM_TO_RAD_S)
-    samples = [_split(_lateral_at(system, count, r, solver)) for r in rpm]
+    samples = []
+    for i, r in enumerate(rpm):
+        samples.append(_split(_lateral_at(system, count, r, solver)))
+        if progress is not None:
+            progress(0.9 * (i + 1) / len(rpm))  # the tracking and crossings take the rest
     for whirl in ("forward", "backward"):
         n_branches = min(len(s[whirl]) for s in samples)
         current = samples[0][whirl][:n_branches]

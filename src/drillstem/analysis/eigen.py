@@ -66,7 +66,8 @@ def first_order_modes(
             op = spla.LinearOperator((2 * n, 2 * n), matvec=lambda x: lu.solve(B @ x), dtype=float)  # noqa: B023
             try:
                 mu, vecs = spla.eigs(op, k=wanted, which="LM", v0=_start_vector(2 * n))
-            except spla.ArpackNoConvergence:  # clustered roots (heavy damping): QZ instead
+            except (spla.ArpackNoConvergence, spla.ArpackError):
+                # clustered roots (heavy damping) or a stalled restart: QZ instead
                 dense_limit = 2 * n
                 continue
             vals = SHIFT + 1.0 / mu

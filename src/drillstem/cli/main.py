@@ -101,8 +101,9 @@ def parse_range(text: str, name: str) -> np.ndarray:
     start, stop, step = parts
     if (stop - start) / step > MAX_POINTS:
         fail(f"{name}: {text!r} — more than {MAX_POINTS} points; give a larger STEP")
-    n = int(np.floor((stop - start) / step + 1e-9)) + 1
-    return start + step * np.arange(n)
+    from ..report.analyses import grid
+
+    return grid(start, stop, step)
 
 
 def _load(path: Path):
@@ -163,12 +164,13 @@ def check(case_file: CaseArg) -> None:
 def statics_command(case_file: CaseArg, json_out: JsonOpt = False, plot: PlotOpt = None) -> None:
     """Static state: effective axial force, neutral point, hook load, buckling."""
     from ..analysis.statics import statics
+    from ..report.analyses import analysis_json
     from ..report.tables import statics_table
 
     _check_outputs(_plot_out(plot))
     case = _load(case_file)
     result = _run(lambda: statics(case))
-    if not _deliver(result, result.warnings, plot, json_out, result.to_dict(profile=True)):
+    if not _deliver(result, result.warnings, plot, json_out, analysis_json("statics", result)):
         out.print(statics_table(result))
 
 
@@ -337,9 +339,9 @@ def critical_speeds_command(
                 connect_timeout=connect_timeout,
             )
         )
-    warn(table.warnings)
-    failed = [r for r in table.rows if r["error"]]
-    warn([f"{r['depth_m']:g} m: {r['error']}" for r in failed])
+    from ..report.analyses import analysis_warnings
+
+    warn(analysis_warnings("critical-speeds", table))
     if csv is not None:
         from .._atomic import write_atomically
 
@@ -593,4 +595,5 @@ def main() -> None:  # pragma: no cover - entry point
     app()
 
 
+from . import serve_report  # noqa: E402,F401  (registers report and serve on the app)
 from . import well_commands as _well_commands  # noqa: E402,F401  (registers survey, torque-drag)
