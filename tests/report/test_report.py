@@ -93,17 +93,23 @@ def test_sections_that_cannot_be_computed_say_why():
     assert "survey" not in by_id  # no survey: no section (the well package's hook)
 
 
-def test_a_case_with_a_survey_gets_its_section(monkeypatch):
+def test_a_case_with_a_survey_gets_its_section():
     from drillstem.report import sections as report_sections_module
+    from drillstem.report.units import units
 
-    case = load_case(example_path("C2"))
-    monkeypatch.setattr(type(case), "survey", [1, 2], raising=False)
-    shown = report_sections_module.survey_section(case, None)
-    assert shown["id"] == "survey" and shown["reason"]
-    monkeypatch.setattr(
-        report_sections_module, "SURVEY_BUILDER", lambda case, u: {"id": "survey", "filled": 1}
-    )
-    assert report_sections_module.survey_section(case, None)["filled"] == 1
+    case = load_case(example_path("J-well"))
+    shown = report_sections_module.survey_section(case, units("si"))
+    assert shown["id"] == "survey" and shown["reason"] is None
+    stations, operations = shown["tables"]
+    assert len(stations["rows"]) == 31 and stations["rows"][-1][0] == "3000.0"
+    assert [r[0] for r in operations["rows"]][0] == "pick-up (trip out)"
+    assert len(shown["figure"]["data"]) == 4 and shown["image"]
+    # an inline survey and tool joints of another size work the same way
+    data = case.model_dump(exclude_none=True)
+    data["wellbore"].pop("survey_file")
+    data["wellbore"]["survey"] = [[0, 0, 0], [2000, 30, 0], [3000, 30, 0]]
+    data["string"][0]["tool_joint"] = {"od": 0.2, "length": 0.45}
+    assert report_sections_module.survey_section(load_case(data), units("si"))["tables"]
 
 
 @pytest.mark.skipif(shutil.which("pdftoppm") is None, reason="no pdftoppm (poppler-utils)")

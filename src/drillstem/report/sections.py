@@ -7,8 +7,6 @@ rows of text), ``figure`` (plotly spec or None), ``image`` (static PNG fallback,
 
 from __future__ import annotations
 
-from collections.abc import Callable
-
 from ..case.model import Case
 from .analyses import Outcome
 from .figures import figure
@@ -117,26 +115,10 @@ def summary_section(case: Case, u: Units) -> dict:
 
 
 def survey_section(case: Case, u: Units) -> dict | None:
-    """Survey and torque and drag: shown only when the case has a survey.
+    """Survey and torque and drag: shown only when the case has a survey."""
+    from .sections_well import well_section
 
-    Hook for the ``well`` package: until it fills this section, a case with a survey gets a
-    section saying that the survey is not yet analysed; a case without one gets no section.
-    """
-    survey = getattr(case, "survey", None)
-    if survey is None:
-        return None
-    builder = SURVEY_BUILDER
-    if builder is None:
-        return section(
-            "survey",
-            "Survey and torque and drag",
-            reason="this version of drillstem does not analyse the survey yet",
-        )
-    return builder(case, u)
-
-
-#: set by the well package: ``(case, units) -> section dict``
-SURVEY_BUILDER: Callable[[Case, Units], dict] | None = None
+    return well_section(case, u)
 
 
 def _failed(id: str, title: str, outcome: Outcome) -> dict:
