@@ -13,6 +13,8 @@ from rich.console import Console
 
 from ..case.errors import CaseError
 from ..case.loader import load_case, read_mapping
+from ..case.output_units import active_units
+from .units_option import with_units
 
 app = typer.Typer(
     help="Drill-string vibration analysis: statics, modes, critical speeds.",
@@ -31,29 +33,29 @@ JsonOpt = Annotated[bool, typer.Option("--json", help="Print one JSON object on 
 PlotOpt = Annotated[Path | None, typer.Option("--plot", help="Write a figure to this file.")]
 
 
+def _message(label: str, style: str, message: str):
+    from rich.text import Text
+
+    return Text.assemble((label, style), " ", message)  # no markup: "[mass]" stays
+
+
 def fail(message: str, code: int = 2) -> None:
-    err.print(f"[red]error:[/] {message}", highlight=False)
+    err.print(_message("error:", "red", message), highlight=False)
     raise typer.Exit(code)
 
 
 def warn(lines: list[str]) -> None:
     for line in lines:
-        err.print(f"[yellow]warning:[/] {line}", highlight=False)
+        err.print(_message("warning:", "yellow", line), highlight=False)
 
 
-def parse_range(text: str, name: str) -> np.ndarray:
-    """``START:STOP:STEP`` (stop included) → array; a single number → one value."""
+def parse_range(text: str, name: str, quantity: str = "rotary_speed") -> np.ndarray:
+    """``START:STOP:STEP [UNIT]`` (stop included) → SI array; a single value → one value.
+    A bare range is in the active units (``--units``)."""
     try:
-        parts = [float(p) for p in text.split(":")]
-    except ValueError:
-        fail(f"{name}: {text!r} — expected START:STOP:STEP, e.g. 0:300:10")
-    if len(parts) == 1:
-        return np.array(parts)
-    if len(parts) != 3 or parts[2] <= 0 or parts[1] < parts[0]:
-        fail(f"{name}: {text!r} — expected START:STOP:STEP with STEP > 0 and STOP ≥ START")
-    start, stop, step = parts
-    n = int(np.floor((stop - start) / step + 1e-9)) + 1
-    return start + step * np.arange(n)
+        return active_units().parse(text, quantity, name)
+    except ValueError as exc:
+        fail(str(exc))
 
 
 def _load(path: Path):
@@ -75,7 +77,15 @@ def _run(action):
 
 
 def _emit_json(obj) -> None:
-    sys.stdout.write(json.dumps(obj, allow_nan=False) + "\n")
+    """The result on stdout, converted to the active units (keys renamed to their unit)."""
+    sys.stdout.write(json.dumps(active_units().convert_record(obj), allow_nan=False) + "\n")
+
+
+def _write_csv(path: Path, frame) -> None:
+    from .._atomic import write_atomically
+
+    frame = active_units().convert_frame(frame)
+    write_atomically(path, lambda p: frame.to_csv(p, index=False))
 
 
 def _deliver(result, notes, plot, json_out: bool, payload=None) -> bool:
@@ -91,20 +101,29 @@ def _deliver(result, notes, plot, json_out: bool, payload=None) -> bool:
 
 
 @app.command()
-def check(case_file: CaseArg) -> None:
+@with_units
+def check(case_file: CaseArg, json_out: JsonOpt = False) -> None:
     """Validate a case and print its string: components, weights, BHA, stabilizers."""
-    from ..report.tables import stabilizer_table, string_table
+    from ..report.tables import check_summary, stabilizer_table, string_table
 
     case = _load(case_file)
+    if json_out:
+        _emit_json(check_summary(case))
+        return
+    units = active_units()
     out.print(string_table(case))
     bha = case.total_length - case.bha_top_depth
-    out.print(f"BHA length: {bha:.2f} m (top of BHA at {case.bha_top_depth:.2f} m)")
+    out.print(
+        f"BHA length: {units.format(bha, 'length', 2)} "
+        f"(top of BHA at {units.format(case.bha_top_depth, 'length', 2)})"
+    )
     if case.stabilizers:
         out.print(stabilizer_table(case))
     out.print(f"[green]{case_file}: valid[/]")
 
 
 @app.command("statics")
+@with_units
 def statics_command(case_file: CaseArg, json_out: JsonOpt = False, plot: PlotOpt = None) -> None:
     """Static state: effective axial force, neutral point, hook load, buckling."""
     from ..analysis.statics import statics
@@ -117,6 +136,7 @@ def statics_command(case_file: CaseArg, json_out: JsonOpt = False, plot: PlotOpt
 
 
 @app.command("modal")
+@with_units
 def modal_command(
     case_file: CaseArg,
     json_out: JsonOpt = False,
@@ -146,6 +166,7 @@ def modal_command(
 
 
 @app.command("campbell")
+@with_units
 def campbell_command(
     case_file: CaseArg,
     rpm: Annotated[str, typer.Option(help="Rotary speeds START:STOP:STEP, rpm.")] = "0:300:10",
@@ -167,6 +188,7 @@ def campbell_command(
 
 
 @app.command("hydraulics")
+@with_units
 def hydraulics_command(case_file: CaseArg, json_out: JsonOpt = False, plot: PlotOpt = None) -> None:
     """Hydraulics: losses per section, bit, pump pressure, ECD; pressures against depth."""
     from ..hydraulics.profile import hydraulics
@@ -183,11 +205,13 @@ def hydraulics_command(case_file: CaseArg, json_out: JsonOpt = False, plot: Plot
 
 
 @app.command("response")
+@with_units
 def response_command(
     case_file: CaseArg,
     rpm: Annotated[str, typer.Option(help="Rotary speeds START:STOP:STEP, rpm.")] = "0:250:1",
     probe: Annotated[
-        list[float] | None, typer.Option(help="Probe depth from the top, m (repeatable).")
+        list[str] | None,
+        typer.Option(help="Probe depth from the top, e.g. 1500 or '4900 ft' (repeatable)."),
     ] = None,
     json_out: JsonOpt = False,
     plot: PlotOpt = None,
@@ -197,8 +221,9 @@ def response_command(
     from ..report.tables import peaks_table
 
     speeds = parse_range(rpm, "--rpm")
+    probes = [float(parse_range(p, "--probe", "length")[0]) for p in probe or []]
     case = _load(case_file)
-    result = _run(lambda: harmonic_response(case, speeds, probes=probe or None))
+    result = _run(lambda: harmonic_response(case, speeds, probes=probes or None))
     if _deliver(result, result.warnings, plot, json_out):
         return
     out.print(peaks_table(result))
@@ -207,6 +232,7 @@ def response_command(
 
 
 @app.command("simulate")
+@with_units
 def simulate_command(
     case_file: CaseArg,
     out_file: Annotated[Path, typer.Option("--out", help="Time series, .csv or .parquet.")],
@@ -237,9 +263,13 @@ def simulate_command(
 
 
 @app.command("critical-speeds")
+@with_units
 def critical_speeds_command(
     case_file: CaseArg,
-    depths: Annotated[str | None, typer.Option(help="Bit depths START:STOP:STEP, m.")] = None,
+    depths: Annotated[
+        str | None,
+        typer.Option(help="Bit depths START:STOP:STEP [UNIT], e.g. '5000:9000:100 ft'."),
+    ] = None,
     workers: Annotated[int | None, typer.Option(help="Run on a local Dask cluster.")] = None,
     scheduler: Annotated[str | None, typer.Option(help="Address of a Dask scheduler.")] = None,
     csv: Annotated[
@@ -258,7 +288,7 @@ def critical_speeds_command(
         fail("--workers and --scheduler: give one of them")
     if workers is not None and workers < 1:
         fail(f"--workers: {workers} — expected at least 1")
-    grid = parse_range(depths, "--depths") if depths is not None else None
+    grid = parse_range(depths, "--depths", "length") if depths is not None else None
     case = _load(case_file)
     with Progress(console=err, transient=True, disable=not sys.stderr.isatty()) as bar:
         task = bar.add_task("critical speeds", total=1.0)
@@ -273,12 +303,10 @@ def critical_speeds_command(
         )
     warn(table.warnings)
     failed = [r for r in table.rows if r["error"]]
-    warn([f"{r['depth_m']:g} m: {r['error']}" for r in failed])
+    units = active_units()
+    warn([f"{units.format(r['depth_m'], 'length', 0)}: {r['error']}" for r in failed])
     if csv is not None:
-        from .._atomic import write_atomically
-
-        frame = table.to_frame()
-        write_atomically(csv, lambda p: frame.to_csv(p, index=False))
+        _write_csv(csv, table.to_frame())
     if plot is not None:
         table.plot(plot)
     if json_out:
@@ -286,14 +314,17 @@ def critical_speeds_command(
         return
     out.print(critical_speeds_table(table))
     for kind, where in table.unsafe_depths().items():
-        shown = ", ".join(f"{d:g}" for d in where) or "none"
-        out.print(f"unsafe depths ({kind}, ±{100 * table.margin:.0f} %): {shown}")
+        shown = ", ".join(f"{units.to(d, 'length'):.0f}" for d in where) or "none"
+        out.print(
+            f"unsafe depths, {units.label('length')} ({kind}, ±{100 * table.margin:.0f} %): {shown}"
+        )
     for target, label in ((csv, "table"), (plot, "plot")):
         if target is not None:
             out.print(f"{label} written to {target}")
 
 
 @app.command("study")
+@with_units
 def study_command(
     case_file: CaseArg,
     vary: Annotated[list[str], typer.Option(help="FIELD=START:STOP:STEP (repeatable).")],
@@ -315,29 +346,32 @@ def study_command(
     warn([f"{p['values']}: {p['error']}" for p in result.points if p["error"]])
     frame = result.to_frame()
     if csv is not None:
-        from .._atomic import write_atomically
-
-        write_atomically(csv, lambda p: frame.to_csv(p, index=False))
+        _write_csv(csv, frame)
     if plot is not None:
         result.plot(plot)
     if json_out:
         _emit_json(result.to_dict())
         return
     first = frame[frame["mode"] == 1] if "mode" in frame else frame
-    out.print(first.to_string(index=False))
+    out.print(active_units().convert_frame(first).to_string(index=False), markup=False)
 
 
 def _interval(text: str, name: str) -> tuple[float, float]:
-    try:
-        a, b = (float(v) for v in text.split(":"))
-    except ValueError:
-        fail(f"{name}: {text!r} — expected TOP:BOTTOM in m")
+    """``TOP:BOTTOM [UNIT]`` in the active units (m or ft) → SI metres."""
+    from ..case.output_units import split_unit
+
+    numbers, unit = split_unit(text)
+    parts = numbers.split(":")
+    if len(parts) != 2:
+        fail(f"{name}: {text!r} — expected TOP:BOTTOM, e.g. 2900:3100 or '9500:10200 ft'")
+    a, b = (float(parse_range(f"{p} {unit}", name, "length")[0]) for p in parts)
     if b <= a:
         fail(f"{name}: {text!r} — expected TOP:BOTTOM with BOTTOM > TOP")
     return a, b
 
 
 @app.command("field")
+@with_units
 def field_command(
     log: Annotated[Path, typer.Argument(help="Drilling / vibration log, LAS 2.0 or CSV.")],
     tops: Annotated[Path | None, typer.Option(help="Formation tops, CSV (name, top).")] = None,
@@ -408,17 +442,23 @@ def field_command(
     if json_out:
         _emit_json(sections_to_dict(results))
         return
-    out.print_json(data=sections_to_dict(results))
+    from ..report.field_tables import field_tables
+
+    for table in field_tables(results):
+        out.print(table)
     if report is not None:
         out.print(f"report written to {report}")
 
 
 @app.command("window")
+@with_units
 def window_command(
     case_file: CaseArg,
     log: Annotated[Path | None, typer.Option(help="Log of the zone (LAS or CSV).")] = None,
     zone: Annotated[str | None, typer.Option(help="Depth interval TOP:BOTTOM, m.")] = None,
-    wob: Annotated[str | None, typer.Option(help="WOB grid START:STOP:STEP, N.")] = None,
+    wob: Annotated[
+        str | None, typer.Option(help="WOB grid START:STOP:STEP [UNIT], e.g. '10:40:5 klbf'.")
+    ] = None,
     rpm: Annotated[str | None, typer.Option(help="RPM grid START:STOP:STEP.")] = None,
     margin: Annotated[float | None, typer.Option(help="± fraction around critical rpm.")] = None,
     json_out: JsonOpt = False,
@@ -446,7 +486,7 @@ def window_command(
         fail(f"--margin: {margin} — expected a fraction between 0 and 1")
     case = _load(case_file)
     zone_values = _interval(zone, "--zone") if zone else None
-    wobs = parse_range(wob, "--wob") if wob else None
+    wobs = parse_range(wob, "--wob", "force") if wob else None
     rpms = parse_range(rpm, "--rpm") if rpm else None
     strength = parse_rock_option(rock) if rock is not None else None
     bin_m = _run(lambda: to_si(bin_size, "length")) if bin_size is not None else None
@@ -465,12 +505,16 @@ def window_command(
     )
     if _deliver(result, result.notes, plot, json_out):
         return
-    out.print_json(data=result.to_dict())
+    from ..report.window_tables import window_tables
+
+    for table in window_tables(result):
+        out.print(table)
     if plot is not None:
         out.print(f"window written to {plot}")
 
 
 @app.command()
+@with_units
 def verify() -> None:
     """Run the verification suite: FE against exact solutions; exit 1 if any is off."""
     from ..report.tables import verification_table
@@ -486,23 +530,31 @@ def verify() -> None:
 
 
 @examples_app.command("list")
-def examples_list() -> None:
+@with_units
+def examples_list(json_out: JsonOpt = False) -> None:
     """List the bundled example cases."""
     from rich.table import Table
 
     from ..examples import EXAMPLES, example_path
 
+    rows = [
+        {"name": name, "file": file, "case": load_case(example_path(name)).name}
+        for name, file in EXAMPLES.items()
+    ]
+    if json_out:
+        _emit_json({"examples": rows})
+        return
     table = Table(title="bundled examples")
     table.add_column("name")
     table.add_column("file")
     table.add_column("case")
-    for name, file in EXAMPLES.items():
-        case = load_case(example_path(name))
-        table.add_row(name, file, case.name)
+    for row in rows:
+        table.add_row(row["name"], row["file"], row["case"])
     out.print(table)
 
 
 @examples_app.command("copy")
+@with_units
 def examples_copy(
     name: Annotated[str, typer.Argument(help="Example name, e.g. C2.")],
     folder: Annotated[Path, typer.Argument(help="Folder to copy it into.")],

@@ -9,6 +9,7 @@ import typer
 from rich.table import Table
 
 from .main import CaseArg, JsonOpt, PlotOpt, _deliver, _load, _run, app, fail, out, parse_range
+from .units_option import with_units
 
 OPERATION_NAMES = ("trip_out", "trip_in", "rotating_off_bottom", "drilling")
 
@@ -39,6 +40,7 @@ def _survey_table(path) -> Table:
 
 
 @app.command("survey")
+@with_units
 def survey_command(case_file: CaseArg, json_out: JsonOpt = False, plot: PlotOpt = None) -> None:
     """The well path: stations with TVD, north, east and dogleg severity; section and plan."""
     from ..well.survey_io import path_or_vertical, trajectory
@@ -107,6 +109,7 @@ def _read_measurements(log: Path, map_file: Path | None):
 
 
 @app.command("torque-drag")
+@with_units
 def torque_drag_command(
     case_file: CaseArg,
     depths: Annotated[

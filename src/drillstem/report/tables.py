@@ -5,6 +5,7 @@ from __future__ import annotations
 from rich.table import Table
 
 from ..case.model import Case
+from ..case.output_units import OutputUnits, active_units
 from ..case.units import GRAVITY
 from ..fem.sections import case_sections
 
@@ -35,78 +36,114 @@ def string_rows(case: Case) -> list[dict]:
     return rows
 
 
-def string_table(case: Case) -> Table:
+def check_summary(case: Case) -> dict:
+    """The checked string as JSON data (SI keys): components, BHA, stabilizers."""
+    total = case.total_length
+    return {
+        "case": case.name,
+        "components": string_rows(case),
+        "total_length_m": total,
+        "bha_top_depth_m": case.bha_top_depth,
+        "bha_length_m": total - case.bha_top_depth,
+        "stabilizers": [
+            {"depth_m": d, "distance_from_bit_m": total - d} for d in case.stabilizer_depths()
+        ],
+        "valid": True,
+    }
+
+
+def _units(units: OutputUnits | None) -> OutputUnits:
+    return units if units is not None else active_units()
+
+
+def _num(u: OutputUnits, value, quantity: str, digits: int = 1) -> str:
+    return "—" if value is None else f"{u.to(value, quantity):.{digits}f}"
+
+
+def string_table(case: Case, units: OutputUnits | None = None) -> Table:
+    u = _units(units)
     table = Table(title=f"{case.name}: string, top to bit")
     for col in (
         "#",
         "component",
-        "length m",
-        "OD in",
-        "ID in",
-        "top m",
-        "bottom m",
-        "air kN",
-        "buoyed kN",
+        u.header("length", "length"),
+        u.header("OD", "diameter"),
+        u.header("ID", "diameter"),
+        u.header("top", "length"),
+        u.header("bottom", "length"),
+        u.header("air weight", "force"),
+        u.header("buoyed weight", "force"),
     ):
         table.add_column(col, justify="right" if col not in ("component",) else "left")
     rows = string_rows(case)
+    digits = 3 if u.is_field else 1
     for i, r in enumerate(rows):
         table.add_row(
             str(i),
             r["kind"],
-            f"{r['length_m']:.2f}",
-            f"{r['od_m'] / 0.0254:.3f}",
-            f"{r['id_m'] / 0.0254:.3f}",
-            f"{r['top_m']:.2f}",
-            f"{r['bottom_m']:.2f}",
-            f"{r['weight_air_n'] / 1e3:.1f}",
-            f"{r['weight_buoyed_n'] / 1e3:.1f}",
+            _num(u, r["length_m"], "length", 2),
+            _num(u, r["od_m"], "diameter", digits),
+            _num(u, r["id_m"], "diameter", digits),
+            _num(u, r["top_m"], "length", 2),
+            _num(u, r["bottom_m"], "length", 2),
+            _num(u, r["weight_air_n"], "force"),
+            _num(u, r["weight_buoyed_n"], "force"),
         )
     table.add_section()
     table.add_row(
         "",
         "total",
-        f"{case.total_length:.2f}",
+        _num(u, case.total_length, "length", 2),
         "",
         "",
         "",
         "",
-        f"{sum(r['weight_air_n'] for r in rows) / 1e3:.1f}",
-        f"{sum(r['weight_buoyed_n'] for r in rows) / 1e3:.1f}",
+        _num(u, sum(r["weight_air_n"] for r in rows), "force"),
+        _num(u, sum(r["weight_buoyed_n"] for r in rows), "force"),
     )
     return table
 
 
-def stabilizer_table(case: Case) -> Table:
+def stabilizer_table(case: Case, units: OutputUnits | None = None) -> Table:
+    u = _units(units)
     table = Table(title="stabilizers")
     table.add_column("#", justify="right")
-    table.add_column("depth from top m", justify="right")
-    table.add_column("distance from bit m", justify="right")
+    table.add_column(u.header("depth from top", "length"), justify="right")
+    table.add_column(u.header("distance from bit", "length"), justify="right")
     total = case.total_length
     for i, depth in enumerate(case.stabilizer_depths()):
-        table.add_row(str(i), f"{depth:.2f}", f"{total - depth:.2f}")
+        table.add_row(str(i), _num(u, depth, "length", 2), _num(u, total - depth, "length", 2))
     return table
 
 
-def statics_table(result) -> Table:
-    table = Table(title=f"{result.case_name}: static state at WOB {result.wob_n / 1e3:.1f} kN")
+def statics_table(result, units: OutputUnits | None = None) -> Table:
+    u = _units(units)
+    table = Table(
+        title=f"{result.case_name}: static state at WOB {u.format(result.wob_n, 'force')}"
+    )
     table.add_column("quantity")
     table.add_column("value", justify="right")
     npd = result.neutral_point_depth_m
     span = result.buckled_span
+    length = u.label("length")
     rows = [
-        ("hook load", f"{result.hook_load_n / 1e3:.1f} kN"),
-        ("true tension, top joint", f"{result.true_tension_top_n / 1e3:.1f} kN"),
-        ("axial force at top", f"{result.axial_force_top_n / 1e3:.1f} kN"),
-        ("axial force at bit", f"{result.axial_force_bit_n / 1e3:.1f} kN"),
-        ("neutral point", "none" if npd is None else f"{npd:.1f} m"),
+        ("hook load", u.format(result.hook_load_n, "force")),
+        ("true tension, top joint", u.format(result.true_tension_top_n, "force")),
+        ("axial force at top", u.format(result.axial_force_top_n, "force")),
+        ("axial force at bit", u.format(result.axial_force_bit_n, "force")),
+        ("neutral point", "none" if npd is None else u.format(npd, "length")),
         ("buckled", "YES" if result.buckled else "no"),
-        ("buckled span", "—" if span is None else f"{span[0]:.1f}–{span[1]:.1f} m"),
+        (
+            "buckled span",
+            "—"
+            if span is None
+            else f"{_num(u, span[0], 'length')}–{_num(u, span[1], 'length')} {length}",
+        ),
         (
             "buckling WOB",
             "none up to the buoyed weight"
             if result.buckling_wob_n is None
-            else f"{result.buckling_wob_n / 1e3:.1f} kN",
+            else u.format(result.buckling_wob_n, "force"),
         ),
     ]
     for k, v in rows:
@@ -114,21 +151,33 @@ def statics_table(result) -> Table:
     return table
 
 
-def modes_table(result) -> Table:
-    table = Table(title=f"{result.case_name}: modes ({result.theory}, {result.rpm:g} rpm)")
+MODES_LEGEND = (
+    "ζ: damping ratio; ×: how many modes share this frequency (2: a lateral pair); "
+    "in BHA: share of the mode's energy in the BHA, %; at: depth of the largest amplitude; "
+    "top-sensitive: the frequency moves when the BHA sub-model's pinned top is moved up "
+    "(read with care)"
+)
+
+
+def modes_table(result, units: OutputUnits | None = None) -> Table:
+    u = _units(units)
+    table = Table(
+        title=f"{result.case_name}: modes ({result.theory}, {result.rpm:g} rpm)",
+        caption=MODES_LEGEND,
+    )
     for col in (
         "#",
         "type",
         "scope",
-        "f Hz",
-        "critical rpm",
+        "f (Hz)",
+        "critical (rpm)",
         "ζ",
-        "mult",
+        "×",
         "whirl",
         "stable",
-        "BHA share",
-        "peak depth m",
-        "boundary",
+        "in BHA (%)",
+        u.header("at", "length"),
+        "top-sensitive",
     ):
         table.add_column(col, justify="left" if col in ("type", "scope", "whirl") else "right")
     for m in result.modes:
@@ -142,17 +191,17 @@ def modes_table(result) -> Table:
             str(m.multiplicity),
             m.whirl or "—",
             "yes" if m.stable else "NO",
-            f"{m.bha_energy_share:.2f}",
-            f"{m.peak_depth_m:.1f}",
-            "sensitive" if m.boundary_sensitive else "",
+            f"{100 * m.bha_energy_share:.0f}",
+            _num(u, m.peak_depth_m, "length"),
+            "yes" if m.boundary_sensitive else "",
         )
     return table
 
 
 def crossings_table(diagram) -> Table:
     table = Table(title=f"{diagram.case_name}: Campbell crossings (critical speeds)")
-    for col in ("type", "whirl", "order", "rpm", "f Hz"):
-        table.add_column(col, justify="right" if col in ("order", "rpm", "f Hz") else "left")
+    for col in ("type", "whirl", "order (×rpm)", "rpm", "f (Hz)"):
+        table.add_column(col, justify="left" if col in ("type", "whirl") else "right")
     for c in diagram.crossings:
         table.add_row(
             c["type"],
@@ -166,7 +215,7 @@ def crossings_table(diagram) -> Table:
 
 def verification_table(rows) -> Table:
     table = Table(title="drillstem verification: finite elements against exact solutions")
-    for col in ("check", "mode", "FE", "reference", "error %", "tolerance %", "ok"):
+    for col in ("check", "mode", "FE", "reference", "error (%)", "tolerance (%)", "ok"):
         table.add_column(col, justify="left" if col == "check" else "right")
     for r in rows:
         table.add_row(
@@ -181,135 +230,124 @@ def verification_table(rows) -> Table:
     return table
 
 
-PSI = 6894.757293168  # Pa per psi
-GPM = 3.785411784e-3 / 60  # m³/s per US gal/min
-PPG = 119.8264273  # kg/m³ per lb/gal
-
-
-def hydraulics_tables(result) -> list[Table]:
-    """Rheology, sections (SI with psi alongside) and totals of a hydraulics result."""
+def hydraulics_tables(result, units: OutputUnits | None = None) -> list[Table]:
+    """Rheology, sections and totals of a hydraulics result, in the active units."""
+    u = _units(units)
     r = result.rheology
     rheo = Table(title=f"{result.case_name}: rheology ({r.model}, losses by the {result.law} law)")
     rheo.add_column("parameter")
     rheo.add_column("value", justify="right")
-    for label, value, unit in (
-        ("yield stress τ_y", r.yield_stress_pa, "Pa"),
-        ("consistency K", r.consistency_pa_sn, "Pa·sⁿ"),
-        ("flow index n", r.flow_index, ""),
-        ("plastic viscosity PV", r.plastic_viscosity_pa_s, "Pa·s"),
-        ("yield point YP", r.yield_point_pa, "Pa"),
+    for label, value, quantity in (
+        ("yield stress τ_y", r.yield_stress_pa, "yield_stress"),
+        ("consistency K", r.consistency_pa_sn, "consistency"),
+        ("flow index n", r.flow_index, None),
+        ("plastic viscosity PV", r.plastic_viscosity_pa_s, "viscosity"),
+        ("yield point YP", r.yield_point_pa, "yield_stress"),
     ):
         if value is not None:
-            rheo.add_row(label, f"{value:.4g} {unit}".strip())
+            text = f"{value:.4g}" if quantity is None else _g(u, value, quantity)
+            rheo.add_row(label, text)
     if r.pipe is not None:
-        rheo.add_row("power law, pipe n / K", f"{r.pipe.n:.4f} / {r.pipe.k_pa_sn:.4g} Pa·sⁿ")
         rheo.add_row(
-            "power law, annulus n / K", f"{r.annulus.n:.4f} / {r.annulus.k_pa_sn:.4g} Pa·sⁿ"
+            "power law, pipe n / K", f"{r.pipe.n:.4f} / {_g(u, r.pipe.k_pa_sn, 'consistency')}"
+        )
+        rheo.add_row(
+            "power law, annulus n / K",
+            f"{r.annulus.n:.4f} / {_g(u, r.annulus.k_pa_sn, 'consistency')}",
         )
     sections = Table(
-        title=f"sections at {result.flow_rate:.4g} m³/s "
-        f"({result.flow_rate / GPM:.0f} gal/min), {result.density:.0f} kg/m³ "
-        f"({result.density / PPG:.2f} lb/gal)"
+        title=f"sections at {_g(u, result.flow_rate, 'flow_rate')}, "
+        f"{_g(u, result.density, 'density')}",
+        caption="Re crit: Reynolds number where the flow turns turbulent; f: Fanning friction "
+        "factor",
     )
     for col in (
         "where",
-        "top m",
-        "bottom m",
-        "V m/s",
+        u.header("top", "length"),
+        u.header("bottom", "length"),
+        u.header("V", "velocity"),
         "Re",
         "Re crit",
         "regime",
         "f",
-        "dP/dx Pa/m",
-        "loss bar",
-        "loss psi",
+        u.header("dP/dx", "pressure_gradient"),
+        u.header("loss", "pressure"),
     ):
         sections.add_column(col, justify="left" if col in ("where", "regime") else "right")
     for s in result.string + result.annulus:
         f = s.flow
         sections.add_row(
             s.where,
-            f"{s.top_m:.1f}",
-            f"{s.bottom_m:.1f}",
-            f"{f.velocity_m_s:.3f}",
+            _num(u, s.top_m, "length"),
+            _num(u, s.bottom_m, "length"),
+            _num(u, f.velocity_m_s, "velocity", 3),
             f"{f.reynolds:.0f}",
             f"{f.critical_reynolds:.0f}",
             f.regime,
             f"{f.friction_factor:.5f}",
-            f"{f.gradient_pa_m:.1f}",
-            f"{s.pressure_loss_pa / 1e5:.2f}",
-            f"{s.pressure_loss_pa / PSI:.0f}",
+            f"{u.to(f.gradient_pa_m, 'pressure_gradient'):.4g}",
+            _num(u, s.pressure_loss_pa, "pressure", 0 if u.is_field else 2),
         )
     totals = Table(title="totals")
     totals.add_column("quantity")
-    totals.add_column("SI", justify="right")
-    totals.add_column("field", justify="right")
+    totals.add_column("value", justify="right")
     bit = result.bit
-    rows = [
-        ("string losses", result.string_loss_pa, "pressure"),
-        ("annulus losses", result.annulus_loss_pa, "pressure"),
-        ("bit pressure drop", bit.pressure_drop_pa, "pressure"),
-        ("pump pressure", result.pump_pressure_pa, "pressure"),
-    ]
-    for label, value, _ in rows:
-        totals.add_row(label, f"{value / 1e5:.2f} bar", f"{value / PSI:.0f} psi")
-    totals.add_row(
-        "total flow area",
-        f"{bit.total_flow_area_m2 * 1e4:.3f} cm²",
-        f"{bit.total_flow_area_m2 / 0.0254**2:.4f} in²",
-    )
-    totals.add_row(
-        "nozzle velocity",
-        f"{bit.nozzle_velocity_m_s:.1f} m/s",
-        f"{bit.nozzle_velocity_m_s / 0.3048:.0f} ft/s",
-    )
-    totals.add_row(
-        "hydraulic power",
-        f"{bit.hydraulic_power_w / 1e3:.1f} kW",
-        f"{bit.hydraulic_power_w / 745.699872:.0f} hp",
-    )
-    totals.add_row(
-        "jet impact force",
-        f"{bit.impact_force_n / 1e3:.2f} kN",
-        f"{bit.impact_force_n / 4.4482216152605:.0f} lbf",
-    )
+    pressure_digits = 0 if u.is_field else 2
+    for label, value in (
+        ("string losses", result.string_loss_pa),
+        ("annulus losses", result.annulus_loss_pa),
+        ("bit pressure drop", bit.pressure_drop_pa),
+        ("pump pressure", result.pump_pressure_pa),
+    ):
+        totals.add_row(label, u.format(value, "pressure", pressure_digits))
+    totals.add_row("total flow area", u.format(bit.total_flow_area_m2, "area", 4))
+    totals.add_row("nozzle velocity", u.format(bit.nozzle_velocity_m_s, "velocity", 1))
+    totals.add_row("hydraulic power", u.format(bit.hydraulic_power_w, "power", 1))
+    totals.add_row("jet impact force", u.format(bit.impact_force_n, "force", 2))
     ecd = float(result.ecd(result.depth_m))
-    totals.add_row("ECD at the bit", f"{ecd:.1f} kg/m³", f"{ecd / PPG:.2f} lb/gal")
+    totals.add_row("ECD at the bit", u.format(ecd, "density", 2 if u.is_field else 1))
     return [rheo, sections, totals]
 
 
-def peaks_table(result) -> Table:
+def _g(u: OutputUnits, value, quantity: str) -> str:
+    return f"{u.to(value, quantity):.4g} {u.label(quantity)}"
+
+
+def peaks_table(result, units: OutputUnits | None = None) -> Table:
+    u = _units(units)
     table = Table(
         title=f"{result.case_name}: response peaks ({', '.join(result.sources) or 'none'})"
     )
-    for col in ("probe depth m", "type", "rpm"):
+    for col in (u.header("probe depth", "length"), "type", "rpm"):
         table.add_column(col, justify="right" if col != "type" else "left")
     for p in result.peaks():
-        table.add_row(f"{p['depth_m']:.1f}", p["type"], f"{p['rpm']:.1f}")
+        table.add_row(_num(u, p["depth_m"], "length"), p["type"], f"{p['rpm']:.1f}")
     return table
 
 
-def simulation_table(result) -> Table:
+def simulation_table(result, units: OutputUnits | None = None) -> Table:
+    u = _units(units)
     summary = result.to_dict()
     table = Table(
         title=f"{result.case_name}: {summary['method']}, Δt {summary['dt_s']:.3g} s, "
-        f"{summary['steps']} steps; summary from {result.summary_start_s:g} s"
+        f"{summary['steps']} steps; summary from {result.summary_start_s:g} s",
+        caption="stick-slip: (max − min rpm at the probe) / surface rpm",
     )
     for col in (
-        "probe m",
-        "lateral RMS g",
+        u.header("probe", "length"),
+        "lateral RMS (g)",
         "class",
-        "lateral peak g",
+        "lateral peak (g)",
         "class",
-        "rpm min",
-        "rpm max",
+        "min (rpm)",
+        "max (rpm)",
         "stick-slip",
         "class",
     ):
         table.add_column(col, justify="right")
     for p in summary["probes"]:
         table.add_row(
-            f"{p['depth_m']:.1f}",
+            _num(u, p["depth_m"], "length"),
             f"{p['lateral_rms_g']:.3f}",
             p["lateral_rms_class"],
             f"{p['lateral_peak_g']:.3f}",
@@ -322,15 +360,19 @@ def simulation_table(result) -> Table:
     return table
 
 
-def critical_speeds_table(table) -> Table:
-    out = Table(title=f"{table.case_name}: critical speeds against bit depth")
+def critical_speeds_table(table, units: OutputUnits | None = None) -> Table:
+    u = _units(units)
+    out = Table(
+        title=f"{table.case_name}: critical speeds against bit depth",
+        caption=f"unsafe: the applied rpm within ±{100 * table.margin:.0f} % of a critical rpm",
+    )
     for col in (
-        "depth m",
-        "WOB kN",
+        u.header("bit depth", "length"),
+        u.header("WOB", "force"),
         "rpm",
-        "axial crit. rpm",
-        "torsional crit. rpm",
-        "lateral crit. rpm",
+        "axial critical (rpm)",
+        "torsional critical (rpm)",
+        "lateral critical (rpm)",
         "unsafe",
     ):
         out.add_column(col, justify="right")
@@ -341,10 +383,10 @@ def critical_speeds_table(table) -> Table:
                 {round(c, 1) for m in r["modes"] if m["type"] == kind for c in m["critical_rpm"]}
             )
             cells.append(", ".join(f"{c:g}" for c in crit[:4]) or "—")
-        unsafe = ", ".join(f"{u['type']} {u['critical_rpm']:.0f}" for u in r["unsafe"])
+        unsafe = ", ".join(f"{u_['type']} {u_['critical_rpm']:.0f}" for u_ in r["unsafe"])
         out.add_row(
-            f"{r['depth_m']:.0f}",
-            f"{r['wob_n'] / 1e3:.1f}",
+            _num(u, r["depth_m"], "length", 0),
+            _num(u, r["wob_n"], "force"),
             f"{r['rpm']:.0f}",
             *cells,
             unsafe or (r["error"] or ""),

@@ -1,0 +1,409 @@
+"""Units of the outputs: SI or oilfield ("field"), one conversion layer on the package registry.
+
+Everything inside drillstem is SI; this module converts results for people and files:
+
+>>> units = output_units("field")
+>>> units.to(1e5, "force")              # N -> klbf
+22.48089430997105
+>>> units.key("hook_load_n")            # an SI-suffixed key renamed to the unit it is in
+'hook_load_klbf'
+>>> units.convert_record({"depth_m": 304.8})
+{'depth_ft': 1000.0}
+
+``units.header("hook load", "force")`` gives a column header (``"hook load (klbf)"``),
+``units.axis("WOB", "force")`` an axis label (``"WOB, klbf"``);
+``units.parse("10:40:5 klbf", "force")`` reads a range with or without a unit (a bare range is
+in this system's unit) into SI. Figures read the active system (``active_units()``), set for a
+block with ``with use_units("field"): result.plot(path)``. Factors come from pint only.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+from collections.abc import Iterator
+from contextlib import contextmanager
+from contextvars import ContextVar
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import Any
+
+import numpy as np
+
+from .units import registry
+
+SYSTEMS = ("si", "field")
+ENVIRONMENT_VARIABLE = "DRILLSTEM_UNITS"
+
+
+@dataclass(frozen=True)
+class Quantity:
+    """One kind of output value: its SI unit and, per system, the unit for files and for tables.
+
+    Each unit is (pint expression, label for people, suffix for keys and columns).
+    """
+
+    si: tuple[str, str, str]
+    field: tuple[str, str, str]
+    si_display: tuple[str, str, str] | None = None  # tables and figures, when not ``si``
+
+
+_M = ("m", "m", "m")
+QUANTITIES: dict[str, Quantity] = {
+    "length": Quantity(_M, ("ft", "ft", "ft")),
+    "diameter": Quantity(_M, ("inch", "in", "in"), ("mm", "mm", "mm")),
+    "force": Quantity(("N", "N", "n"), ("kip", "klbf", "klbf"), ("kN", "kN", "kn")),
+    "force_per_length": Quantity(("N/m", "N/m", "n_per_m"), ("lbf/ft", "lbf/ft", "lbf_per_ft")),
+    "weight_per_length": Quantity(("N/m", "N/m", "n_per_m"), ("lbf/ft", "lb/ft", "lb_per_ft")),
+    "torque": Quantity(
+        ("N*m", "N·m", "nm"), ("ft*lbf", "ft·lbf", "ft_lbf"), ("kN*m", "kN·m", "knm")
+    ),
+    "pressure": Quantity(("Pa", "Pa", "pa"), ("psi", "psi", "psi"), ("bar", "bar", "bar")),
+    "stress": Quantity(("Pa", "Pa", "pa"), ("psi", "psi", "psi"), ("MPa", "MPa", "mpa")),
+    "yield_stress": Quantity(
+        ("Pa", "Pa", "pa"), ("lbf/(100*ft**2)", "lbf/100ft²", "lbf_per_100ft2")
+    ),
+    "consistency": Quantity(
+        ("Pa", "Pa·sⁿ", "pa_sn"), ("lbf/(100*ft**2)", "lbf·sⁿ/100ft²", "lbf_sn_per_100ft2")
+    ),
+    "viscosity": Quantity(
+        ("Pa*s", "Pa·s", "pa_s"), ("cP", "cP", "cp"), ("mPa*s", "mPa·s", "mpa_s")
+    ),
+    "density": Quantity(("kg/m**3", "kg/m³", "kg_m3"), ("lb/gal", "ppg", "ppg")),
+    "flow_rate": Quantity(
+        ("m**3/s", "m³/s", "m3_s"), ("gal/min", "gpm", "gpm"), ("L/min", "L/min", "l_per_min")
+    ),
+    "velocity": Quantity(("m/s", "m/s", "m_s"), ("ft/s", "ft/s", "ft_s")),
+    "rop": Quantity(("m/s", "m/s", "m_s"), ("ft/h", "ft/h", "ft_per_h"), ("m/h", "m/h", "m_per_h")),
+    "rop_per_hour": Quantity(("m/h", "m/h", "m_per_h"), ("ft/h", "ft/h", "ft_per_h")),
+    "dogleg": Quantity(
+        ("deg/(30*m)", "°/30 m", "deg_per_30m"), ("deg/(100*ft)", "°/100 ft", "deg_per_100ft")
+    ),
+    "pressure_gradient": Quantity(("Pa/m", "Pa/m", "pa_m"), ("psi/ft", "psi/ft", "psi_per_ft")),
+    "area": Quantity(("m**2", "m²", "m2"), ("inch**2", "in²", "in2")),
+    "power": Quantity(("W", "W", "w"), ("hp", "hp", "hp"), ("kW", "kW", "kw")),
+    "mass": Quantity(("kg", "kg", "kg"), ("lb", "lb", "lb")),
+    "stress_mpa": Quantity(("MPa", "MPa", "mpa"), ("psi", "psi", "psi")),
+    "rotary_speed": Quantity(("rpm", "rpm", "rpm"), ("rpm", "rpm", "rpm")),
+    "angle": Quantity(("deg", "°", "deg"), ("deg", "°", "deg")),
+}
+
+#: SI key suffix -> quantity, longest first; ``_m`` and ``_pa`` are refined by the key's name
+SUFFIXES: tuple[tuple[str, str], ...] = (
+    ("_deg_per_30m", "dogleg"),
+    ("_n_per_m", "force_per_length"),
+    ("_kg_m3", "density"),
+    ("_m3_s", "flow_rate"),
+    ("_m_per_h", "rop_per_hour"),
+    ("_pa_sn", "consistency"),
+    ("_pa_s", "viscosity"),
+    ("_pa_m", "pressure_gradient"),
+    ("_m_s", "velocity"),
+    ("_pa", "pressure"),
+    ("_nm", "torque"),
+    ("_n", "force"),
+    ("_m2", "area"),
+    ("_m", "length"),
+    ("_w", "power"),
+    ("_kg", "mass"),
+    ("_mpa", "stress_mpa"),
+)
+
+#: names without a unit in a result (log quantities, case fields): quantity, or the unit as text
+BARE_NAMES: dict[str, str] = {
+    "depth": "length",
+    "wob": "force",
+    "hook_load": "force",
+    "torque": "torque",
+    "rop": "rop",
+    "flow_rate": "flow_rate",
+    "ucs": "stress",
+    "length": "length",
+    "od": "diameter",
+    "id": "diameter",
+    "diameter": "diameter",
+    "density": "density",
+    "distance_from_bit": "length",
+    "youngs_modulus": "stress",
+    "gamma_ray": "=api",
+    "sonic": "=us_per_ft",
+    "lateral_rms": "=g",
+    "lateral_peak": "=g",
+}
+#: (parent, key) named without a unit -> (quantity, words after the unit)
+CONTEXT_NAMES: dict[tuple[str, str], tuple[str, str]] = {
+    ("rop_fit", "slope"): ("rop_per_hour", "_per_g"),
+    ("rop_fit", "intercept"): ("rop_per_hour", ""),
+}
+#: parents whose entries are named by a quantity but hold counts
+COUNT_PARENTS = frozenset({"missing_by_quantity", "classes"})
+_DIAMETER_WORDS = (
+    "diameter",
+    "od",
+    "id",
+    "clearance",
+    "radius",
+    "eccentricity",
+    "orbit",
+    "lateral_m",
+    "axial_m",
+)
+_DIAMETER = re.compile(r"(^|_)(" + "|".join(_DIAMETER_WORDS) + r")(_|$)")
+
+
+@dataclass(frozen=True)
+class OutputUnits:
+    """A unit system for outputs: ``si`` (files in base SI, tables in kN, bar …) or ``field``."""
+
+    system: str = "si"
+
+    def __post_init__(self) -> None:
+        if self.system not in SYSTEMS:
+            raise ValueError(f"units: {self.system!r} — expected one of {', '.join(SYSTEMS)}")
+
+    @property
+    def is_field(self) -> bool:
+        return self.system == "field"
+
+    # --- units of one quantity -------------------------------------------------------------
+    def _unit(self, quantity: str, display: bool) -> tuple[str, str, str]:
+        try:
+            q = QUANTITIES[quantity]
+        except KeyError:
+            raise ValueError(
+                f"unknown output quantity {quantity!r}; expected one of {', '.join(QUANTITIES)}"
+            ) from None
+        if self.is_field:
+            return q.field
+        return q.si_display if display and q.si_display is not None else q.si
+
+    def label(self, quantity: str, display: bool = True) -> str:
+        """The unit as people read it: ``klbf``, ``kN``, ``°/100 ft``."""
+        return self._unit(quantity, display)[1]
+
+    def suffix(self, quantity: str, display: bool = False) -> str:
+        """The unit as a key suffix: ``klbf``, ``n``, ``deg_per_100ft``."""
+        return self._unit(quantity, display)[2]
+
+    def header(self, name: str, quantity: str) -> str:
+        """A table column header with its unit: ``"hook load (klbf)"``."""
+        return f"{name} ({self.label(quantity)})"
+
+    def axis(self, name: str, quantity: str) -> str:
+        """A figure axis label with its unit: ``"WOB, klbf"``."""
+        return f"{name}, {self.label(quantity)}"
+
+    def factor(self, quantity: str, display: bool = True) -> float:
+        """Multiply an SI value by this to get it in this system's unit."""
+        return _factor(QUANTITIES[quantity].si[0], self._unit(quantity, display)[0])
+
+    def to(self, value: Any, quantity: str, display: bool = True) -> Any:
+        """An SI value (number, array, nested list, ``None``) in this system's unit."""
+        return _scale(value, self.factor(quantity, display))
+
+    def from_(self, value: Any, quantity: str, display: bool = True) -> Any:
+        """A value in this system's unit back to SI."""
+        return _scale(value, 1.0 / self.factor(quantity, display))
+
+    def format(self, value: float | None, quantity: str, digits: int = 1) -> str:
+        """``"22.5 klbf"``; ``"—"`` for ``None``."""
+        if value is None:
+            return "—"
+        return f"{self.to(value, quantity):.{digits}f} {self.label(quantity)}"
+
+    # --- keys, records and tables ----------------------------------------------------------
+    def key(self, key: str) -> str:
+        """An SI-suffixed key renamed to this system (``depth_m`` -> ``depth_ft``)."""
+        found = _key_quantity(key)
+        if found is None:
+            return key
+        stem, quantity = found
+        return f"{stem}_{self.suffix(quantity)}"
+
+    def convert_record(self, obj: Any, _parent: str = "") -> Any:
+        """A JSON-like result (dicts, lists, numbers) with every SI-suffixed key converted and
+        renamed, and bare quantity names (``wob`` in log statistics) given their unit."""
+        if isinstance(obj, dict):
+            converted = {}
+            for key, value in obj.items():
+                name, new_value = self._convert_item(str(key), value, _parent)
+                converted[name] = new_value
+            return converted
+        if isinstance(obj, list | tuple):
+            return [self.convert_record(v, _parent) for v in obj]
+        return obj
+
+    def _convert_item(self, key: str, value: Any, parent: str) -> tuple[str, Any]:
+        if parent not in COUNT_PARENTS and _numeric(value):
+            found = _key_quantity(key)
+            if found is not None:
+                stem, quantity = found
+                new = self.to(value, quantity, display=False)
+                return f"{stem}_{self.suffix(quantity)}", new
+            context = CONTEXT_NAMES.get((parent, key))
+            if context is not None:
+                quantity, tail = context
+                new = self.to(value, quantity, display=False)
+                return f"{key}_{self.suffix(quantity)}{tail}", new
+            bare = BARE_NAMES.get(key.rsplit(".", 1)[-1])
+            if bare is not None:
+                if bare.startswith("="):
+                    return f"{key}_{bare[1:]}", value
+                return f"{key}_{self.suffix(bare)}", self.to(value, bare, display=False)
+        return key, self.convert_record(value, key)
+
+    def convert_frame(self, frame):
+        """A pandas frame with SI-suffixed columns converted and renamed (a copy)."""
+        frame = frame.copy()
+        renames = {}
+        for column in frame.columns:
+            name, _ = self._convert_item(str(column), 0.0, "")
+            if name != column:
+                found = _key_quantity(str(column))
+                bare = BARE_NAMES.get(str(column).rsplit(".", 1)[-1])
+                quantity = found[1] if found else bare
+                if quantity and not quantity.startswith("="):
+                    values = frame[column].to_numpy(dtype=float, na_value=np.nan)
+                    frame[column] = self.to(values, quantity, display=False)
+                renames[column] = name
+        return frame.rename(columns=renames)
+
+    # --- input ---------------------------------------------------------------------------
+    def parse(self, text: str, quantity: str, option: str = "value") -> np.ndarray:
+        """``START:STOP:STEP [UNIT]`` (stop included) or ``VALUE [UNIT]`` to SI values.
+
+        A bare number is in this system's unit for files (``si``: N, m; ``field``: klbf, ft).
+        """
+        numbers, unit = split_unit(text)
+        try:
+            parts = [float(p) for p in numbers.split(":")]
+        except ValueError:
+            raise ValueError(
+                f"{option}: {text!r} — expected START:STOP:STEP with an optional unit, "
+                f"e.g. '0:300:10' or '10:40:5 {self.label(quantity, display=False)}'"
+            ) from None
+        if len(parts) not in (1, 3):
+            raise ValueError(f"{option}: {text!r} — expected START:STOP:STEP or one value")
+        if len(parts) == 3 and (parts[2] <= 0 or parts[1] < parts[0]):
+            raise ValueError(
+                f"{option}: {text!r} — expected START:STOP:STEP with STEP > 0 and STOP ≥ START"
+            )
+        if not all(np.isfinite(parts)):
+            raise ValueError(f"{option}: {text!r} — the numbers must be finite")
+        scale = self._input_scale(unit, quantity, option, text)
+        if len(parts) == 1:
+            return np.array(parts) * scale
+        start, stop, step = parts
+        n = int(np.floor((stop - start) / step + 1e-9)) + 1
+        return (start + step * np.arange(n)) * scale
+
+    def _input_scale(self, unit: str, quantity: str, option: str, text: str) -> float:
+        if not unit:
+            return 1.0 / self.factor(quantity, display=False)
+        ureg = registry()
+        try:
+            given = ureg.parse_expression(unit)
+        except Exception:
+            raise ValueError(f"{option}: {text!r} — {unit!r} is not a unit") from None
+        target = ureg.parse_expression(QUANTITIES[quantity].si[0])
+        if not hasattr(given, "dimensionality"):
+            raise ValueError(f"{option}: {text!r} — {unit!r} is not a unit")
+        if given.dimensionality != target.dimensionality:
+            raise ValueError(
+                f"{option}: {text!r} has units of {given.dimensionality}; "
+                f"expected {target.dimensionality} (e.g. {self.label(quantity, display=False)})"
+            )
+        return float((given / target).to("dimensionless").magnitude)
+
+
+def output_units(system: str | OutputUnits | None = None) -> OutputUnits:
+    """The unit system named ``si`` or ``field``; ``None``: ``$DRILLSTEM_UNITS``, else ``si``."""
+    if isinstance(system, OutputUnits):
+        return system
+    if system is None:
+        system = os.environ.get(ENVIRONMENT_VARIABLE, "").strip() or "si"
+    return OutputUnits(str(system).strip().lower())
+
+
+_ACTIVE: ContextVar[OutputUnits | None] = ContextVar("drillstem_output_units", default=None)
+
+
+def active_units() -> OutputUnits:
+    """The system set by ``use_units`` (figures and tables read it), else the default."""
+    current = _ACTIVE.get()
+    return current if current is not None else output_units()
+
+
+@contextmanager
+def use_units(system: str | OutputUnits | None) -> Iterator[OutputUnits]:
+    """Make ``system`` the active output units inside the block."""
+    token = _ACTIVE.set(output_units(system))
+    try:
+        yield _ACTIVE.get()
+    finally:
+        _ACTIVE.reset(token)
+
+
+# --- helpers ------------------------------------------------------------------------------
+@lru_cache(maxsize=256)
+def _factor(si_unit: str, unit: str) -> float:
+    ureg = registry()
+    ratio = ureg.parse_expression(si_unit) / ureg.parse_expression(unit)
+    return float(ratio.to("dimensionless").magnitude)
+
+
+def _scale(value: Any, factor: float) -> Any:
+    if value is None or isinstance(value, bool):
+        return value
+    if isinstance(value, int | float):
+        return float(value) * factor
+    if isinstance(value, np.ndarray):
+        return value * factor
+    if isinstance(value, list | tuple):
+        return [_scale(v, factor) for v in value]
+    return value
+
+
+def _numeric(value: Any) -> bool:
+    if value is None:
+        return True
+    if isinstance(value, bool):
+        return False
+    if isinstance(value, int | float | np.ndarray):
+        return True
+    if isinstance(value, list | tuple):
+        return all(_numeric(v) for v in value)
+    return False
+
+
+def _key_quantity(key: str) -> tuple[str, str] | None:
+    lowered = key.lower()
+    for suffix, quantity in SUFFIXES:
+        if lowered.endswith(suffix) and len(key) > len(suffix):
+            stem = key[: -len(suffix)]
+            if quantity == "length" and _DIAMETER.search(lowered):
+                quantity = "diameter"
+            elif quantity == "pressure":
+                if stem.startswith(("yield_stress", "yield_point")):
+                    quantity = "yield_stress"
+                elif any(w in stem for w in ("ucs", "mse", "strength", "modulus", "stress")):
+                    quantity = "stress"
+            elif quantity == "velocity" and "rop" in stem:
+                quantity = "rop"
+            elif quantity == "force_per_length" and "weight" in stem:
+                quantity = "weight_per_length"
+            return stem, quantity
+    return None
+
+
+_NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
+_RANGE = re.compile(rf"^\s*({_NUMBER}(?:\s*:\s*{_NUMBER})*)\s*(.*?)\s*$")
+
+
+def split_unit(text: str) -> tuple[str, str]:
+    """``"10:40:5 klbf"`` -> (``"10:40:5"``, ``"klbf"``); text that is no range is returned as
+    it is (the caller reports it)."""
+    match = _RANGE.match(text)
+    if match is None:
+        return text.strip(), ""
+    return match.group(1).replace(" ", ""), match.group(2)

@@ -1,0 +1,74 @@
+"""Terminal tables of the operating window (``drillstem window``), in the active output units."""
+
+from __future__ import annotations
+
+import numpy as np
+from rich.table import Table
+
+from ..case.output_units import OutputUnits, active_units
+
+M_PER_H = 1.0 / 3600.0  # m/s per m/h
+
+
+def safe_rpm_bands(result, wob_n: float) -> list[tuple[float, float]]:
+    """The safe rpm intervals (grid points, first–last) on the WOB row nearest ``wob_n``."""
+    i = int(np.argmin(np.abs(result.wob_n - wob_n)))
+    safe = ~result.unsafe[i]
+    bands, start = [], None
+    for j, ok in enumerate(safe):
+        if ok and start is None:
+            start = j
+        if start is not None and (not ok or j == len(safe) - 1):
+            stop = j if ok else j - 1
+            bands.append((float(result.rpm[start]), float(result.rpm[stop])))
+            start = None
+    return bands
+
+
+def window_tables(result, units: OutputUnits | None = None) -> list[Table]:
+    """Best and drilled points, the limits, and the safe rpm bands at the best (or drilled) WOB."""
+    u = units if units is not None else active_units()
+    zone = f"{u.to(result.zone[0], 'length'):.0f}–{u.to(result.zone[1], 'length'):.0f}"
+    points = Table(title=f"{result.case_name}: operating window {zone} {u.label('length')}")
+    points.add_column("point")
+    points.add_column(u.header("WOB", "force"), justify="right")
+    points.add_column("rpm", justify="right")
+    points.add_column(u.header("ROP", "rop"), justify="right")
+    for name, point in (("best safe", result.best), ("drilled average", result.drilled_average)):
+        if point is None:
+            points.add_row(name, "—", "—", "—")
+            continue
+        rop = u.to(point["rop_m_per_h"] * M_PER_H, "rop")
+        points.add_row(
+            name, f"{u.to(point['wob_n'], 'force'):.1f}", f"{point['rpm']:.0f}", f"{rop:.2f}"
+        )
+    limits = Table(title="limits")
+    limits.add_column("limit")
+    limits.add_column("value", justify="right")
+    limits.add_row(
+        "buckling WOB",
+        "none" if result.buckling_wob_n is None else u.format(result.buckling_wob_n, "force"),
+    )
+    region = result.safe_region
+    if region is not None:
+        limits.add_row(
+            "safe region",
+            f"WOB {u.to(region['wob_min_n'], 'force'):.1f}–{u.to(region['wob_max_n'], 'force'):.1f}"
+            f" {u.label('force')}, {region['rpm_min']:.0f}–{region['rpm_max']:.0f} rpm",
+        )
+    if result.best is not None and result.drilled_average["rop_m_per_h"]:
+        gain = result.best["rop_m_per_h"] / result.drilled_average["rop_m_per_h"]
+        limits.add_row("predicted ROP gain", f"× {gain:.2f}")
+    reference = result.best or result.drilled_average
+    wob = reference["wob_n"]
+    i = int(np.argmin(np.abs(result.wob_n - wob)))
+    shown = u.format(float(result.wob_n[i]), "force")
+    bands = Table(title=f"safe rpm bands at WOB {shown}")
+    bands.add_column("from (rpm)", justify="right")
+    bands.add_column("to (rpm)", justify="right")
+    for low, high in safe_rpm_bands(result, wob):
+        bands.add_row(f"{low:.0f}", f"{high:.0f}")
+    tables = [points, limits, bands]
+    for note in result.notes:
+        limits.add_row("note", note)
+    return tables
