@@ -240,6 +240,8 @@ class OutputUnits:
                 stem, quantity = found
                 new = self.to(value, quantity, display=False)
                 return f"{stem}_{self.suffix(quantity)}", new
+            if parent in ("lateral_rms", "lateral_peak") and key in ("mean", "max", "median"):
+                return f"{key}_g", value  # statistics of a curve in g
             context = CONTEXT_NAMES.get((parent, key))
             if context is not None:
                 quantity, tail = context

@@ -8,6 +8,7 @@ from typing import Annotated
 import typer
 from rich.table import Table
 
+from ..case.output_units import active_units
 from .main import CaseArg, JsonOpt, PlotOpt, _deliver, _load, _run, app, fail, out, parse_range
 from .units_option import with_units
 
@@ -15,26 +16,27 @@ OPERATION_NAMES = ("trip_out", "trip_in", "rotating_off_bottom", "drilling")
 
 
 def _survey_table(path) -> Table:
+    u = active_units()
     table = Table(title="Survey (minimum curvature)")
     for header in (
-        "MD (m)",
+        u.header("MD", "length"),
         "inc (°)",
         "azi (°)",
-        "TVD (m)",
-        "north (m)",
-        "east (m)",
-        "DLS (°/30 m)",
+        u.header("TVD", "length"),
+        u.header("north", "length"),
+        u.header("east", "length"),
+        u.header("DLS", "dogleg"),
     ):
         table.add_column(header, justify="right")
     for row in path.stations_table():
         table.add_row(
-            f"{row['md_m']:.1f}",
+            f"{u.to(row['md_m'], 'length'):.1f}",
             f"{row['inclination_deg']:.2f}",
             f"{row['azimuth_deg']:.2f}",
-            f"{row['tvd_m']:.1f}",
-            f"{row['north_m']:.1f}",
-            f"{row['east_m']:.1f}",
-            f"{row['dls_deg_per_30m']:.2f}",
+            f"{u.to(row['tvd_m'], 'length'):.1f}",
+            f"{u.to(row['north_m'], 'length'):.1f}",
+            f"{u.to(row['east_m'], 'length'):.1f}",
+            f"{u.to(row['dls_deg_per_30m'], 'dogleg'):.2f}",
         )
     return table
 
@@ -58,36 +60,53 @@ def survey_command(case_file: CaseArg, json_out: JsonOpt = False, plot: PlotOpt 
 
 
 def _operations_table(result) -> Table:
+    u = active_units()
     table = Table(
-        title=f"Torque and drag, bit at {result.bit_md_m:.1f} m MD ({result.bit_tvd_m:.1f} m TVD)"
+        title=f"Torque and drag, bit at {u.format(result.bit_md_m, 'length')} MD "
+        f"({u.format(result.bit_tvd_m, 'length')} TVD)"
     )
-    for header in ("operation", "hook load (kN)", "surface torque (kN·m)", "max side force (N/m)"):
+    for header in (
+        "operation",
+        u.header("hook load", "force"),
+        u.header("surface torque", "torque"),
+        u.header("max side force", "force_per_length"),
+    ):
         table.add_column(header, justify="right")
     for name, op in result.operations.items():
-        hook = "locked up" if op.hook_load_n is None else f"{op.hook_load_n / 1e3:.1f}"
-        torque = "—" if op.surface_torque_nm is None else f"{op.surface_torque_nm / 1e3:.2f}"
-        side = f"{float(op.side_force_n_per_m.max()):.0f}" if not op.locked_up else "—"
+        hook = "locked up" if op.hook_load_n is None else f"{u.to(op.hook_load_n, 'force'):.1f}"
+        torque = (
+            "—" if op.surface_torque_nm is None else f"{u.to(op.surface_torque_nm, 'torque'):.2f}"
+        )
+        side = (
+            f"{u.to(float(op.side_force_n_per_m.max()), 'force_per_length'):.0f}"
+            if not op.locked_up
+            else "—"
+        )
         table.add_row(name, hook, torque, side)
     return table
 
 
 def _broomstick_table(broom) -> Table:
-    table = Table(title="Broomstick: hook load (kN) and surface torque (kN·m) against bit depth")
-    table.add_column("MD (m)", justify="right")
-    table.add_column("TVD (m)", justify="right")
+    u = active_units()
+    table = Table(
+        title=f"Broomstick: hook load ({u.label('force')}) and surface torque "
+        f"({u.label('torque')}) against bit depth"
+    )
+    table.add_column(u.header("MD", "length"), justify="right")
+    table.add_column(u.header("TVD", "length"), justify="right")
     for op in broom.operations:
         table.add_column(f"{op} hook", justify="right")
     for op in broom.operations:
         if op in ("rotating_off_bottom", "drilling"):
             table.add_column(f"{op} torque", justify="right")
     for i, md in enumerate(broom.md_m):
-        cells = [f"{md:.0f}", f"{broom.tvd_m[i]:.0f}"]
+        cells = [f"{u.to(md, 'length'):.0f}", f"{u.to(broom.tvd_m[i], 'length'):.0f}"]
         for op in broom.operations:
             v = broom.hook_load_n(op)[i]
-            cells.append("locked" if v != v else f"{v / 1e3:.1f}")
+            cells.append("locked" if v != v else f"{u.to(v, 'force'):.1f}")
         for op in broom.operations:
             if op in ("rotating_off_bottom", "drilling"):
-                cells.append(f"{broom.surface_torque_nm(op)[i] / 1e3:.2f}")
+                cells.append(f"{u.to(broom.surface_torque_nm(op)[i], 'torque'):.2f}")
         table.add_row(*cells)
     return table
 
@@ -113,7 +132,8 @@ def _read_measurements(log: Path, map_file: Path | None):
 def torque_drag_command(
     case_file: CaseArg,
     depths: Annotated[
-        str | None, typer.Option(help="Bit depths START:STOP:STEP, m MD: the broomstick.")
+        str | None,
+        typer.Option(help="Bit depths START:STOP:STEP [UNIT], MD: the broomstick."),
     ] = None,
     log: Annotated[
         Path | None, typer.Option(help="Log with measured hook load and surface torque.")
@@ -147,7 +167,7 @@ def torque_drag_command(
         lo, hi = float(np.nanmin(md)), min(float(np.nanmax(md)), case.total_length * 10)
         depth_values = np.linspace(lo, hi, 40) if hi > lo else np.array([lo])
     elif depths is not None:
-        depth_values = parse_range(depths, "--depths")
+        depth_values = parse_range(depths, "--depths", "length")
     else:
         depth_values = None
     if depth_values is None:

@@ -1,0 +1,296 @@
+"""--units on every command: field and SI runs of the same case agree after conversion (with the
+exact oilfield definitions, not the layer's own factors), and every JSON key carries its unit."""
+
+import json
+import math
+
+import pytest
+from typer.testing import CliRunner
+
+from drillstem.cli.main import app
+from drillstem.examples import example_path
+from drillstem.field_data.oilfield_units import FOOT, FT_LBF, FT_PER_H, INCH, KLBF, LBF, PSI
+
+runner = CliRunner()
+GALLON = 3.785411784e-3
+#: field key suffix -> (SI suffix, SI value of one field unit), exact definitions
+FIELD_SUFFIXES = {
+    "_lbf_per_100ft2": ("_pa", LBF / (100 * FOOT**2)),
+    "_lbf_sn_per_100ft2": ("_pa_sn", LBF / (100 * FOOT**2)),
+    "_deg_per_100ft": ("_deg_per_30m", 30 / (100 * FOOT)),
+    "_lbf_per_ft": ("_n_per_m", LBF / FOOT),
+    "_ft_per_h_per_g": ("_m_per_h_per_g", FOOT),
+    "_ft_per_h": ("_m_per_h", FOOT),
+    "_ft_per_h ": ("_m_s", FT_PER_H),  # ROP of a log (m/s); the space keeps the key apart
+    "_psi_per_ft": ("_pa_m", PSI / FOOT),
+    "_ft_lbf": ("_nm", FT_LBF),
+    "_klbf": ("_n", KLBF),
+    "_ppg": ("_kg_m3", 0.45359237 / GALLON),
+    "_gpm": ("_m3_s", GALLON / 60),
+    "_ft_s": ("_m_s", FOOT),
+    "_psi": ("_pa", PSI),
+    "_cp": ("_pa_s", 1e-3),
+    "_in2": ("_m2", INCH**2),
+    "_hp": ("_w", 745.6998715822702),
+    "_in": ("_m", INCH),
+    "_ft": ("_m", FOOT),
+    "_lb": ("_kg", 0.45359237),
+}
+#: keys that hold a unit in their name (SI or field) or a pure number
+UNIT_TOKENS = (
+    "_m",
+    "_ft",
+    "_in",
+    "_n",
+    "_klbf",
+    "_nm",
+    "_ft_lbf",
+    "_pa",
+    "_psi",
+    "_hz",
+    "rpm",
+    "_deg",
+    "_rad",
+    "_g",
+    "_s",
+    "_kg_m3",
+    "_ppg",
+    "_m3_s",
+    "_gpm",
+    "_m_s",
+    "_ft_s",
+    "_pa_s",
+    "_cp",
+    "_pa_sn",
+    "_lbf_sn_per_100ft2",
+    "_lbf_per_100ft2",
+    "_pa_m",
+    "_psi_per_ft",
+    "_m2",
+    "_in2",
+    "_w",
+    "_hp",
+    "_n_per_m",
+    "_lbf_per_ft",
+    "_m_per_h",
+    "_ft_per_h",
+    "_deg_per_30m",
+    "_deg_per_100ft",
+    "_api",
+    "_us_per_ft",
+    "_mpa",
+    "_m_per_h_per_g",
+    "_ft_per_h_per_g",
+    "_kg",
+    "_lb",
+)
+PURE_NUMBERS = {
+    "index",
+    "multiplicity",
+    "damping_ratio",
+    "order",
+    "reynolds",
+    "critical_reynolds",
+    "friction_factor",
+    "flow_index",
+    "n",
+    "r2",
+    "confidence",
+    "predicted_gain",
+    "stick_slip",
+    "rows",
+    "missing",
+    "bha_energy_share",
+    "axial",
+    "lateral",
+    "torsional",
+    "t",
+    "p",
+    "residual_std",
+    "efficiency_factor",
+    "mode",
+    "steps",
+    "section",
+    "a",
+    "b",
+    "c",  # ROP-model constants: their units are given beside them ("units")
+    "low",
+    "moderate",
+    "severe",
+    "normal",
+    "high",  # counts per class
+}
+
+
+def run(*args, units="si"):
+    result = runner.invoke(app, [*map(str, args), "--json", "--units", units])
+    assert result.exit_code == 0, result.output
+    return json.loads(result.stdout)
+
+
+C7 = example_path("C7")
+COMMANDS = {
+    "statics": ("statics", example_path("C3")),
+    "modal": ("modal", example_path("C3")),
+    "campbell": ("campbell", example_path("C3"), "--rpm", "0:200:50"),
+    "hydraulics": ("hydraulics", example_path("C6")),
+    "response": ("response", example_path("C4"), "--rpm", "50:150:25"),
+    "survey": ("survey", example_path("J-well")),
+    "torque-drag": ("torque-drag", example_path("J-well")),
+    "broomstick": ("torque-drag", example_path("J-well"), "--depths", "1500:3000:1500 m"),
+    "critical-speeds": ("critical-speeds", example_path("C5-A"), "--depths", "2000:3000:1000 m"),
+    "study": ("study", example_path("C3"), "--vary", "operation.wob=20e3:40e3:20e3"),
+    "window": ("window", C7, "--wob", "40:120:40 kN", "--rpm", "80:200:40"),
+    "field": ("field", example_path("c7_zone1.las"), "--tops", example_path("c7_tops.csv")),
+    "check": ("check", example_path("C3")),
+}
+
+
+def _pairs(si, field, path="$"):
+    """(path, SI value, field key, field value) of every number, walking both trees."""
+    if isinstance(si, dict):
+        assert len(si) == len(field), path
+        for (sk, sv), (fk, fv) in zip(si.items(), field.items(), strict=True):
+            if isinstance(sv, int | float) and not isinstance(sv, bool) or sv is None:
+                yield f"{path}.{sk}", sk, sv, fk, fv
+            elif isinstance(sv, list) and sv and all(_number(v) for v in sv):
+                for i, (a, b) in enumerate(zip(sv, fv, strict=True)):
+                    yield f"{path}.{sk}[{i}]", sk, a, fk, b
+            else:
+                yield from _pairs(sv, fv, f"{path}.{sk}")
+    elif isinstance(si, list):
+        assert len(si) == len(field), path
+        for i, (a, b) in enumerate(zip(si, field, strict=True)):
+            if isinstance(a, int | float) and not isinstance(a, bool):
+                yield f"{path}[{i}]", None, a, None, b
+            else:
+                yield from _pairs(a, b, f"{path}[{i}]")
+
+
+def _number(value):
+    return value is None or isinstance(value, int | float) and not isinstance(value, bool)
+
+
+def _factor(si_key, field_key):
+    if si_key is None or si_key == field_key:
+        return 1.0
+    for suffix, (si_suffix, one) in FIELD_SUFFIXES.items():
+        suffix = suffix.strip()
+        if field_key.endswith(suffix):
+            stem = field_key[: -len(suffix)]
+            if si_key == stem + si_suffix:
+                return 1.0 / one
+    raise AssertionError(f"{field_key}: no field unit recognised (SI key {si_key})")
+
+
+@pytest.mark.parametrize("name", sorted(COMMANDS))
+def test_field_and_si_agree_after_conversion(name):
+    si, field = run(*COMMANDS[name]), run(*COMMANDS[name], units="field")
+    pairs = list(_pairs(si, field))
+    assert pairs
+    lists = {}
+    for path, si_key, si_value, field_key, field_value in pairs:
+        if si_key is None:  # a list entry: the factor of the key holding the list
+            key_pair = lists.get(path.rsplit("[", 1)[0])
+            factor = _factor(*key_pair) if key_pair else 1.0
+        else:
+            factor = _factor(si_key, field_key)
+        if si_value is None:
+            assert field_value is None, path
+            continue
+        if si_key is not None:
+            lists[path] = (si_key, field_key)
+        # 1e-9: the same SI number times an exact factor, printed by json with 17 digits
+        assert field_value == pytest.approx(si_value * factor, rel=1e-9, abs=1e-300), path
+
+
+def _check_keys(obj, where, parent=""):
+    if isinstance(obj, dict):
+        for key, value in obj.items():
+            numeric = isinstance(value, int | float) and not isinstance(value, bool)
+            numeric |= (
+                isinstance(value, list)
+                and bool(value)
+                and all(
+                    isinstance(v, int | float) and not isinstance(v, bool) or v is None
+                    for v in value
+                )
+            )
+            counts = ("missing_by_quantity", "classes", "stick_slip")  # counts, ratios
+            if numeric and parent not in counts:
+                named = key.lower().endswith(UNIT_TOKENS) or key.lower().startswith("rpm")
+                assert key in PURE_NUMBERS or named, (
+                    f"{where}: {parent}.{key} has no unit in its name"
+                )
+            _check_keys(value, where, key)
+    elif isinstance(obj, list):
+        for value in obj:
+            _check_keys(value, where, parent)
+
+
+@pytest.mark.parametrize("name", sorted(COMMANDS))
+@pytest.mark.parametrize("units", ["si", "field"])
+def test_every_json_key_carries_its_unit(name, units):
+    _check_keys(run(*COMMANDS[name], units=units), f"{name} --units {units}")
+
+
+def test_field_json_renames_the_si_suffixes():
+    data = run("statics", example_path("C3"), units="field")
+    assert "hook_load_klbf" in data and "hook_load_n" not in data
+    assert data["hook_load_klbf"] == pytest.approx(
+        run("statics", example_path("C3"))["hook_load_n"] / KLBF
+    )
+    assert "neutral_point_depth_ft" in data
+
+
+def test_units_from_the_environment():
+    result = runner.invoke(
+        app, ["statics", str(example_path("C3")), "--json"], env={"DRILLSTEM_UNITS": "field"}
+    )
+    assert result.exit_code == 0, result.output
+    assert "hook_load_klbf" in json.loads(result.stdout)
+
+
+def test_ranges_in_field_units_give_the_same_sweep():
+    si = run(
+        "critical-speeds",
+        example_path("C5-A"),
+        "--depths",
+        f"{6000 * FOOT}:{7000 * FOOT}:{1000 * FOOT} m",
+    )
+    field = run(
+        "critical-speeds", example_path("C5-A"), "--depths", "6000:7000:1000", units="field"
+    )
+    assert [r["depth_ft"] for r in field["rows"]] == pytest.approx([6000.0, 7000.0])
+    assert [r["depth_m"] for r in si["rows"]] == pytest.approx([6000 * FOOT, 7000 * FOOT])
+
+
+def test_bad_units_and_unit_errors_exit_2_with_dimensions():
+    result = runner.invoke(app, ["statics", str(example_path("C3")), "--units", "imperial"])
+    assert result.exit_code == 2 and "si, field" in result.output
+    result = runner.invoke(app, ["window", str(C7), "--wob", "10:40:5 kg"])
+    assert result.exit_code == 2
+    assert "[mass]" in result.output and "Traceback" not in result.output
+
+
+def test_csv_columns_carry_the_field_units(tmp_path):
+    out = tmp_path / "cs.csv"
+    result = runner.invoke(
+        app,
+        [
+            "critical-speeds",
+            str(example_path("C5-A")),
+            "--depths",
+            "6000:7000:1000 ft",
+            "--csv",
+            str(out),
+            "--units",
+            "field",
+        ],
+    )
+    assert result.exit_code == 0, result.output
+    header = out.read_text().splitlines()[0].split(",")
+    assert "depth_ft" in header and "depth_m" not in header
+    assert not math.isnan(
+        float(out.read_text().splitlines()[1].split(",")[header.index("depth_ft")])
+    )
