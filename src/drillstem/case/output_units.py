@@ -318,6 +318,38 @@ class OutputUnits:
         return float((given / target).to("dimensionless").magnitude)
 
 
+#: case-file field (last part of its path) -> (name people use, output quantity or None)
+FIELD_NAMES: dict[str, tuple[str, str | None]] = {
+    "wob": ("WOB", "force"),
+    "rpm": ("rotary speed, rpm", None),
+    "length": ("length", "length"),
+    "od": ("OD", "diameter"),
+    "id": ("ID", "diameter"),
+    "diameter": ("diameter", "diameter"),
+    "density": ("density", "density"),
+    "flow_rate": ("flow rate", "flow_rate"),
+    "distance_from_bit": ("distance from bit", "length"),
+    "depth": ("depth", "length"),
+    "youngs_modulus": ("Young's modulus", "stress"),
+    "linear_weight": ("weight per length", "weight_per_length"),
+    "friction_coefficient": ("friction coefficient", None),
+}
+
+
+def field_name(path: str) -> tuple[str, str | None]:
+    """What to call a case field on an axis: ``operation.wob`` -> (``WOB``, ``force``),
+    ``string[1].od`` -> (``string[1] OD``, ``diameter``); unknown fields keep their path."""
+    head, _, last = path.rpartition(".")
+    name, quantity = FIELD_NAMES.get(last, (last.replace("_", " "), None))
+    if head and not head.startswith(("operation", "fluid", "wellbore", "bit", "material")):
+        name = f"{head} {name}"
+    elif head.startswith("fluid") and last == "density":
+        name = "mud density"
+    elif head.startswith(("wellbore", "bit")) and last == "diameter":
+        name = f"{head.split('.')[0].replace('wellbore', 'hole')} diameter"
+    return name, quantity
+
+
 def output_units(system: str | OutputUnits | None = None) -> OutputUnits:
     """The unit system named ``si`` or ``field``; ``None``: ``$DRILLSTEM_UNITS``, else ``si``."""
     if isinstance(system, OutputUnits):

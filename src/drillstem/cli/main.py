@@ -88,12 +88,13 @@ def _write_csv(path: Path, frame) -> None:
     write_atomically(path, lambda p: frame.to_csv(p, index=False))
 
 
-def _deliver(result, notes, plot, json_out: bool, payload=None) -> bool:
-    """Warnings to stderr, the figure to ``plot``, the JSON to stdout (``payload`` or the
-    result's ``to_dict()``); True when the JSON was printed (the caller prints no table)."""
+def _deliver(result, notes, plot, json_out: bool, payload=None, draw=None) -> bool:
+    """Warnings to stderr, the figure to ``plot`` (``draw(path)`` or the result's ``plot``), the
+    JSON to stdout (``payload`` or the result's ``to_dict()``); True when the JSON was printed
+    (the caller prints no table)."""
     warn(notes)
     if plot is not None:
-        _run(lambda: result.plot(plot))
+        _run(lambda: (draw or result.plot)(plot))
     if json_out:
         _emit_json(result.to_dict() if payload is None else payload)
         return True
@@ -157,7 +158,10 @@ def modal_command(
         fail(f"--theory: {theory!r} — expected euler-bernoulli or timoshenko")
     case = _load(case_file)
     result = _run(lambda: modal(case, rpm=rpm, all_lateral=all_lateral, theory=theory))
-    if _deliver(result, result.warnings, plot, json_out):
+    from ..analysis.plots import plot_mode_shapes
+
+    draw = lambda path: plot_mode_shapes(result, path, case=case)  # noqa: E731
+    if _deliver(result, result.warnings, plot, json_out, draw=draw):
         return
     out.print(statics_table(result.statics))
     out.print(modes_table(result))
@@ -180,7 +184,10 @@ def campbell_command(
     speeds = parse_range(rpm, "--rpm")
     case = _load(case_file)
     diagram = _run(lambda: campbell(case, speeds))
-    if _deliver(diagram, diagram.warnings, plot, json_out):
+    from ..analysis.campbell_plots import plot_campbell
+
+    draw = lambda path: plot_campbell(diagram, path, case=case)  # noqa: E731
+    if _deliver(diagram, diagram.warnings, plot, json_out, draw=draw):
         return
     out.print(crossings_table(diagram))
     if plot is not None:
@@ -224,7 +231,10 @@ def response_command(
     probes = [float(parse_range(p, "--probe", "length")[0]) for p in probe or []]
     case = _load(case_file)
     result = _run(lambda: harmonic_response(case, speeds, probes=probes or None))
-    if _deliver(result, result.warnings, plot, json_out):
+    from ..analysis.plots import plot_response
+
+    draw = lambda path: plot_response(result, path, case=case)  # noqa: E731
+    if _deliver(result, result.warnings, plot, json_out, draw=draw):
         return
     out.print(peaks_table(result))
     if plot is not None:

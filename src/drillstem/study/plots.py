@@ -1,71 +1,142 @@
-"""Figures of the studies: critical speeds against depth, frequencies against a varied field."""
+"""Figures of the studies: critical speeds against depth, frequencies against a varied field,
+the operating window. Axes in the active output units (``case.output_units``)."""
 
 from __future__ import annotations
 
 import numpy as np
 
 from .._plotting import new_figure, save_figure
+from ..case.output_units import active_units, field_name
 
 COLOURS = {"axial": "C2", "torsional": "C3", "lateral": "C0"}
+LETTERS = {"axial": "A", "torsional": "T", "lateral": "L"}
+CAUSE_STYLE = {  # unsafe cause -> (hatch, colour)
+    "axial": ("///", "C2"),
+    "torsional": ("\\\\\\", "C3"),
+    "lateral": ("...", "C0"),
+    "buckling": ("xx", "C1"),
+    "torque": ("--", "C4"),
+}
+
+
+def _series(rows, kind: str, k: int) -> np.ndarray:
+    out = []
+    for r in rows:
+        modes = [m for m in r["modes"] if m["type"] == kind]
+        crit = modes[k]["critical_rpm"] if k < len(modes) else []
+        out.append(crit[0] if crit else np.nan)
+    return np.array(out, dtype=float)
 
 
 def plot_critical_speeds(table, path=None, rpm_limit: float | None = None):
-    """Critical rpm against bit depth, the applied rpm over it, the unsafe bands shaded
-    (the dissertation's Fig. 3.11 / 5.6)."""
-    fig, (ax,) = new_figure(1, 7, 7)
+    """Critical rpm against bit depth: axial and torsional on a linear rpm axis, lateral on
+    its own panel with a log rpm axis (its modes crowd at low rpm); each curve named by its
+    mode (A1, T2, L3 …); the applied rpm, the unsafe depths (×) and the ±margin bands."""
+    u = active_units()
+    kinds = [k for k in ("axial", "torsional") if k in table.mode_types]
+    panels = [kinds] if kinds else []
+    if "lateral" in table.mode_types:
+        panels.append(["lateral"])
+    fig, axes = new_figure(len(panels), 6.0 * len(panels), 7.5, sharey=True)
     rows = [r for r in table.rows if r["modes"]]
-    applied_rpm = max((r["rpm"] for r in table.rows), default=100.0)
-    limit = rpm_limit or max(300.0, 2.0 * applied_rpm)
-    depths = np.array([r["depth_m"] for r in rows])
-    for kind in table.mode_types:
-        counts = [sum(1 for m in r["modes"] if m["type"] == kind) for r in rows]
-        for k in range(max(counts, default=0)):
-            series = []
-            for r in rows:
-                modes = [m for m in r["modes"] if m["type"] == kind]
-                crit = modes[k]["critical_rpm"] if k < len(modes) else []
-                series.append(crit[0] if crit else np.nan)
-            series = np.array(series)
-            if np.all(np.isnan(series)) or np.nanmin(series) > limit:
-                continue
+    applied = max((r["rpm"] for r in table.rows), default=100.0)
+    limit = rpm_limit or max(300.0, 2.0 * applied)
+    depths = u.to(np.array([r["depth_m"] for r in rows], dtype=float), "length")
+    all_depths = u.to(np.array([r["depth_m"] for r in table.rows], dtype=float), "length")
+    for ax, group in zip(axes, panels, strict=True):
+        log = group == ["lateral"]
+        low = limit
+        for kind in group:
+            count = max((sum(1 for m in r["modes"] if m["type"] == kind) for r in rows), default=0)
+            drawn: list[np.ndarray] = []
+            for k in range(count):
+                series = _series(rows, kind, k)
+                if np.all(np.isnan(series)) or np.nanmin(series) > limit:
+                    continue
+                if any(np.allclose(series, d, rtol=5e-3, equal_nan=True) for d in drawn):
+                    continue  # the other mode of a lateral pair: the same critical speed
+                drawn.append(series)
+                k = len(drawn) - 1
+                low = min(low, float(np.nanmin(series)))
+                name = f"{LETTERS[kind]}{k + 1}"
+                ax.plot(
+                    series,
+                    depths,
+                    "-o",
+                    ms=2.5,
+                    color=COLOURS[kind],
+                    lw=1,
+                    label=f"{kind} ({LETTERS[kind]}1, {LETTERS[kind]}2 …: mode)"
+                    if k == 0
+                    else None,
+                )
+                ax.fill_betweenx(
+                    depths,
+                    series * (1 - table.margin),
+                    series * (1 + table.margin),
+                    color=COLOURS[kind],
+                    alpha=0.12,
+                    lw=0,
+                )
+                shown = np.flatnonzero(np.isfinite(series) & (series <= limit))
+                if shown.size:
+                    i = shown[0]  # at the shallowest depth: clear of the legend
+                    ax.annotate(
+                        name,
+                        (series[i], depths[i]),
+                        textcoords="offset points",
+                        xytext=(2, -8),
+                        fontsize=7,
+                        color=COLOURS[kind],
+                    )
+        ax.plot([r["rpm"] for r in table.rows], all_depths, "k-", lw=2, label="applied rpm")
+        unsafe = [
+            (r["rpm"], u.to(r["depth_m"], "length"))
+            for r in table.rows
+            if any(x["type"] in group for x in r["unsafe"])
+        ]
+        if unsafe:
             ax.plot(
-                series,
-                depths,
-                "-o",
-                ms=3,
-                color=COLOURS[kind],
-                lw=1,
-                label=kind if k == 0 else None,
+                *zip(*unsafe, strict=True),
+                "rx",
+                ms=9,
+                mew=2,
+                label=f"unsafe: applied rpm within ±{100 * table.margin:.0f} %",
             )
-            ax.fill_betweenx(
-                depths,
-                series * (1 - table.margin),
-                series * (1 + table.margin),
-                color=COLOURS[kind],
-                alpha=0.12,
-                lw=0,
-            )
-    all_depths = np.array([r["depth_m"] for r in table.rows])
-    ax.plot([r["rpm"] for r in table.rows], all_depths, "k-", lw=2, label="applied rpm")
-    for r in table.rows:
-        if r["unsafe"]:
-            ax.plot(r["rpm"], r["depth_m"], "rx", ms=8)
-        if r["error"]:
-            ax.annotate(r["error"][:30], (0.02 * limit, r["depth_m"]), fontsize=6, color="C3")
-    ax.set_xlim(0, limit)
-    ax.invert_yaxis()
-    ax.set_xlabel("rotary speed, rpm")
-    ax.set_ylabel("bit depth, m")
-    ax.set_title(f"Critical speeds — {table.case_name} (±{100 * table.margin:.0f} % shaded)")
-    ax.legend(fontsize=8, loc="lower right")
-    ax.grid(True, alpha=0.3)
+        for r in table.rows:
+            if r["error"]:
+                ax.annotate(
+                    r["error"][:30],
+                    (0.02 * limit, u.to(r["depth_m"], "length")),
+                    fontsize=6,
+                    color="C3",
+                )
+        if log:
+            ax.set_xscale("log")
+            ax.set_xlim(max(low * 0.7, 0.1), limit)
+        else:
+            ax.set_xlim(0, limit)
+        ax.set_xlabel("rotary speed, rpm" + (" (log)" if log else ""))
+        ax.set_title(" and ".join(group) + " critical speeds", fontsize=10)
+        ax.legend(fontsize=7, loc="lower right")
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].invert_yaxis()
+    axes[0].set_ylabel(u.axis("bit depth", "length"))
+    fig.suptitle(
+        f"Critical speeds — {table.case_name} (±{100 * table.margin:.0f} % shaded)", fontsize=11
+    )
+    fig.tight_layout()
     return save_figure(fig, path)
 
 
 def plot_study(result, path=None):
-    """Frequency against the first varied field, one panel per mode type."""
+    """Frequency against the first varied field (named as users know it, in the output
+    units), one panel per mode type."""
+    u = active_units()
     frame = result.to_frame()
-    name = result.fields[0]
+    column = result.fields[0]
+    name, quantity = field_name(column)
+    label = u.axis(name, quantity) if quantity else name
     kinds = [k for k in ("axial", "torsional", "lateral") if k in set(frame["type"].dropna())]
     fig, axes = new_figure(max(len(kinds), 1), 4.5 * max(len(kinds), 1), 4.5)
     for ax, kind in zip(axes, kinds, strict=False):
@@ -73,43 +144,93 @@ def plot_study(result, path=None):
         for (mode, scope), group in part.groupby(["mode", "scope"]):
             if mode > 5:
                 continue
-            ax.plot(group[name], group["frequency_hz"], "-o", ms=3, label=f"{scope} {mode}")
-        ax.set_xlabel(name)
+            x = group[column].to_numpy(float)
+            x = u.to(x, quantity) if quantity else x
+            ax.plot(x, group["frequency_hz"], "-o", ms=3, label=f"{scope} mode {mode}")
+        ax.set_xlabel(label)
         ax.set_ylabel("frequency, Hz")
-        ax.set_title(f"{kind} modes")
+        ax.set_title(f"{kind} modes", fontsize=10)
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7)
-    fig.suptitle(f"{result.case_name}: frequencies against {name}")
+    fig.suptitle(f"{result.case_name}: frequencies against {name}", fontsize=10)
+    fig.tight_layout()
     return save_figure(fig, path)
 
 
+def cause_masks(result) -> dict[str, np.ndarray]:
+    """Per cause (axial, torsional, lateral, buckling, torque): the grid cells it makes
+    unsafe (WOB rows × rpm columns), rebuilt from the window's bands."""
+    masks: dict[str, np.ndarray] = {}
+    for band in result.bands:
+        i = int(np.argmin(np.abs(result.wob_n - band["wob_n"])))
+        mask = masks.setdefault(band["type"], np.zeros(result.unsafe.shape, dtype=bool))
+        mask[i] |= (result.rpm >= band["rpm_low"]) & (result.rpm <= band["rpm_high"])
+    return masks
+
+
 def plot_window(result, path=None):
-    """Predicted ROP over WOB × RPM with the unsafe points hatched (diss. Fig. 5.7–5.8)."""
-    fig, (ax,) = new_figure(1, 8, 6)
-    rop = result.rop_m_s * 3600.0
-    extent = (result.rpm[0], result.rpm[-1], result.wob_n[0] / 1e3, result.wob_n[-1] / 1e3)
-    image = ax.imshow(rop, origin="lower", aspect="auto", extent=extent, cmap="viridis")
-    fig.colorbar(image, ax=ax, label="predicted ROP, m/h")
-    masked = np.ma.masked_where(~result.unsafe, np.ones_like(rop))
-    ax.imshow(
-        masked,
-        origin="lower",
-        aspect="auto",
-        extent=extent,
-        cmap="Greys",
-        alpha=0.55,
-        vmin=0,
-        vmax=1.5,
-    )
+    """Predicted ROP over WOB × rpm; each unsafe cause hatched and outlined in its colour, the
+    buckling WOB as a line, the best safe and the drilled points, and the safe rpm bands at
+    the best WOB in a box (diss. Fig. 5.7–5.8)."""
+    from .window_bands import safe_rpm_bands
+
+    u = active_units()
+    fig, (ax,) = new_figure(1, 9, 6.5)
+    rop = u.to(result.rop_m_s, "rop", display=True)
+    wob = u.to(result.wob_n, "force")
+    image = ax.pcolormesh(result.rpm, wob, rop, shading="nearest", cmap="viridis")
+    fig.colorbar(image, ax=ax, label=u.axis("predicted ROP", "rop"))
+    for cause, mask in cause_masks(result).items():
+        if not mask.any():
+            continue
+        hatch, colour = CAUSE_STYLE.get(cause, ("++", "k"))
+        hatched = ax.contourf(
+            result.rpm, wob, mask.astype(float), levels=[0.5, 1.5], colors="none", hatches=[hatch]
+        )
+        hatched.set_edgecolor(colour)  # the hatch lines in the cause's colour
+        hatched.set_linewidth(0.0)
+        ax.contour(
+            result.rpm, wob, mask.astype(float), levels=[0.5], colors=[colour], linewidths=1.4
+        )
+        ax.fill_between(
+            [], [], [], facecolor="none", edgecolor=colour, hatch=hatch, label=f"unsafe: {cause}"
+        )
+    if result.buckling_wob_n is not None:
+        ax.axhline(
+            u.to(result.buckling_wob_n, "force"),
+            color="C1",
+            lw=2,
+            ls="--",
+            label=f"buckling WOB {u.format(result.buckling_wob_n, 'force')}",
+        )
     if result.best is not None:
-        ax.plot(result.best["rpm"], result.best["wob_n"] / 1e3, "r*", ms=14, label="best safe")
+        ax.plot(
+            result.best["rpm"],
+            u.to(result.best["wob_n"], "force"),
+            "r*",
+            ms=16,
+            mec="w",
+            label="best safe point",
+        )
     d = result.drilled_average
-    ax.plot(d["rpm"], d["wob_n"] / 1e3, "wo", ms=8, mec="k", label="drilled average")
-    ax.set_xlabel("rotary speed, rpm")
-    ax.set_ylabel("WOB, kN")
-    ax.set_title(
-        f"Operating window {result.zone[0]:g}–{result.zone[1]:g} m — {result.case_name}"
-        " (grey: unsafe)"
+    ax.plot(d["rpm"], u.to(d["wob_n"], "force"), "wo", ms=9, mec="k", label="drilled (average)")
+    reference = result.best or d
+    bands = safe_rpm_bands(result, reference["wob_n"])
+    text = "\n".join(f"{a:.0f}–{b:.0f} rpm" for a, b in bands) or "none"
+    at = u.format(reference["wob_n"], "force")
+    ax.text(
+        1.0,
+        -0.12,
+        f"safe rpm at WOB {at}:\n{text}",
+        transform=ax.transAxes,
+        ha="right",
+        va="top",
+        fontsize=8,
+        bbox={"boxstyle": "round", "fc": "w", "ec": "0.5"},
     )
-    ax.legend(fontsize=8, loc="upper left")
+    ax.set_xlabel("rotary speed, rpm")
+    ax.set_ylabel(u.axis("WOB", "force"))
+    zone = f"{u.to(result.zone[0], 'length'):.0f}–{u.to(result.zone[1], 'length'):.0f}"
+    ax.set_title(f"Operating window {zone} {u.label('length')}\n{result.case_name}", fontsize=10)
+    ax.legend(fontsize=7, loc="upper left", framealpha=0.9)
     return save_figure(fig, path)

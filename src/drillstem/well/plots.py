@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._plotting import new_figure, save_figure
+from ..case.output_units import active_units
 
 _STYLE = {
     "trip_out": ("C3", "pick-up (trip out)"),
@@ -15,28 +16,31 @@ _STYLE = {
 
 
 def plot_survey(path_result, path=None, points: int = 400):
-    """Vertical section along the closure azimuth (TVD down) and plan view (north up), m."""
+    """Vertical section along the closure azimuth (TVD down) and plan view (north up)."""
+    u = active_units()
+    length = u.label("length")
     trajectory = path_result
     fig, (section, plan) = new_figure(2, width=11, height=5.5)
     md = np.linspace(0.0, trajectory.last_md, points)
     pos = trajectory.at(md).position
     end = pos[-1]
     closure = np.arctan2(end[2], end[1]) if np.hypot(end[1], end[2]) > 1e-9 else 0.0
+    pos = u.to(pos, "length")
     along = pos[:, 1] * np.cos(closure) + pos[:, 2] * np.sin(closure)
-    stations = trajectory.station_position
+    stations = u.to(trajectory.station_position, "length")
     st_along = stations[:, 1] * np.cos(closure) + stations[:, 2] * np.sin(closure)
     section.plot(along, pos[:, 0], color="C0")
     section.plot(st_along, stations[:, 0], "o", ms=3, color="C0", label="stations")
     section.invert_yaxis()
-    section.set_xlabel(f"vertical section along {np.degrees(closure) % 360:.0f}° (m)")
-    section.set_ylabel("TVD (m)")
+    section.set_xlabel(f"vertical section along {np.degrees(closure) % 360:.0f}°, {length}")
+    section.set_ylabel(f"TVD, {length}")
     section.set_title("Vertical section")
     section.grid(alpha=0.3)
     section.legend(loc="best")
     plan.plot(pos[:, 2], pos[:, 1], color="C0")
     plan.plot(stations[:, 2], stations[:, 1], "o", ms=3, color="C0")
-    plan.set_xlabel("east (m)")
-    plan.set_ylabel("north (m)")
+    plan.set_xlabel(f"east, {length}")
+    plan.set_ylabel(f"north, {length}")
     plan.set_title("Plan view")
     plan.set_aspect("equal", adjustable="datalim")
     plan.grid(alpha=0.3)
@@ -46,47 +50,54 @@ def plot_survey(path_result, path=None, points: int = 400):
 
 def plot_torque_drag(result, path=None):
     """Tension, torque and side force against MD for each operation."""
+    u = active_units()
     fig, axes = new_figure(3, width=13, height=6, sharey=True)
     for name, op in result.operations.items():
         color, label = _STYLE[name]
         if op.locked_up:
             label += " (locked up)"
-        axes[0].plot(op.tension_n / 1e3, op.md_m, color=color, label=label)
+        md = u.to(op.md_m, "length")
+        axes[0].plot(u.to(op.tension_n, "force"), md, color=color, label=label)
         if np.any(op.torque_nm):
-            axes[1].plot(op.torque_nm / 1e3, op.md_m, color=color, label=label)
-        axes[2].plot(op.side_force_n_per_m, op.md_m, color=color, label=label)
+            axes[1].plot(u.to(op.torque_nm, "torque"), md, color=color, label=label)
+        axes[2].plot(u.to(op.side_force_n_per_m, "force_per_length"), md, color=color, label=label)
     axes[0].axvline(0.0, color="0.5", lw=0.8)
-    axes[0].set_xlabel("effective tension (kN)")
-    axes[1].set_xlabel("torque (kN·m)")
-    axes[2].set_xlabel("side force (N/m)")
-    axes[0].set_ylabel("MD (m)")
+    axes[0].set_xlabel(u.axis("effective tension", "force"))
+    axes[1].set_xlabel(u.axis("torque", "torque"))
+    axes[2].set_xlabel(u.axis("side force", "force_per_length"))
+    axes[0].set_ylabel(u.axis("MD", "length"))
     axes[0].invert_yaxis()
     for ax in axes:
         ax.grid(alpha=0.3)
     axes[0].legend(loc="best", fontsize=8)
-    fig.suptitle(f"{result.case_name}: torque and drag, bit at {result.bit_md_m:.0f} m MD")
+    fig.suptitle(
+        f"{result.case_name}: torque and drag, bit at {u.format(result.bit_md_m, 'length', 0)} MD"
+    )
     fig.tight_layout()
     return save_figure(fig, path)
 
 
 def plot_broomstick(broom, path=None):
     """Hook load and surface torque against bit depth, one curve per operation (and the log)."""
+    u = active_units()
     fig, (hook_ax, torque_ax) = new_figure(2, width=11, height=6, sharey=True)
     for name in broom.operations:
         color, label = _STYLE[name]
-        hook_ax.plot(broom.hook_load_n(name) / 1e3, broom.md_m, color=color, label=label)
+        md = u.to(broom.md_m, "length")
+        hook_ax.plot(u.to(broom.hook_load_n(name), "force"), md, color=color, label=label)
         torque = broom.surface_torque_nm(name)
         if np.any(np.nan_to_num(torque)):
-            torque_ax.plot(torque / 1e3, broom.md_m, color=color, label=label)
+            torque_ax.plot(u.to(torque, "torque"), md, color=color, label=label)
     if broom.measured is not None:
         m = broom.measured
+        md = u.to(m["md_m"], "length")
         if m.get("hook_load_n") is not None:
-            hook_ax.plot(m["hook_load_n"] / 1e3, m["md_m"], ".", ms=3, color="k", label="log")
+            hook_ax.plot(u.to(m["hook_load_n"], "force"), md, ".", ms=3, color="k", label="log")
         if m.get("torque_nm") is not None:
-            torque_ax.plot(m["torque_nm"] / 1e3, m["md_m"], ".", ms=3, color="k", label="log")
-    hook_ax.set_xlabel("hook load (kN)")
-    torque_ax.set_xlabel("surface torque (kN·m)")
-    hook_ax.set_ylabel("bit depth, MD (m)")
+            torque_ax.plot(u.to(m["torque_nm"], "torque"), md, ".", ms=3, color="k", label="log")
+    hook_ax.set_xlabel(u.axis("hook load", "force"))
+    torque_ax.set_xlabel(u.axis("surface torque", "torque"))
+    hook_ax.set_ylabel(u.axis("bit depth, MD", "length"))
     hook_ax.invert_yaxis()
     for ax in (hook_ax, torque_ax):
         ax.grid(alpha=0.3)
