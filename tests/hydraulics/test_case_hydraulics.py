@@ -160,7 +160,9 @@ def test_cli_hydraulics_json_and_plot(tmp_path):
         assert set(s) == SECTION_KEYS | {"top_tvd_m", "bottom_tvd_m"}
     assert plot.exists()
     table = runner.invoke(app, ["hydraulics", str(example_path("C6"))])
-    assert table.exit_code == 0 and "psi" in table.output and "gal/min" in table.output
+    assert table.exit_code == 0 and "bar" in table.output and "L/min" in table.output
+    field = runner.invoke(app, ["hydraulics", str(example_path("C6")), "--units", "field"])
+    assert field.exit_code == 0 and "psi" in field.output and "gpm" in field.output
 
 
 def test_modal_runs_unchanged_with_every_fluid_model(c6, tmp_path):

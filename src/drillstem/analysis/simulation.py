@@ -224,7 +224,7 @@ def simulate(case: Case | dict | str, *, progress=None) -> SimulationResult:
     case = load_case(case)
     sim = case.simulation
     if sim is None:
-        raise CaseError("simulation: the case has no simulation section (CASEFILE.md)")
+        raise CaseError("simulation: the case has no simulation section (see docs/casefile.md)")
     system = full_system(case)
     state = static_state(system, find_buckling_wob=False)  # only a buckled case is refused
     require_stable(state, "a time run")

@@ -84,9 +84,13 @@ def format_validation_error(error: ValidationError) -> list[str]:
                 message = message[len(prefix) :]
         kind = item.get("type", "")
         if kind == "extra_forbidden":
-            plain.append(
-                f"{path}: unknown key (value {value!r}); check the spelling against CASEFILE.md"
+            from .suggest import suggestion
+
+            near = suggestion(tuple(item.get("loc", ())))
+            hint = (
+                f"did you mean `{near}`?" if near else "check the spelling against docs/casefile.md"
             )
+            plain.append(f"{path}: unknown key (value {value!r}); {hint}")
         elif kind == "missing":
             plain.append(f"{path}: missing; this field is required")
         elif kind == "value_error" and ":" in message.split(" ")[0]:

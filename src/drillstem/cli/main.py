@@ -580,4 +580,5 @@ def main() -> None:  # pragma: no cover - entry point
     app()
 
 
+from . import case_commands as _case_commands  # noqa: E402,F401  (registers case from-tally)
 from . import well_commands as _well_commands  # noqa: E402,F401  (registers survey, torque-drag)

@@ -179,7 +179,7 @@ def c2_checks() -> list[Check]:
         data["analysis"]["gravity"] = gravity
         data["operation"]["wob"] = wob
         f = modal(data).frequencies("lateral", "bha")[:3]
-        out += _rows(f"C2 {label} (CASES.md)", f, expected, 0.1)
+        out += _rows(f"C2 {label} (docs/validation.md)", f, expected, 0.1)
         if label == "unloaded":
             out += _rows("C2 unloaded against Payne (1992)", f, PAYNE, 3.0)
     return out

@@ -1,0 +1,100 @@
+"""BHA tally to case: kinds from component names, the units row, rows named in errors."""
+
+import pytest
+from typer.testing import CliRunner
+
+import drillstem as ds
+from drillstem.case.errors import CaseError
+from drillstem.case.tally import component_kind, tally_to_case
+from drillstem.cli.main import app
+from drillstem.examples import example_path
+from drillstem.field_data.oilfield_units import FOOT, INCH, LBF
+
+runner = CliRunner()
+HEADER = "Description,OD,ID,Length,Weight per foot\n,in,in,ft,lb/ft\n"
+
+
+@pytest.mark.parametrize(
+    ("name", "kind"),
+    [
+        ("5in Drill Pipe", "drill_pipe"),
+        ("HWDP", "heavy_weight_drill_pipe"),
+        ("NMDC", "drill_collar"),
+        ("Spiral drill collar", "drill_collar"),
+        ("Near bit stabilizer", "stabilizer"),
+        ("String Stab", "stabilizer"),
+        ("Bit sub", "sub"),
+        ("Crossover X/O", "sub"),
+        ("Hydraulic jar", "sub"),
+        ("MWD tool", "mwd"),
+        ("PDM mud motor", "mud_motor"),
+        ("8 1/2 PDC bit", "bit"),
+    ],
+)
+def test_common_names_map_to_kinds(name, kind):
+    assert component_kind(name, 3) == kind
+
+
+def test_unknown_component_is_refused_with_its_row():
+    with pytest.raises(CaseError, match=r"tally row 4: component 'banana' is not a known kind"):
+        component_kind("banana", 4)
+
+
+def test_bundled_tally_gives_the_exact_string(tmp_path):
+    case_map = tally_to_case(example_path("bha_tally.csv"))
+    kinds = [c["kind"] for c in case_map["string"]]
+    assert kinds[0] == "drill_pipe" and kinds[-1] == "bit"  # turned over: top to bit
+    path = tmp_path / "case.yaml"
+    result = runner.invoke(
+        app, ["case", "from-tally", str(example_path("bha_tally.csv")), "-o", str(path)]
+    )
+    assert result.exit_code == 0, result.output
+    case = ds.load_case(path)
+    pipe = case.string[0]
+    # exact conversions of the tally's numbers (ft, in, lbf/ft)
+    assert pipe.length == pytest.approx(8500 * FOOT, rel=1e-12)
+    assert pipe.od == pytest.approx(5 * INCH, rel=1e-12)
+    assert pipe.id == pytest.approx(4.276 * INCH, rel=1e-12)
+    assert pipe.linear_weight == pytest.approx(21.9 * LBF / FOOT, rel=1e-12)
+    assert case.total_length == pytest.approx(9839.5 * FOOT, rel=1e-12)
+    # stabilizers at the middle of their rows: near-bit 1 ft + 6/2 ft, string 1+6+26.5+30+5.5/2
+    assert sorted(case.total_length - d for d in case.stabilizer_depths()) == pytest.approx(
+        [4.0 * FOOT, 66.25 * FOOT], rel=1e-3
+    )
+    assert case.bit.diameter == pytest.approx(8.5 * INCH)
+
+
+def test_units_in_the_header_and_an_unknown_row(tmp_path):
+    tally = tmp_path / "t.csv"
+    tally.write_text(
+        "Description,OD [mm],ID [mm],Length [m]\nDrill collar,171.45,71.4,90\nbit,215.9,,0.3\n"
+    )
+    case = tally_to_case(tally)
+    assert case["string"][0]["od"] == "171.45 mm"
+    tally.write_text(HEADER + "Drill collar,6.5,2.8,90,\nflux capacitor,6,2,3,\nbit,8.5,,1,\n")
+    result = runner.invoke(app, ["case", "from-tally", str(tally), "-o", str(tmp_path / "c.yaml")])
+    assert result.exit_code == 2
+    assert "tally row 4" in result.output and "flux capacitor" in result.output
+    assert not (tmp_path / "c.yaml").exists()
+
+
+def test_bad_numbers_and_units_name_row_and_column(tmp_path):
+    tally = tmp_path / "t.csv"
+    tally.write_text(HEADER + "Drill collar,six,2.8,90,\n")
+    with pytest.raises(CaseError, match=r"tally row 3, od: 'six' is not a number"):
+        tally_to_case(tally)
+    tally.write_text("Description,OD,ID,Length\n,in,in,kg\nDrill collar,6.5,2.8,90\n")
+    with pytest.raises(CaseError, match=r"tally row 3, length: .*\[mass\]"):
+        tally_to_case(tally)
+    tally.write_text("Item,Diameter,Length\nx,1,2\n")
+    with pytest.raises(CaseError, match="no od column"):
+        tally_to_case(tally)
+
+
+def test_xlsx_tally(tmp_path):
+    pd = pytest.importorskip("pandas")
+    pytest.importorskip("openpyxl")
+    frame = pd.read_csv(example_path("bha_tally.csv"), dtype=str, keep_default_na=False)
+    book = tmp_path / "tally.xlsx"
+    frame.to_excel(book, index=False)
+    assert tally_to_case(book)["string"] == tally_to_case(example_path("bha_tally.csv"))["string"]
