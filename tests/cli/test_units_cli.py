@@ -294,3 +294,35 @@ def test_csv_columns_carry_the_field_units(tmp_path):
     assert not math.isnan(
         float(out.read_text().splitlines()[1].split(",")[header.index("depth_ft")])
     )
+
+
+def test_vary_ranges_with_units_or_in_field_units():
+    si = run("study", example_path("C3"), "--vary", "operation.wob=10:20:10 klbf")
+    field = run("study", example_path("C3"), "--vary", "operation.wob=10:20:10", units="field")
+    assert [p["values"]["operation.wob_n"] for p in si["points"]] == pytest.approx(
+        [10 * KLBF, 20 * KLBF]
+    )
+    assert [p["values"]["operation.wob_klbf"] for p in field["points"]] == pytest.approx([10, 20])
+    result = runner.invoke(
+        app, ["study", str(example_path("C3")), "--vary", "operation.wob=1:2:1 kg"]
+    )
+    assert result.exit_code == 2 and "[mass]" in result.output
+
+
+def test_simulation_series_in_field_units(tmp_path):
+    si_file, field_file = tmp_path / "si.csv", tmp_path / "field.csv"
+    for units, target in (("si", si_file), ("field", field_file)):
+        result = runner.invoke(
+            app,
+            ["simulate", str(example_path("C8")), "--out", str(target), "--units", units],
+        )
+        assert result.exit_code == 0, result.output
+    import pandas as pd
+
+    si, field = pd.read_csv(si_file), pd.read_csv(field_file)
+    lateral_si = [c for c in si.columns if c.startswith("lateral_m_")][0]
+    depth = float(lateral_si.removeprefix("lateral_m_").removesuffix("m"))
+    lateral_field = f"lateral_in_{depth / FOOT:.1f}ft"
+    assert field[lateral_field].to_numpy() == pytest.approx(
+        si[lateral_si].to_numpy() / INCH, rel=1e-9
+    )

@@ -14,7 +14,7 @@ from rich.console import Console
 from ..case.errors import CaseError
 from ..case.loader import load_case, read_mapping
 from ..case.output_units import active_units
-from .units_option import with_units
+from .units_option import series_in_units, vary_in_si, with_units
 
 app = typer.Typer(
     help="Drill-string vibration analysis: statics, modes, critical speeds.",
@@ -262,7 +262,13 @@ def simulate_command(
         task = bar.add_task("simulating", total=1.0)
         result = _run(lambda: simulate(case, progress=lambda f: bar.update(task, completed=f)))
     warn(result.warnings)
-    _run(lambda: result.write(out_file))
+    if active_units().is_field and out_file.suffix.lower() == ".csv":
+        from .._atomic import write_atomically
+
+        frame = series_in_units(result.to_frame())
+        _run(lambda: write_atomically(out_file, lambda p: frame.to_csv(p, index=False)))
+    else:
+        _run(lambda: result.write(out_file))
     if plot is not None:
         result.plot(plot)
     if json_out:
@@ -337,7 +343,12 @@ def critical_speeds_command(
 @with_units
 def study_command(
     case_file: CaseArg,
-    vary: Annotated[list[str], typer.Option(help="FIELD=START:STOP:STEP (repeatable).")],
+    vary: Annotated[
+        list[str],
+        typer.Option(
+            help="FIELD=START:STOP:STEP [UNIT] (repeatable), e.g. 'operation.wob=10:40:10 klbf'."
+        ),
+    ],
     all_lateral: Annotated[
         bool, typer.Option("--all-lateral", help="Add the full string's lateral modes.")
     ] = False,
@@ -352,6 +363,7 @@ def study_command(
     from ..study.vary import parameter_study as study
 
     case = _load(case_file)
+    vary = [_run(lambda s=spec: vary_in_si(s)) for spec in vary]
     result = _run(lambda: study(case, vary, all_lateral=all_lateral, rpm=rpm))
     warn([f"{p['values']}: {p['error']}" for p in result.points if p["error"]])
     frame = result.to_frame()

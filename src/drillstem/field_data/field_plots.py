@@ -11,6 +11,7 @@ import pandas as pd
 
 from .._plotting import new_figure, save_figure
 from ..case.errors import CaseError
+from ..case.output_units import active_units
 from .logs import Formation
 from .quantities import SI_UNITS
 
@@ -35,6 +36,17 @@ _DISPLAY = {
     "mse": (1e-6, "MPa"),
     "rpm_downhole": (1.0, "rpm"),
     "ucs": (1e-6, "MPa"),
+}
+
+#: log quantity -> output quantity, for figures under ``--units field``
+_FIELD_QUANTITY = {
+    "wob": "force",
+    "hook_load": "force",
+    "torque": "torque",
+    "rop": "rop",
+    "flow_rate": "flow_rate",
+    "mse": "stress",
+    "ucs": "stress",
 }
 
 _CLASS_COLOURS = {"normal": "C2", "low": "C2", "moderate": "C1", "severe": "C3"}
@@ -108,6 +120,10 @@ def _display(analysis: FieldAnalysis, quantity: str) -> tuple[float, str]:
     else the default of ``_DISPLAY``."""
     from .log_units import is_unitless, unit_factor
 
+    chosen = _FIELD_QUANTITY.get(quantity)
+    if chosen is not None and active_units().is_field:  # --units field: oilfield units
+        units = active_units()
+        return units.factor(chosen), units.label(chosen)
     unit = analysis.units.get(quantity, "")
     if unit and not is_unitless(unit) and quantity in SI_UNITS and quantity != "gamma_ray":
         try:
@@ -120,6 +136,8 @@ def _display(analysis: FieldAnalysis, quantity: str) -> tuple[float, str]:
 def _depth_display(analysis: FieldAnalysis) -> tuple[float, str]:
     from .log_units import is_unitless, unit_factor
 
+    if active_units().is_field:
+        return active_units().factor("length"), active_units().label("length")
     unit = analysis.units.get("depth", "")
     if unit and not is_unitless(unit):
         try:
@@ -136,19 +154,23 @@ def plot_rop_vs_lateral(analysis: FieldAnalysis, path=None):
     if analysis.rop_interval is not None:
         depth = _depth(analysis)
         data = data[(depth >= analysis.rop_interval[0]) & (depth <= analysis.rop_interval[1])]
+    units = active_units()
+    per_hour = units.to(M_PER_H, "rop")  # one m/h in the output unit of ROP
     fig, (ax,) = new_figure(1, 6.0, 4.5)
-    ax.plot(data["lateral_rms"], data["rop"] / M_PER_H, "o", ms=3, alpha=0.6)
+    ax.plot(data["lateral_rms"], data["rop"] / M_PER_H * per_hour, "o", ms=3, alpha=0.6)
     if analysis.rop_fit is not None:
         x = np.linspace(np.nanmin(data["lateral_rms"]), np.nanmax(data["lateral_rms"]), 2)
         fit = analysis.rop_fit
-        label = f"ROP = {fit['slope']:.2f} × RMS + {fit['intercept']:.2f}, R² = {fit['r2']:.2f}"
-        ax.plot(x, fit["slope"] * x + fit["intercept"], "k-", label=label)
+        slope, intercept = fit["slope"] * per_hour, fit["intercept"] * per_hour
+        label = f"ROP = {slope:.2f} × RMS + {intercept:.2f}, R² = {fit['r2']:.2f}"
+        ax.plot(x, slope * x + intercept, "k-", label=label)
         ax.legend(fontsize=8)
     where = ""
     if analysis.rop_interval is not None:
-        where = f" {analysis.rop_interval[0]:g}–{analysis.rop_interval[1]:g} m"
+        top, bottom = (units.to(v, "length") for v in analysis.rop_interval)
+        where = f" {top:g}–{bottom:g} {units.label('length')}"
     ax.set_xlabel("lateral RMS acceleration, g")
-    ax.set_ylabel("ROP, m/h")
+    ax.set_ylabel(units.axis("ROP", "rop"))
     ax.set_title(f"ROP against lateral vibration{where}")
     return save_figure(fig, path)
 
