@@ -139,7 +139,7 @@ COMMANDS = {
     "torque-drag": ("torque-drag", example_path("J-well")),
     "broomstick": ("torque-drag", example_path("J-well"), "--depths", "1500:3000:1500 m"),
     "critical-speeds": ("critical-speeds", example_path("C5-A"), "--depths", "2000:3000:1000 m"),
-    "study": ("study", example_path("C3"), "--vary", "operation.wob=20e3:40e3:20e3"),
+    "study": ("study", example_path("C3"), "--vary", "operation.wob=20:40:20 kN"),
     "window": ("window", C7, "--wob", "40:120:40 kN", "--rpm", "80:200:40"),
     "field": ("field", example_path("c7_zone1.las"), "--tops", example_path("c7_tops.csv")),
     "check": ("check", example_path("C3")),
@@ -326,3 +326,37 @@ def test_simulation_series_in_field_units(tmp_path):
     assert field[lateral_field].to_numpy() == pytest.approx(
         si[lateral_si].to_numpy() / INCH, rel=1e-9
     )
+
+
+def test_field_and_window_print_tables_unless_json():
+    field = runner.invoke(
+        app,
+        ["field", str(example_path("c7_zone1.las")), "--tops", str(example_path("c7_tops.csv"))],
+    )
+    assert field.exit_code == 0, field.output
+    assert "formations" in field.output and "WOB (kN)" in field.output
+    assert not field.stdout.lstrip().startswith("{")
+    window = runner.invoke(
+        app, ["window", str(C7), "--wob", "40:120:40 kN", "--rpm", "80:200:40", "--units", "field"]
+    )
+    assert window.exit_code == 0, window.output
+    assert "safe rpm bands" in window.output and "WOB (klbf)" in window.output
+    assert not window.stdout.lstrip().startswith("{")
+
+
+def test_examples_list_json():
+    result = runner.invoke(app, ["examples", "list", "--json"])
+    assert result.exit_code == 0, result.output
+    rows = json.loads(result.stdout)["examples"]
+    assert {"name": "C3", "file": "c3_parametric.yaml"}.items() <= next(
+        r for r in rows if r["name"] == "C3"
+    ).items()
+
+
+def test_modes_table_has_short_headers_and_a_legend():
+    result = runner.invoke(app, ["modal", str(example_path("C3")), "--units", "field"])
+    assert result.exit_code == 0, result.output
+    for header in ("in BHA (%)", "at (ft)", "top-sensitive", "f (Hz)"):
+        assert header in result.output
+    assert "in BHA: share" in result.output
+    assert "mult" not in result.output and "BHA share" not in result.output
