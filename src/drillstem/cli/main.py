@@ -423,7 +423,8 @@ def field_command(
         int | None, typer.Option(help="Analyse only this section (1, 2, …) of the log.")
     ] = None,
     md: Annotated[
-        str | None, typer.Option(help="Analyse only measured depths TOP:BOTTOM, m.")
+        str | None,
+        typer.Option(help="Analyse only measured depths TOP:BOTTOM [UNIT] (m or ft per --units)."),
     ] = None,
     bit_diameter: Annotated[
         str | None, typer.Option(help="Bit diameter for MSE along depth, e.g. '8.5 in'.")
@@ -477,7 +478,9 @@ def field_command(
 def window_command(
     case_file: CaseArg,
     log: Annotated[Path | None, typer.Option(help="Log of the zone (LAS or CSV).")] = None,
-    zone: Annotated[str | None, typer.Option(help="Depth interval TOP:BOTTOM, m.")] = None,
+    zone: Annotated[
+        str | None, typer.Option(help="Depth interval TOP:BOTTOM [UNIT] (m or ft per --units).")
+    ] = None,
     wob: Annotated[
         str | None, typer.Option(help="WOB grid START:STOP:STEP [UNIT], e.g. '10:40:5 klbf'.")
     ] = None,
