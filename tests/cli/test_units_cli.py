@@ -360,3 +360,22 @@ def test_modes_table_has_short_headers_and_a_legend():
         assert header in result.output
     assert "in BHA: share" in result.output
     assert "mult" not in result.output and "BHA share" not in result.output
+
+
+def test_field_report_files_in_field_units(tmp_path):
+    import pandas as pd
+
+    log, tops = str(example_path("c7_zone1.las")), str(example_path("c7_tops.csv"))
+    for units in ("si", "field"):
+        result = runner.invoke(
+            app, ["field", log, "--tops", tops, "--report", str(tmp_path / units), "--units", units]
+        )
+        assert result.exit_code == 0, result.output
+    si = pd.read_csv(tmp_path / "si" / "formations.csv")
+    field = pd.read_csv(tmp_path / "field" / "formations.csv")
+    assert field["wob_mean [klbf]"].to_numpy() == pytest.approx(
+        si["wob_mean [N]"].to_numpy() / KLBF, rel=1e-9, nan_ok=True
+    )
+    assert field["top_ft"].to_numpy() == pytest.approx(si["top_m"].to_numpy() / FOOT, rel=1e-9)
+    summary = json.loads((tmp_path / "field" / "summary.json").read_text())
+    assert "top_ft" in summary["formations"][0] and "wob_klbf" in summary["formations"][0]["mean"]

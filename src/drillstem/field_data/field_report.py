@@ -12,6 +12,7 @@ from pathlib import Path
 
 from .._atomic import write_atomically, write_text_atomically
 from ..case.errors import CaseError
+from ..case.output_units import active_units
 from .field import FieldAnalysis, _plain, analyse_field
 from .logs import DrillingLog
 
@@ -68,12 +69,17 @@ def write_report(analysis: FieldAnalysis, folder: str | Path) -> list[Path]:
     formation, depth tracks, ROP against lateral RMS) in ``folder``."""
     out = Path(folder)
     out.mkdir(parents=True, exist_ok=True)
-    text = json.dumps(analysis.to_dict(), indent=2, allow_nan=False) + "\n"
+    units = active_units()  # --units field: the files in oilfield units, keys renamed
+    summary = analysis.to_dict()
+    summary = units.convert_record(summary) if units.is_field else summary
+    text = json.dumps(summary, indent=2, allow_nan=False) + "\n"
     written = [write_text_atomically(out / "summary.json", text)]
-    frame = analysis.formations_frame()
+    frame = _formations_in_units(analysis.formations_frame(), units)
     written.append(write_atomically(out / "formations.csv", lambda p: frame.to_csv(p, index=False)))
     if analysis.rop_fit is not None:
-        fit_text = json.dumps(_plain(analysis.rop_fit), indent=2, allow_nan=False) + "\n"
+        fit = _plain(analysis.rop_fit)
+        fit = units.convert_record({"rop_fit": fit})["rop_fit"] if units.is_field else fit
+        fit_text = json.dumps(fit, indent=2, allow_nan=False) + "\n"
         written.append(write_text_atomically(out / "rop_fit.json", fit_text))
     data = analysis.data
     for quantity, name in (("lateral_rms", "box_lateral_rms"), ("delta_rpm", "box_delta_rpm")):
@@ -87,3 +93,22 @@ def write_report(analysis: FieldAnalysis, folder: str | Path) -> list[Path]:
         analysis.plot_rop_vs_lateral(out / "rop_vs_lateral_rms.png")
         written.append(out / "rop_vs_lateral_rms.png")
     return written
+
+
+#: log quantity of a formations column -> output quantity under --units field
+_COLUMN_QUANTITY = {"wob": "force", "torque": "torque", "rop": "rop", "flow_rate": "flow_rate"}
+
+
+def _formations_in_units(frame, units):
+    """The formations table with ``<q>_mean [unit]`` columns in the output units."""
+    if not units.is_field:
+        return frame
+    frame = units.convert_frame(frame)  # top_m, bottom_m
+    renames = {}
+    for column in frame.columns:
+        quantity = _COLUMN_QUANTITY.get(str(column).split("_mean")[0].split("_median")[0])
+        if quantity and "[" in str(column):
+            frame[column] = units.to(frame[column].to_numpy(float), quantity, display=False)
+            head = str(column).split("[")[0].strip()
+            renames[column] = f"{head} [{units.label(quantity, display=False)}]"
+    return frame.rename(columns=renames)
