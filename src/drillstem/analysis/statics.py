@@ -141,10 +141,17 @@ class StaticsResult:
     wob_n: float
     bha_top_depth_m: float
     warnings: list[str] = field(default_factory=list)
+    free_string_buckled: bool | None = None  # the free-string check where the wall decides
     buckling_mode: tuple[np.ndarray, np.ndarray] | None = None
     effective_tension_n: np.ndarray | None = None  # N when axial_force_n is N_diss
     tvd_m: np.ndarray | None = None  # TVD of each node (None: vertical, TVD = depth)
     buckling_sections: list = field(default_factory=list)  # well.buckling.BucklingSection
+    contact: object | None = None  # contact_statics.ContactState: the string on the wall
+
+    @property
+    def support(self) -> str:
+        """``contact`` where the wall carries the string, ``pinned`` for today's pins."""
+        return "pinned" if self.contact is None else "contact"
 
     def hole_buckling_wob_n(self) -> float | None:
         """The lowest WOB (N) at which a section's compression reaches its sinusoidal limit in
@@ -195,7 +202,11 @@ class StaticsResult:
             else {"top_m": self.buckled_span[0], "bottom_m": self.buckled_span[1]},
             "buckling_wob_n": self.buckling_wob_n,
             "buckling": [s.to_dict() for s in self.buckling_sections],
+            "support": self.support,
         }
+        if self.contact is not None:
+            out["contact"] = self.contact.to_dict()
+            out["free_string_buckled"] = self.free_string_buckled
         if profile:
             out["profile"] = [
                 {"depth_m": float(d), "tvd_m": float(t), "axial_force_n": float(n)}
@@ -218,7 +229,11 @@ class StaticsResult:
         return frame
 
     def plot(self, path=None, ax=None):
-        """Effective axial force against depth (and the buckling mode if there is one)."""
+        """Effective axial force against depth; with wall contact also the BHA in its hole."""
+        if self.contact is not None and ax is None:
+            from .contact_plots import plot_contact_statics
+
+            return plot_contact_statics(self, path=path)
         from .plots import plot_statics
 
         return plot_statics(self, path=path, ax=ax)
@@ -270,7 +285,20 @@ def static_state(
             "bit_pressure_load: dissertation — the flow's dynamic pressures act as end loads "
             f"(N_diss); effective tension at the top {hook:.0f} N, N_diss {values[0]:.0f} N"
         )
-    if check.buckled:
+    contact = _contact(system, warnings)
+    if contact is not None:
+        if check.buckled:
+            warnings.append(
+                f"the free string would buckle at WOB {wob:.0f} N (its buckling WOB "
+                f"{check.buckling_wob:.0f} N); the wall carries it "
+                + ("(contact statics)" if contact.stable else "— and buckles with the wall too")
+            )
+        elif not contact.stable:
+            warnings.append(
+                "buckled with the wall: the tangent stiffness at the contact state is "
+                "not positive definite"
+            )
+    elif check.buckled:
         span = check.span
         warnings.append(
             f"buckled: K + K_G is not positive definite at WOB {wob:.0f} N (buckling WOB "
@@ -286,8 +314,8 @@ def static_state(
         true_tension_top_n=hook + bore_pressure * np.pi / 4 * system.mesh.id[0] ** 2,
         axial_force_top_n=float(values[0]),
         axial_force_bit_n=float(force.bottom[-1]),
-        buckled=check.buckled,
-        buckled_span=check.span if check.buckled else None,
+        buckled=check.buckled if contact is None else not contact.stable,
+        buckled_span=check.span if check.buckled and contact is None else None,
         buckling_wob_n=check.buckling_wob,
         wob_n=wob,
         bha_top_depth_m=bha_top,
@@ -296,7 +324,25 @@ def static_state(
         effective_tension_n=tension if dissertation else None,
         tvd_m=system.mesh.tvd,
         buckling_sections=_sections(system, depth, tension, warnings),
+        contact=contact,
+        free_string_buckled=None if contact is None else check.buckled,
     )
+
+
+def _contact(system: StringSystem, warnings: list[str]):
+    """The string's contact state with the wall (WELLBORE.md §4), None for today's pins."""
+    from .contact_model import missing_hole, uses_contact
+    from .contact_statics import contact_state
+
+    if system.top > 0 or not uses_contact(system.case):
+        return None
+    if missing_hole(system.case):
+        warnings.append(
+            "wellbore.diameter: no hole size along the whole string — no wall contact; "
+            "stabilizers stay pins"
+        )
+        return None
+    return contact_state(system.case, system.refine)
 
 
 def _sections(system: StringSystem, depth, tension, warnings: list[str]) -> list:

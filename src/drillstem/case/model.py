@@ -237,6 +237,8 @@ class Stabilizer(Strict):
     depth: NonNegativeLength | None = None
     distance_from_bit: NonNegativeLength | None = None
     name: str | None = None
+    gauge: PositiveLength | None = None  # blade diameter; None: full gauge (the hole's)
+    stiffness: Annotated[Stiffness, Field(gt=0)] | None = None  # elastic blades; None: rigid
 
     @model_validator(mode="after")
     def _one_position(self) -> Stabilizer:

@@ -1,0 +1,292 @@
+"""The stiff-string contact problem of a string in its hole (WELLBORE.md §4).
+
+Lateral displacements are measured from the hole axis in the hole's frame at each element: plane
+``v`` along the high side (+ up, toward the high side; the azimuth's horizontal direction where
+the hole is vertical), plane ``w`` to the right (t̂ × high side). The frame's rotation along the
+path (a few degrees over a BHA) is neglected: the two planes are assembled as if straight.
+
+Loads, per length on each element (uniform, consistent nodal loads):
+- gravity: the buoyed weight's lateral share w ĝ·p̂ (−w sin α in ``v``: toward the low side);
+- curvature of the hole under the axial force: N κ n̂·p̂ (toward the centre of curvature);
+- the pre-curved reference: the string's bending moment E I κ where it follows the hole axis gives
+  the nodal moments E I κ_p [0, 1, 0, −1] per element (their jumps act at kick-off and end of
+  build), in both planes (build and walk).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+import scipy.sparse as sp
+
+from ..case.errors import CaseError
+from ..case.model import Case
+from ..case.units import GRAVITY
+from ..fem.contact import WallContact
+from ..well.hole import hole_diameter
+from ..well.survey_io import trajectory
+from .system import AxialForce, StringSystem
+
+GAUGE_TOLERANCE = 1e-9  # m: a gauge this close to the hole is full gauge (a pin)
+
+
+def _hole_at(case: Case, md) -> np.ndarray:
+    return hole_diameter(case, md)
+
+
+def check_gauges(case: Case) -> None:
+    """Refuse a stabilizer gauge larger than the hole at its depth, naming the stabilizer."""
+    depths = case.stabilizer_depths()
+    for i, stab in enumerate(case.stabilizers):
+        if stab.gauge is None:
+            continue
+        hole = float(_hole_at(case, [depths[i]])[0])
+        if np.isfinite(hole) and stab.gauge > hole + GAUGE_TOLERANCE:
+            raise CaseError(
+                f"stabilizers[{i}].gauge: {stab.gauge:.5g} m is larger than the hole "
+                f"({hole:.5g} m at md {depths[i]:.1f} m); expected at most the hole diameter"
+            )
+
+
+def is_inclined(case: Case) -> bool:
+    """True when the hole is inclined anywhere along the string."""
+    path = trajectory(case)
+    if path is None or path.is_vertical:
+        return False
+    total = case.total_length
+    md = np.concatenate([path.md[path.md < total], np.linspace(0.0, total, 101)])
+    return bool(np.any(path.at(md).inclination > 1e-12))
+
+
+def uses_contact(case: Case) -> bool:
+    """Wall contact decides the lateral state: an inclined hole, an under-gauge or an elastic
+    stabilizer (a vertical hole with full-gauge rigid stabilizers keeps the pins of today)."""
+    check_gauges(case)
+    if is_inclined(case):
+        return True
+    depths = case.stabilizer_depths()
+    for i, stab in enumerate(case.stabilizers):
+        if stab.stiffness is not None:
+            return True
+        if stab.gauge is not None:
+            hole = float(_hole_at(case, [depths[i]])[0])
+            if np.isfinite(hole) and stab.gauge < hole - GAUGE_TOLERANCE:
+                return True
+    return False
+
+
+def missing_hole(case: Case) -> bool:
+    """True when some depth of the string has no hole diameter (no contact model possible)."""
+    md = np.linspace(0.0, case.total_length, 201)
+    return bool(np.any(~np.isfinite(_hole_at(case, md))))
+
+
+def _frames(system: StringSystem):
+    """Per element: inclination (rad), high-side and right unit vectors, curvature vector."""
+    mesh = system.mesh
+    path = trajectory(system.case)
+    mid = mesh.element_midpoints
+    if path is None:
+        ne = mesh.n_elements
+        t = np.tile([1.0, 0.0, 0.0], (ne, 1))
+        return (
+            np.zeros(ne),
+            np.tile([0.0, 1.0, 0.0], (ne, 1)),
+            np.tile([0.0, 0.0, 1.0], (ne, 1)),
+            0 * t,
+        )
+    points = path.at(mid)
+    t = points.tangent
+    inclination = points.inclination
+    down = np.array([1.0, 0.0, 0.0])
+    high = t[:, 0:1] * t - down
+    norm = np.linalg.norm(high, axis=1)
+    inclined = norm > 1e-9
+    azimuth = points.azimuth.copy()
+    # where the hole is vertical, the high side continues the next inclined azimuth below
+    ref = np.where(inclined, azimuth, np.nan)
+    last = 0.0
+    for e in range(len(ref) - 1, -1, -1):
+        if np.isnan(ref[e]):
+            ref[e] = last
+        else:
+            last = ref[e]
+    horizontal = np.stack([np.zeros_like(ref), np.cos(ref), np.sin(ref)], axis=1)
+    safe = np.where(inclined, norm, 1.0)[:, None]
+    high = np.where(inclined[:, None], high / safe, horizontal)
+    high = high - np.sum(high * t, axis=1)[:, None] * t  # exactly perpendicular to t
+    high /= np.linalg.norm(high, axis=1)[:, None]
+    right = np.cross(t, high)
+    curvature = points.curvature[:, None] * points.normal
+    return inclination, high, right, curvature
+
+
+@dataclass
+class ContactProblem:
+    """The two-plane stiff-string problem K u = f + F_wall(u) of a full string (SI).
+
+    ``stiffness`` is K + K_G (+ elastic full-gauge stabilizers) without constraints; ``fixed``
+    the two-plane DOFs held at the hole axis (top, bit, full-gauge rigid stabilizers, slopes).
+    """
+
+    system: StringSystem
+    force: AxialForce
+    stiffness: sp.csr_matrix
+    stiffness_no_wob: sp.csr_matrix
+    geometric_unit: sp.csr_matrix
+    load: np.ndarray
+    fixed: np.ndarray
+    wall: WallContact
+    rigid: np.ndarray  # per contact node: a rigid wall (penalty raised until it holds)
+    hole_radius: np.ndarray
+    outer_radius: np.ndarray
+    pinned_nodes: list[int]
+    springs: dict[int, float]
+    inclination: np.ndarray
+
+    @cached_property
+    def labels(self) -> list[str]:
+        """What touches the wall at each node: a stabilizer, or the component's name or kind."""
+        case, mesh = self.system.case, self.system.mesh
+        out = []
+        for i in range(mesh.n_nodes):
+            comp = mesh.component[min(i, mesh.n_elements - 1)]
+            c = case.string[comp]
+            out.append(c.name or c.kind)
+        for j, depth in enumerate(case.stabilizer_depths()):
+            i = int(np.argmin(np.abs(mesh.x - depth)))
+            if abs(mesh.x[i] - depth) < 1e-3:
+                out[i] = case.stabilizers[j].name or f"stabilizers[{j}]"
+        return out
+
+
+def _stabilizer_nodes(system: StringSystem) -> dict[int, int]:
+    mesh = system.mesh
+    out = {}
+    for j, depth in enumerate(system.case.stabilizer_depths()):
+        if depth >= system.top - 1e-6:
+            out[mesh.node_at(depth)] = j
+    return out
+
+
+def contact_problem(
+    system: StringSystem, wob: float | None = None, force: AxialForce | None = None
+) -> ContactProblem:
+    """Assemble the contact problem of ``system`` (a full string) at ``wob`` (N).
+
+    ``force`` replaces the axial force of the static state (e.g. none at all, for the closed form
+    of Lubinski and Woods); the load steps then keep it fixed.
+    """
+    case, mesh, fe = system.case, system.mesh, system.fe
+    wob = case.operation.wob if wob is None else wob
+    n = mesh.n_nodes
+    if force is None:
+        force = system.axial_force(wob)
+        K1_zero = system.plane_block(system.axial_force(0.0))[0]
+        K1 = system.plane_block(force)[0]
+    else:
+        K1 = K1_zero = system.plane_block(force)[0]
+    inclination, high, right, curvature = _frames(system)
+    fluid = system.fluid
+    g = GRAVITY if case.analysis.gravity else 0.0
+    buoyed = mesh.rho * mesh.area - fluid.density * np.pi / 4 * (mesh.od**2 - mesh.id**2)
+    if mesh.tool_joint_area is not None:
+        buoyed = buoyed - fluid.density * mesh.tool_joint_area
+    weight = g * buoyed  # N/m
+    down = np.array([1.0, 0.0, 0.0])
+    axial = 0.5 * (force.top + force.bottom) - fluid.softening
+    EI = mesh.E * mesh.inertia
+    pattern = fe.plane_load_pattern
+    load = np.zeros(4 * n)
+    e = np.arange(mesh.n_elements)
+    for offset, unit in ((0, high), (2, right)):
+        q = weight * (unit @ down) + axial * np.sum(curvature * unit, axis=1)
+        kappa = np.sum(curvature * unit, axis=1)
+        element = pattern * q[:, None]
+        element[:, 1] += EI * kappa
+        element[:, 3] -= EI * kappa
+        for local, dof in enumerate((0, 1, 4, 5)):
+            np.add.at(load, 4 * e + offset + dof, element[:, local])
+    node_weight = mesh.point_mass * g
+    if np.any(node_weight):
+        node_high = np.concatenate([high[:1], high])  # the element above (the top: its own)
+        load[0::4] += node_weight * (node_high @ down)
+
+    # contact geometry per node
+    radius = 0.5 * hole_diameter(case, mesh.x)
+    contact_od = np.array([c.contact_od for c in case.string])[mesh.component]
+    outer = 0.5 * np.maximum(
+        np.append(contact_od, contact_od[-1]), np.insert(contact_od, 0, contact_od[0])
+    )
+    top_mode = system._top()
+    b = case.boundary
+    pinned = []
+    slope = []
+    if top_mode["lateral"] == "fixed":
+        pinned.append(0)
+    if top_mode["slope"] == "fixed":
+        slope.append(0)
+    if b.bit.lateral == "fixed":
+        pinned.append(n - 1)
+    if b.bit.slope == "fixed":
+        slope.append(n - 1)
+    stiffness_default = case.wellbore.contact.stiffness
+    rigid = stiffness_default == "rigid"
+    k_wall = 1.0e8 if rigid else float(stiffness_default)
+    node_k = np.full(n, k_wall)
+    node_rigid = np.full(n, rigid)
+    springs: dict[int, float] = {}
+    stabilizers = _stabilizer_nodes(system) if b.stabilizer.lateral == "fixed" else {}
+    for node, j in stabilizers.items():
+        stab = case.stabilizers[j]
+        gauge = 2 * radius[node] if stab.gauge is None else stab.gauge
+        outer[node] = 0.5 * gauge
+        full = gauge >= 2 * radius[node] - GAUGE_TOLERANCE
+        if stab.stiffness is not None:
+            node_k[node] = stab.stiffness
+            node_rigid[node] = False
+            if full:
+                springs[node] = stab.stiffness
+        elif full:
+            pinned.append(node)
+            if b.stabilizer.slope == "fixed":
+                slope.append(node)
+    clearance = radius - outer
+    candidates = np.array([i for i in range(n) if i not in pinned and i not in springs], dtype=int)
+    tight = candidates[clearance[candidates] <= 0]
+    if len(tight):
+        i = int(tight[0])
+        comp = int(mesh.component[min(i, mesh.n_elements - 1)])
+        raise CaseError(
+            f"string[{comp}].od: its contact diameter {2 * outer[i]:.4g} m does not fit the hole "
+            f"({2 * radius[i]:.4g} m at md {mesh.x[i]:.1f} m); expected a smaller OD"
+        )
+    K2 = fe.lateral(K1)
+    K2_zero = fe.lateral(K1_zero)
+    if springs:
+        diag = np.zeros(4 * n)
+        for node, k in springs.items():
+            diag[4 * node] = k
+            diag[4 * node + 2] = k
+        K2 = K2 + sp.diags(diag)
+        K2_zero = K2_zero + sp.diags(diag)
+    fixed = sorted({4 * i for i in pinned} | {4 * i + 2 for i in pinned})
+    fixed += sorted({4 * i + 1 for i in slope} | {4 * i + 3 for i in slope})
+    return ContactProblem(
+        system=system,
+        force=force,
+        stiffness=K2.tocsr(),
+        stiffness_no_wob=K2_zero.tocsr(),
+        geometric_unit=fe.lateral(system.geometric_unit()),
+        load=load,
+        fixed=np.unique(np.array(fixed, dtype=int)),
+        wall=WallContact(candidates, clearance[candidates], node_k[candidates]),
+        rigid=node_rigid[candidates],
+        hole_radius=radius,
+        outer_radius=outer,
+        pinned_nodes=sorted(set(pinned)),
+        springs=springs,
+        inclination=np.concatenate([inclination[:1], inclination]),
+    )

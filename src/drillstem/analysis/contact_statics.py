@@ -1,0 +1,176 @@
+"""Contact statics of the BHA against the wall (WELLBORE.md §4): side forces, tangency, bit tilt.
+
+Signs: lateral displacements from the hole axis, ``high_side`` + toward the high side, ``right``
++ to the right looking down hole. The bit side force is the force of the bit on the formation:
++ toward the high side (build), − toward the low side (drop); the bit tilt is the angle of the
+bit's axis from the hole axis, + toward the high side.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..case.model import Case
+from .contact_model import ContactProblem, contact_problem, missing_hole, uses_contact
+from .contact_solver import PENETRATION_TOLERANCE, ContactSolution, solve_contact
+from .system import StringSystem, full_system
+
+TANGENCY_SHARE = 1e-3  # a contact counts for the tangency above this share of the bit force
+
+
+@dataclass
+class ContactState:
+    """The string lying in its hole: displacement, wall forces per node and the bit's numbers."""
+
+    depth_m: np.ndarray
+    tvd_m: np.ndarray
+    displacement_m: np.ndarray  # (n, 2): high side, right from the hole axis
+    slope: np.ndarray  # (n, 2): rotations in the two planes, rad
+    clearance_m: np.ndarray  # per node: hole radius − outer radius (0 at full gauge)
+    hole_radius_m: np.ndarray
+    force_n: np.ndarray  # (n, 2): force of the string on the wall (or a pin), high side/right
+    labels: list[str]
+    bit_side_force_n: float
+    bit_walk_force_n: float
+    bit_tilt_deg: float
+    bit_tilt_right_deg: float
+    max_penetration_m: float
+    tangency_md_m: float | None
+    stable: bool
+    steps: int
+    iterations: int
+    rigid: bool
+    contact_nodes: np.ndarray  # the nodes with a unilateral wall contact
+    wall_stiffness: np.ndarray  # N/m at those nodes (the final penalty for a rigid wall)
+    pinned_nodes: list[int]
+    springs: dict[int, float]
+    inclination_rad: np.ndarray
+    warnings: list[str] = field(default_factory=list)
+
+    @property
+    def bit_side_force_magnitude_n(self) -> float:
+        return float(np.hypot(self.bit_side_force_n, self.bit_walk_force_n))
+
+    @property
+    def contact_force_n(self) -> np.ndarray:
+        """|force| per node, N."""
+        return np.hypot(self.force_n[:, 0], self.force_n[:, 1])
+
+    @property
+    def tendency(self) -> str:
+        """build, drop or neutral from the bit side force's sign (±1 N)."""
+        if self.bit_side_force_n > 1.0:
+            return "build"
+        if self.bit_side_force_n < -1.0:
+            return "drop"
+        return "neutral"
+
+    def points(self) -> list[dict]:
+        """Every node pressing on the wall (or a pinned stabilizer's reaction), top to bit."""
+        out = []
+        magnitude = self.contact_force_n
+        for i in np.flatnonzero(magnitude > 0)[:]:
+            if i == len(self.depth_m) - 1 or (i == 0 and 0 in self.pinned_nodes):
+                continue  # the bit and the top are supports, reported apart
+            out.append(
+                {
+                    "md_m": float(self.depth_m[i]),
+                    "tvd_m": float(self.tvd_m[i]),
+                    "force_n": float(magnitude[i]),
+                    "high_side_n": float(self.force_n[i, 0]),
+                    "right_n": float(self.force_n[i, 1]),
+                    "component": self.labels[i],
+                }
+            )
+        return out
+
+    def to_dict(self) -> dict:
+        """The ``contact`` object of ``statics --json``."""
+        return {
+            "support": "contact",
+            "points": self.points(),
+            "tangency_md_m": self.tangency_md_m,
+            "bit_side_force_n": self.bit_side_force_n,
+            "bit_side_force_magnitude_n": self.bit_side_force_magnitude_n,
+            "bit_walk_force_n": self.bit_walk_force_n,
+            "bit_tilt_deg": self.bit_tilt_deg,
+            "bit_tilt_right_deg": self.bit_tilt_right_deg,
+            "tendency": self.tendency,
+            "max_penetration_m": self.max_penetration_m,
+            "wall": "rigid" if self.rigid else "elastic",
+            "penetration_tolerance_m": PENETRATION_TOLERANCE if self.rigid else None,
+            "wall_supported": self.stable,
+            "load_steps": self.steps,
+            "newton_iterations": self.iterations,
+        }
+
+
+def _state(problem: ContactProblem, solution: ContactSolution) -> ContactState:
+    system = problem.system
+    mesh = system.mesh
+    u = solution.displacement
+    n = mesh.n_nodes
+    wall = type(problem.wall)(problem.wall.nodes, problem.wall.clearance, solution.wall_stiffness)
+    # support reactions on the string: K u − f − F_wall at the held DOFs
+    reaction = problem.stiffness @ u - problem.load - wall.force(u)
+    on_wall = -wall.force(u)  # the string on the wall
+    force = np.zeros((n, 2))
+    force[:, 0] = on_wall[0::4]
+    force[:, 1] = on_wall[2::4]
+    for i in problem.pinned_nodes:
+        force[i] = -reaction[4 * i], -reaction[4 * i + 2]
+    for i, k in problem.springs.items():
+        force[i] = k * u[4 * i], k * u[4 * i + 2]
+    bit = n - 1
+    bit_force = force[bit] if bit in problem.pinned_nodes else np.zeros(2)
+    magnitude = np.hypot(force[:, 0], force[:, 1])
+    bit_magnitude = float(np.hypot(*bit_force))
+    threshold = TANGENCY_SHARE * bit_magnitude
+    above = [i for i in range(bit) if magnitude[i] > threshold and magnitude[i] > 0]
+    tangency = float(mesh.x[max(above)]) if above and bit_magnitude > 0 else None
+    delta = np.maximum(wall.penetration(u), 0.0)
+    clearance = problem.hole_radius - problem.outer_radius
+    return ContactState(
+        depth_m=mesh.x,
+        tvd_m=mesh.node_tvd,
+        displacement_m=np.stack([u[0::4], u[2::4]], axis=1),
+        slope=np.stack([u[1::4], u[3::4]], axis=1),
+        clearance_m=clearance,
+        hole_radius_m=problem.hole_radius,
+        force_n=force,
+        labels=problem.labels,
+        bit_side_force_n=float(bit_force[0]),
+        bit_walk_force_n=float(bit_force[1]),
+        bit_tilt_deg=float(np.degrees(np.arctan(u[4 * bit + 1]))),
+        bit_tilt_right_deg=float(np.degrees(np.arctan(u[4 * bit + 3]))),
+        max_penetration_m=float(np.max(delta, initial=0.0)),
+        tangency_md_m=tangency,
+        stable=solution.stable,
+        steps=solution.steps,
+        iterations=solution.iterations,
+        rigid=bool(np.any(problem.rigid)),
+        contact_nodes=problem.wall.nodes,
+        wall_stiffness=solution.wall_stiffness,
+        pinned_nodes=problem.pinned_nodes,
+        springs=problem.springs,
+        inclination_rad=problem.inclination,
+    )
+
+
+def solve_contact_state(system: StringSystem, wob: float | None = None) -> ContactState:
+    """Contact statics of ``system`` (a full string) at ``wob`` (N; None: the case's)."""
+    problem = contact_problem(system, wob)
+    return _state(problem, solve_contact(problem))
+
+
+def contact_state(case: Case, refine: float = 1.0) -> ContactState | None:
+    """The case's contact state at its WOB (cached on the case); None where the pins of
+    today hold (a vertical hole with full-gauge rigid stabilizers) or no hole size is known."""
+    if not uses_contact(case) or missing_hole(case):
+        return None
+    key = ("contact_state", case.operation.wob, refine)
+    if key not in case._derived:
+        case._derived[key] = solve_contact_state(full_system(case, refine=refine))
+    return case._derived[key]
