@@ -22,7 +22,7 @@ from ..case.errors import CaseError
 from .contact_model import ContactProblem
 
 PENETRATION_TOLERANCE = 1e-6  # m: a rigid wall's penalty is raised until δ_max is below this
-RESIDUAL_TOLERANCE = 1e-9  # relative to the largest load entry (N, N·m)
+RESIDUAL_TOLERANCE = 1e-9  # relative to the largest load, internal or wall force (N, N·m)
 MAX_ITERATIONS = 80  # Newton iterations per load step
 MIN_STEP = 1.0 / 1024  # smallest load-step fraction before giving up
 BANDWIDTH = 7  # two-plane DOFs: an element couples 8 consecutive DOFs
@@ -82,6 +82,12 @@ class _Newton:
         g[~self.free] = 0.0
         return g
 
+    def force_scale(self, K, u) -> float:
+        """The size of the forces in play: loads, internal forces, wall forces (N, N·m)."""
+        internal = float(np.max(np.abs(K @ u), initial=0.0))
+        wall = float(np.max(np.abs(self.wall.force(u)), initial=0.0))
+        return max(self.scale, internal, wall)
+
     def tangent(self, ab, u) -> np.ndarray:
         ab = ab.copy()
         kvv, kww, kvw = self.wall.tangent_blocks(u)
@@ -116,7 +122,7 @@ class _Newton:
             self.iterations += 1
             g = self.gradient(K, lam, u)
             factor, definite = self.factor(self.tangent(ab_lin, u))
-            if np.max(np.abs(g)) <= RESIDUAL_TOLERANCE * self.scale * max(lam, 1e-3):
+            if np.max(np.abs(g)) <= RESIDUAL_TOLERANCE * self.force_scale(K, u):
                 return u, True, definite
             du = -la.cho_solve_banded((factor, True), g, check_finite=False)
             slope = float(g @ du)
@@ -131,7 +137,7 @@ class _Newton:
                 return u, False, definite
             if np.max(np.abs(alpha * du)) < 1e-14 * max(1.0, np.max(np.abs(u))):
                 stalled = np.max(np.abs(self.gradient(K, lam, trial)))
-                return trial, bool(stalled < 1e-6 * self.scale), definite
+                return trial, bool(stalled < 1e-6 * self.force_scale(K, trial)), definite
             u = trial
         return u, False, definite
 
