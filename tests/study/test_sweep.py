@@ -13,7 +13,7 @@ from drillstem.examples import example_path
 from drillstem.study.sweep import _si_mapping, case_at_depth, critical_speeds
 from drillstem.study.vary import parameter_study as study
 
-ROW_KEYS = {"depth_m", "tvd_m", "wob_n", "rpm", "error", "modes", "unsafe"}
+ROW_KEYS = {"depth_m", "tvd_m", "wob_n", "rpm", "error", "modes", "unsafe", "support"}  # issue 11
 
 
 @pytest.fixture(scope="module")

@@ -34,10 +34,12 @@ class CampbellDiagram:
     orders: list[float]
     crossings: list[dict]
     warnings: list[str] = field(default_factory=list)
+    support: str = "pinned"  # contact: lateral branches about the wall-contact state
 
     def to_dict(self) -> dict:
         return {
             "case": self.case_name,
+            "support": self.support,
             "rpm": [float(r) for r in self.rpm],
             "branches": [
                 {
@@ -123,6 +125,7 @@ def campbell(
         warnings.append("the string has no BHA: no lateral branches")
         return CampbellDiagram(case.name, rpm, branches, _all_orders(orders), crossings, warnings)
     system = bha_system(case)
+    support = state.support
     samples = [_split(_lateral_at(system, count, r)) for r in rpm]
     for whirl in ("forward", "backward"):
         n_branches = min(len(s[whirl]) for s in samples)
@@ -143,7 +146,9 @@ def campbell(
             for n in orders["lateral"]:
                 crossings += _crossings(system, count, rpm, branch, n)
     crossings.sort(key=lambda c: c["rpm"])
-    return CampbellDiagram(case.name, rpm, branches, _all_orders(orders), crossings, warnings)
+    return CampbellDiagram(
+        case.name, rpm, branches, _all_orders(orders), crossings, warnings, support
+    )
 
 
 def _all_orders(orders: dict[str, list[float]]) -> list[float]:

@@ -83,6 +83,16 @@ def missing_hole(case: Case) -> bool:
     return bool(np.any(~np.isfinite(_hole_at(case, md))))
 
 
+def span_refinement(system: StringSystem, wob: float | None = None) -> int:
+    """How many times finer the mesh must be so that no span between two nodal contacts buckles
+    on its own: elements no longer than ½ π √(E I / C) under a compression C (N)."""
+    force = system.axial_force(system.case.operation.wob if wob is None else wob)
+    compression = np.maximum(-np.minimum(force.top, force.bottom) + system.fluid.softening, 0.0)
+    mesh = system.mesh
+    limit = 0.5 * np.pi * np.sqrt(mesh.E * mesh.inertia / np.maximum(compression, 1e-300))
+    return max(1, int(np.ceil(float(np.max(mesh.length / limit)) - 1e-9)))
+
+
 def _frames(system: StringSystem):
     """Per element: inclination (rad), high-side and right unit vectors, curvature vector."""
     mesh = system.mesh

@@ -23,8 +23,9 @@ from .contact_model import ContactProblem
 
 PENETRATION_TOLERANCE = 1e-6  # m: a rigid wall's penalty is raised until δ_max is below this
 RESIDUAL_TOLERANCE = 1e-9  # relative to the largest load, internal or wall force (N, N·m)
-MAX_ITERATIONS = 80  # Newton iterations per load step
-MIN_STEP = 1.0 / 1024  # smallest load-step fraction before giving up
+MAX_ITERATIONS = 60  # Newton iterations per load step
+MAX_TOTAL_ITERATIONS = 400  # over all load steps, before giving up
+MIN_STEP = 1.0 / 256  # smallest load-step fraction before giving up
 BANDWIDTH = 7  # two-plane DOFs: an element couples 8 consecutive DOFs
 
 
@@ -66,10 +67,14 @@ class _Newton:
         self.k_wob = _constrain(unit, problem.fixed) - sp.diags(1.0 - self.free)
         self.ab_zero = _banded(self.k_zero, size)
         self.ab_wob = _banded(self.k_wob, size)
+        self.k_norm = float(abs(self.k_zero).sum(axis=1).max()) + float(
+            abs(self.k_wob).sum(axis=1).max()
+        )
         self.load = np.where(self.free, problem.load, 0.0)
         self.wall = problem.wall
         self.scale = max(float(np.max(np.abs(self.load), initial=0.0)), 1.0)
         self.iterations = 0
+        self.trust = max(float(np.max(self.wall.clearance, initial=0.0)), 1e-3)
 
     def matrices(self, lam: float):
         return self.k_zero - lam * self.k_wob, self.ab_zero - lam * self.ab_wob
@@ -84,7 +89,9 @@ class _Newton:
 
     def force_scale(self, K, u) -> float:
         """The size of the forces in play: loads, internal forces, wall forces (N, N·m)."""
-        internal = float(np.max(np.abs(K @ u), initial=0.0))
+        # round-off of K u is about eps ‖K‖∞ ‖u‖∞: a residual tolerance below that is noise
+        size = float(np.max(np.abs(u), initial=0.0))
+        internal = max(float(np.max(np.abs(K @ u), initial=0.0)), self.k_norm * size)
         wall = float(np.max(np.abs(self.wall.force(u)), initial=0.0))
         return max(self.scale, internal, wall)
 
@@ -125,6 +132,10 @@ class _Newton:
             if np.max(np.abs(g)) <= RESIDUAL_TOLERANCE * self.force_scale(K, u):
                 return u, True, definite
             du = -la.cho_solve_banded((factor, True), g, check_finite=False)
+            if not definite:  # a trust region: at most one clearance per step off the tangent
+                reach = float(np.max(np.hypot(du[0::4], du[2::4])))
+                if reach > self.trust:
+                    du *= self.trust / reach
             slope = float(g @ du)
             pi0 = self.energy(K, lam, u)
             alpha = 1.0
@@ -139,7 +150,16 @@ class _Newton:
                 stalled = np.max(np.abs(self.gradient(K, lam, trial)))
                 return trial, bool(stalled < 1e-6 * self.force_scale(K, trial)), definite
             u = trial
+            if self.diverging(u):
+                return u, False, definite
         return u, False, definite
+
+    def diverging(self, u: np.ndarray) -> bool:
+        """Far through the wall or rotations beyond 0.2 rad: a span between nodes buckles."""
+        reach = 5.0 * float(np.max(self.wall.clearance, initial=0.0)) + 1e-3
+        lateral = np.hypot(u[0::4], u[2::4])
+        rotation = np.maximum(np.abs(u[1::4]), np.abs(u[3::4]))
+        return bool(np.max(lateral) > reach or np.max(rotation) > 0.2)
 
     def soft_string(self) -> np.ndarray:
         """Start on the wall: each contact node pushed by its own nodal load, the penalty's
@@ -167,12 +187,16 @@ class _Newton:
         return u + mode * (size / max(float(np.max(lateral)), 1e-300))
 
 
+class ContactNotConverged(CaseError):
+    """The contact statics found no equilibrium (with where and after how many steps)."""
+
+
 def _nonconvergence(problem: ContactProblem, newton: _Newton, lam, steps, u) -> CaseError:
     K, _ = newton.matrices(lam)
     g = np.abs(newton.gradient(K, lam, u))
     node = int(np.argmax(g) // 4)
     md = float(problem.system.mesh.x[node])
-    return CaseError(
+    return ContactNotConverged(
         f"wellbore.contact: the contact statics did not converge at load factor {lam:.4f} "
         f"after {steps} load steps ({newton.iterations} Newton iterations); largest residual "
         f"{g.max():.3g} at md {md:.1f} m (node {node})"
@@ -202,7 +226,7 @@ def solve_contact(problem: ContactProblem) -> ContactSolution:
             step = min(2 * step, 1.0)
             continue
         step *= 0.5
-        if step < MIN_STEP:
+        if step < MIN_STEP or newton.iterations > MAX_TOTAL_ITERATIONS:
             raise _nonconvergence(problem, newton, target, steps, trial)
     wall = problem.wall
     for _ in range(8):  # a rigid wall: raise its penalty until the penetration is tolerable

@@ -13,10 +13,22 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..case.model import Case
-from .contact_model import ContactProblem, contact_problem, missing_hole, uses_contact
-from .contact_solver import PENETRATION_TOLERANCE, ContactSolution, solve_contact
+from .contact_model import (
+    ContactProblem,
+    contact_problem,
+    missing_hole,
+    span_refinement,
+    uses_contact,
+)
+from .contact_solver import (
+    PENETRATION_TOLERANCE,
+    ContactNotConverged,
+    ContactSolution,
+    solve_contact,
+)
 from .system import StringSystem, full_system
 
+MAX_REFINEMENT = 16  # the contact mesh refines itself up to this factor (spans that buckle)
 TANGENCY_SHARE = 1e-3  # a contact counts for the tangency above this share of the bit force
 
 
@@ -172,5 +184,15 @@ def contact_state(case: Case, refine: float = 1.0) -> ContactState | None:
         return None
     key = ("contact_state", case.operation.wob, refine)
     if key not in case._derived:
-        case._derived[key] = solve_contact_state(full_system(case, refine=refine))
+        system = full_system(case, refine=refine)
+        finer = span_refinement(system)
+        if finer > MAX_REFINEMENT:
+            raise ContactNotConverged(
+                f"operation.wob: {case.operation.wob:.0f} N compresses spans of the mesh beyond "
+                f"their own buckling load; the contact statics needs elements {finer}× shorter "
+                f"(string[i].element_length), more than the {MAX_REFINEMENT}× it refines itself"
+            )
+        if finer > 1:
+            system = full_system(case, refine=refine * finer)
+        case._derived[key] = solve_contact_state(system)
     return case._derived[key]

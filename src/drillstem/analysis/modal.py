@@ -92,6 +92,7 @@ class ModalResult:
         return {
             "case": self.case_name,
             "theory": self.theory,
+            "support": self.statics.support,
             "statics": self.statics.to_dict(),
             "modes": [m.to_dict() for m in self.modes],
         }
@@ -221,12 +222,13 @@ def lateral_modes(
     K1, M1, C1 = system.plane_block(force)
     gyro = system.fe.lateral_gyroscopic()
     rotating = spin != 0.0 and not _is_zero(gyro)
+    support = system.support  # wall contact: the two planes differ (WELLBORE.md §4)
     element_mass = (
         system.fe.bending.mass
         + system.fe.bending.translational_mass * (system.fluid.added_mass[:, None, None])
     )
     modes: list[Mode] = []
-    if not rotating:
+    if not rotating and support is None:
         cons = system.lateral_constraints(planes=1)
         lam, vecs = _solve(cons.reduce(K1), cons.reduce(M1), cons.reduce(C1), count)
         for j in range(len(lam)):
@@ -242,6 +244,8 @@ def lateral_modes(
         return modes
     K, M, D = system.lateral_block(force, spin)
     cons = system.lateral_constraints(planes=2)
+    if support is not None:
+        K, cons = K + support.stiffness, support.constraints
     lam, vecs = _solve(cons.reduce(K), cons.reduce(M), cons.reduce(D), 2 * count)
     weights = system.translational_mass_weights()
     j = 0

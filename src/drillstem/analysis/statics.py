@@ -342,7 +342,13 @@ def _contact(system: StringSystem, warnings: list[str]):
             "stabilizers stay pins"
         )
         return None
-    return contact_state(system.case, system.refine)
+    from .contact_solver import ContactNotConverged
+
+    try:
+        return contact_state(system.case, system.refine)
+    except ContactNotConverged as exc:
+        warnings.append(f"{exc} — the free-string check stands in for the wall")
+        return None
 
 
 def _sections(system: StringSystem, depth, tension, warnings: list[str]) -> list:

@@ -64,6 +64,14 @@ class StringSystem:
     def fluid(self) -> FluidLoads:
         return fluid_loads(self.case, self.mesh)
 
+    @cached_property
+    def support(self):
+        """Lateral supports about the wall-contact state (``contact_support.LateralSupport``);
+        None where today's pins hold (vertical hole, full-gauge rigid stabilizers)."""
+        from .contact_support import lateral_support
+
+        return lateral_support(self)
+
     # -- static state ---------------------------------------------------------------------------
     def axial_force(self, wob: float | None = None) -> AxialForce:
         """The axial force of the geometric stiffness, per element (N).

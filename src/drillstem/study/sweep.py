@@ -83,6 +83,7 @@ def _string_point(data, depth, wob, rpm, mode_types, count) -> dict:
         "modes": [],
         "unsafe": [],
         "buckled": False,
+        "support": None,  # contact: the BHA lies on the wall (issue 11); pinned: today's pins
     }
     try:
         case = load_case(case_at_depth(data, depth, wob, rpm))
@@ -93,6 +94,7 @@ def _string_point(data, depth, wob, rpm, mode_types, count) -> dict:
             if kind in mode_types:
                 row["modes"] += _mode_dicts(bar_modes(system, kind, count, orders[kind]))
         row["tvd_m"] = float(state.node_tvd_m[-1])
+        row["support"] = state.support
         if state.buckled and "lateral" in mode_types:
             row["buckled"] = True
             row["error"] = (

@@ -1,0 +1,100 @@
+"""Lateral supports linearised about the contact state (WELLBORE.md §4), for modes and speeds.
+
+A node lying on the wall supports its normal direction with the wall's contact stiffness (a rigid
+wall: the penalty that held it within the penetration tolerance) and the direction across it with
+the trough stiffness F_n / (R_h − r_out) only, so the two lateral planes differ. Full-gauge rigid
+stabilizers stay pins in both planes; an elastic full-gauge stabilizer is a spring in both.
+The static state is the full string's (torque-and-drag axial force, lateral preload, WOB), so a
+BHA sub-model's top sits where the full string's contact state puts it; the linear modes about
+that state only need which nodes touch and how hard.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+
+from ..fem.constraints import Constraints, plane_constraints
+from ..fem.contact import support_stiffness
+from .contact_statics import ContactState, contact_state
+
+_TOL = 1e-6  # m: two nodes this close in depth are the same node
+
+
+@dataclass(frozen=True)
+class LateralSupport:
+    """Two-plane constraints and support stiffness (N/m) of a system about its contact state."""
+
+    constraints: Constraints
+    stiffness: sp.csr_matrix
+    state: ContactState
+
+
+def _match(full_depth: np.ndarray, depth: np.ndarray) -> np.ndarray:
+    """Index into the full string's nodes of each node of ``depth`` (−1 where none matches)."""
+    idx = np.clip(np.searchsorted(full_depth, depth), 0, len(full_depth) - 1)
+    lower = np.clip(idx - 1, 0, len(full_depth) - 1)
+    best = np.where(np.abs(full_depth[lower] - depth) < np.abs(full_depth[idx] - depth), lower, idx)
+    return np.where(np.abs(full_depth[best] - depth) < _TOL, best, -1)
+
+
+def lateral_support(system) -> LateralSupport | None:
+    """The contact support of ``system`` (full string or BHA sub-model); None: today's pins."""
+    state = contact_state(system.case, system.refine)
+    if state is None:
+        return None
+    mesh = system.mesh
+    n = mesh.n_nodes
+    full_index = _match(state.depth_m, mesh.x)
+    to_local = {int(j): i for i, j in enumerate(full_index) if j >= 0}
+    case = system.case
+    top = system._top()
+    pins, slopes = [], []
+    if top["lateral"] == "fixed":
+        pins.append(0)
+    if top["slope"] == "fixed":
+        slopes.append(0)
+    if case.boundary.bit.lateral == "fixed":
+        pins.append(n - 1)
+    if case.boundary.bit.slope == "fixed":
+        slopes.append(n - 1)
+    stabilizer_depths = case.stabilizer_depths()
+    for j in state.pinned_nodes:
+        if j in to_local and j not in (0, len(state.depth_m) - 1):
+            pins.append(to_local[j])
+            if case.boundary.stabilizer.slope == "fixed" and np.any(
+                np.abs(np.asarray(stabilizer_depths) - state.depth_m[j]) < _TOL
+            ):
+                slopes.append(to_local[j])
+    nodes, directions, normal, tangential = [], [], [], []
+    for j, k in state.springs.items():
+        if j in to_local:
+            nodes.append(to_local[j])
+            directions.append((1.0, 0.0))
+            normal.append(k)
+            tangential.append(k)
+    force = state.contact_force_n
+    for j, k in zip(state.contact_nodes, state.wall_stiffness, strict=True):
+        j = int(j)
+        if j not in to_local or force[j] <= 0:
+            continue
+        u = state.displacement_m[j]
+        r = float(np.hypot(*u))
+        nodes.append(to_local[j])
+        directions.append((u[0] / r, u[1] / r))
+        normal.append(k)
+        tangential.append(force[j] / state.clearance_m[j])
+    pins = sorted(set(pins))
+    keep = [i for i, node in enumerate(nodes) if node not in pins]
+    stiffness = support_stiffness(
+        n,
+        np.asarray(nodes, dtype=int)[keep],
+        np.asarray(directions, dtype=float).reshape(-1, 2)[keep],
+        np.asarray(normal, dtype=float)[keep],
+        np.asarray(tangential, dtype=float)[keep],
+    )
+    return LateralSupport(
+        plane_constraints(n, pins, sorted(set(slopes)), planes=2), stiffness, state
+    )
