@@ -187,7 +187,7 @@ class _Newton:
         return u + mode * (size / max(float(np.max(lateral)), 1e-300))
 
 
-class ContactNotConverged(CaseError):
+class ContactConvergenceError(CaseError):
     """The contact statics found no equilibrium (with where and after how many steps)."""
 
 
@@ -196,7 +196,7 @@ def _nonconvergence(problem: ContactProblem, newton: _Newton, lam, steps, u) -> 
     g = np.abs(newton.gradient(K, lam, u))
     node = int(np.argmax(g) // 4)
     md = float(problem.system.mesh.x[node])
-    return ContactNotConverged(
+    return ContactConvergenceError(
         f"wellbore.contact: the contact statics did not converge at load factor {lam:.4f} "
         f"after {steps} load steps ({newton.iterations} Newton iterations); largest residual "
         f"{g.max():.3g} at md {md:.1f} m (node {node})"

@@ -22,7 +22,7 @@ from .contact_model import (
 )
 from .contact_solver import (
     PENETRATION_TOLERANCE,
-    ContactNotConverged,
+    ContactConvergenceError,
     ContactSolution,
     solve_contact,
 )
@@ -187,7 +187,7 @@ def contact_state(case: Case, refine: float = 1.0) -> ContactState | None:
         system = full_system(case, refine=refine)
         finer = span_refinement(system)
         if finer > MAX_REFINEMENT:
-            raise ContactNotConverged(
+            raise ContactConvergenceError(
                 f"operation.wob: {case.operation.wob:.0f} N compresses spans of the mesh beyond "
                 f"their own buckling load; the contact statics needs elements {finer}× shorter "
                 f"(string[i].element_length), more than the {MAX_REFINEMENT}× it refines itself"

@@ -342,11 +342,11 @@ def _contact(system: StringSystem, warnings: list[str]):
             "stabilizers stay pins"
         )
         return None
-    from .contact_solver import ContactNotConverged
+    from .contact_solver import ContactConvergenceError
 
     try:
         return contact_state(system.case, system.refine)
-    except ContactNotConverged as exc:
+    except ContactConvergenceError as exc:
         warnings.append(f"{exc} — the free-string check stands in for the wall")
         return None
 
