@@ -75,17 +75,27 @@ def lateral_support(system) -> LateralSupport | None:
             directions.append((1.0, 0.0))
             normal.append(k)
             tangential.append(k)
+    # wall contacts, lumped onto the nearest node of this mesh (the contact mesh may be finer):
+    # normal stiffness and force add up, the force-weighted normal gives the direction
     force = state.contact_force_n
+    lo, hi = mesh.x[0] - 0.5 * mesh.length[0], mesh.x[-1]
+    lumped: dict[int, list] = {}
     for j, k in zip(state.contact_nodes, state.wall_stiffness, strict=True):
         j = int(j)
-        if j not in to_local or force[j] <= 0:
+        depth = state.depth_m[j]
+        if force[j] <= 0 or not lo <= depth <= hi:
             continue
+        local = int(np.argmin(np.abs(mesh.x - depth)))
         u = state.displacement_m[j]
-        r = float(np.hypot(*u))
-        nodes.append(to_local[j])
-        directions.append((u[0] / r, u[1] / r))
+        entry = lumped.setdefault(local, [0.0, 0.0, np.zeros(2)])
+        entry[0] += k
+        entry[1] += force[j] / state.clearance_m[j]
+        entry[2] = entry[2] + force[j] * u / float(np.hypot(*u))
+    for local, (k, trough, vector) in lumped.items():
+        nodes.append(local)
+        directions.append(tuple(vector / np.linalg.norm(vector)))
         normal.append(k)
-        tangential.append(force[j] / state.clearance_m[j])
+        tangential.append(trough)
     pins = sorted(set(pins))
     keep = [i for i, node in enumerate(nodes) if node not in pins]
     stiffness = support_stiffness(

@@ -148,6 +148,8 @@ def harmonic_response(case: Case | dict | str, rpm, probes=None) -> ResponseResu
                 continue
             cons = system.lateral_constraints(planes=2)
             K, M, C = system.lateral_block(system.axial_force(), 0.0)
+            if system.support is not None:  # about the wall-contact state (issue 11)
+                K, cons = K + system.support.stiffness, system.support.constraints
             G1 = system.fe.lateral_gyroscopic()
             Kr, Mr, Cr, Gr = (cons.reduce(a) for a in (K, M, C, G1))
             for i, r in enumerate(rpm):

@@ -238,6 +238,9 @@ def simulate(case: Case | dict | str, *, progress=None) -> SimulationResult:
     Kt, Mt, Ct = (ct_cons.reduce(a) for a in (kt, mt, ct))
     kl, ml, dl = system.lateral_block(force, 0.0)
     cl_cons = system.lateral_constraints(planes=2)
+    if system.support is not None:  # linear about the wall-contact state (issue 11)
+        kl, cl_cons = kl + system.support.stiffness, system.support.constraints
+        warnings.append("lateral run linearised about the contact state with the wall")
     G1 = cl_cons.reduce(system.fe.lateral_gyroscopic())
     Kl, Ml, Cl = (cl_cons.reduce(a) for a in (kl, ml, dl))
     ka, ma, ca = system.axial_block()
