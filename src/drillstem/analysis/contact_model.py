@@ -64,6 +64,8 @@ def uses_contact(case: Case) -> bool:
     """Wall contact decides the lateral state: an inclined hole, an under-gauge or an elastic
     stabilizer (a vertical hole with full-gauge rigid stabilizers keeps the pins of today)."""
     check_gauges(case)
+    if case.wellbore.contact.support == "pinned":
+        return False
     if is_inclined(case):
         return True
     depths = case.stabilizer_depths()

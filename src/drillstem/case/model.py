@@ -291,6 +291,7 @@ class Contact(Strict):
     stiffness: Annotated[Stiffness, Field(gt=0)] | Literal["rigid"] = 1.0e8
     damping_ratio: Annotated[Number, Field(ge=0, lt=1)] = 0.1
     friction_regularisation: Annotated[Velocity, Field(gt=0)] = 0.01
+    support: Literal["contact", "pinned"] = "contact"  # pinned: today's pins, no wall (issue 11)
 
 
 def _survey_angle(value: Any) -> float:
