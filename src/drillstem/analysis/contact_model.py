@@ -162,11 +162,9 @@ class ContactProblem:
     def labels(self) -> list[str]:
         """What touches the wall at each node: a stabilizer, or the component's name or kind."""
         case, mesh = self.system.case, self.system.mesh
-        out = []
-        for i in range(mesh.n_nodes):
-            comp = mesh.component[min(i, mesh.n_elements - 1)]
-            c = case.string[comp]
-            out.append(c.name or c.kind)
+        names = [c.name or c.kind for c in case.string]
+        element = np.minimum(np.arange(mesh.n_nodes), mesh.n_elements - 1)
+        out = [names[c] for c in mesh.component[element]]
         for j, depth in enumerate(case.stabilizer_depths()):
             i = int(np.argmin(np.abs(mesh.x - depth)))
             if abs(mesh.x[i] - depth) < 1e-3:

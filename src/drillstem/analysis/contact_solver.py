@@ -49,10 +49,14 @@ def _banded(matrix: sp.spmatrix, size: int) -> np.ndarray:
 
 def _constrain(matrix: sp.spmatrix, fixed: np.ndarray) -> sp.csr_matrix:
     """Rows and columns of ``fixed`` DOFs zeroed, 1 on their diagonal."""
-    keep = np.ones(matrix.shape[0])
-    keep[fixed] = 0.0
-    d = sp.diags(keep)
-    return (d @ matrix @ d + sp.diags(1.0 - keep)).tocsr()
+    coo = sp.coo_matrix(matrix)
+    held = np.zeros(matrix.shape[0], bool)
+    held[fixed] = True
+    keep = ~(held[coo.row] | held[coo.col])
+    rows = np.concatenate([coo.row[keep], fixed])
+    cols = np.concatenate([coo.col[keep], fixed])
+    data = np.concatenate([coo.data[keep], np.ones(len(fixed))])
+    return sp.csr_matrix((data, (rows, cols)), shape=matrix.shape)
 
 
 class _Newton:
@@ -63,13 +67,13 @@ class _Newton:
         self.free = np.ones(size, bool)
         self.free[problem.fixed] = False
         self.k_zero = _constrain(problem.stiffness_no_wob, problem.fixed)
-        unit = problem.stiffness_no_wob - problem.stiffness  # = WOB · K_G(1 N)
-        self.k_wob = _constrain(unit, problem.fixed) - sp.diags(1.0 - self.free)
+        self.k_wob = _constrain(problem.stiffness_no_wob - problem.stiffness, problem.fixed)
+        self.k_wob = self.k_wob - sp.diags(1.0 - self.free)  # = WOB · K_G(1 N), held rows 0
         self.ab_zero = _banded(self.k_zero, size)
         self.ab_wob = _banded(self.k_wob, size)
-        self.k_norm = float(abs(self.k_zero).sum(axis=1).max()) + float(
-            abs(self.k_wob).sum(axis=1).max()
-        )
+        self.k_norm = float(np.max(np.sum(np.abs(self.ab_zero), axis=0))) * 2 + float(
+            np.max(np.sum(np.abs(self.ab_wob), axis=0))
+        ) * 2
         self.load = np.where(self.free, problem.load, 0.0)
         self.wall = problem.wall
         self.scale = max(float(np.max(np.abs(self.load), initial=0.0)), 1.0)
