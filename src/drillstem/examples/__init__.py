@@ -28,6 +28,8 @@ EXAMPLES = {
     "C8-V-stab": "c8_v_stab.yaml",
     "C8-printed": "c8_printed.yaml",
     "J-well": "jwell_directional.yaml",
+    "J-well-packed": "jwell_packed.yaml",
+    "J-well-pendulum": "jwell_pendulum.yaml",
 }
 
 
