@@ -11,8 +11,10 @@ from drillstem.examples import example_path
 
 
 def jwell_rows() -> None:
-    print("| case | bit side force kN | tendency | bit tilt ° | tangency md m | "
-          "max penetration mm | free string buckled | wall supported |")
+    print(
+        "| case | bit side force kN | tendency | bit tilt ° | tangency md m | "
+        "max penetration mm | free string buckled | wall supported |"
+    )
     print("|---|---|---|---|---|---|---|---|")
     for name in ("J-well", "J-well-packed", "J-well-pendulum"):
         r = ds.statics(ds.load_case(example_path(name)))
@@ -32,7 +34,9 @@ def inclined(name: str, inclination: float, support: str):
     if inclination > 0:
         build_end = 300.0 + 15.0 * inclination  # 2°/30 m from 300 m
         data["wellbore"]["survey"] = [
-            [0.0, 0.0, 0.0], [300.0, 0.0, 0.0], [build_end, inclination, 0.0],
+            [0.0, 0.0, 0.0],
+            [300.0, 0.0, 0.0],
+            [build_end, inclination, 0.0],
             [total + 10.0, inclination, 0.0],
         ]
     out = ds.load_case(data)
@@ -41,8 +45,10 @@ def inclined(name: str, inclination: float, support: str):
 
 
 def wells_rows() -> None:
-    print("| well | inclination ° | support | lowest BHA lateral critical speeds (order 1), rpm | "
-          "bit side force kN | tangency above bit m |")
+    print(
+        "| well | inclination ° | support | lowest BHA lateral critical speeds (order 1), rpm | "
+        "bit side force kN | tangency above bit m |"
+    )
     print("|---|---|---|---|---|---|")
     for name in ("C5-A", "C5-B"):
         for inclination in (0.0, 5.0, 10.0, 20.0, 30.0):
@@ -58,11 +64,14 @@ def wells_rows() -> None:
                 c = state.contact
                 side = "—" if c is None else f"{c.bit_side_force_n / 1e3:+.2f}"
                 tangency = (
-                    "—" if c is None or c.tangency_md_m is None
+                    "—"
+                    if c is None or c.tangency_md_m is None
                     else f"{case.total_length - c.tangency_md_m:.1f}"
                 )
-                print(f"| {name} | {inclination:.0f} | {state.support} | {crit} | {side} | "
-                      f"{tangency} |")
+                print(
+                    f"| {name} | {inclination:.0f} | {state.support} | {crit} | {side} | "
+                    f"{tangency} |"
+                )
 
 
 if __name__ == "__main__":

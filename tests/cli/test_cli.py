@@ -37,6 +37,7 @@ STATICS_KEYS = {
     "buckling_wob_n",
     "buckling",
     "neutral_point_tvd_m",
+    "support",  # issue 11: pinned or contact
 }
 
 
@@ -56,7 +57,7 @@ def test_modal_json_schema_and_sorting(tmp_path):
     result = run("modal", example_path("C3"), "--json", "--all-lateral")
     assert result.exit_code == 0, result.output
     data = json.loads(result.stdout)
-    assert set(data) == {"case", "theory", "statics", "modes"}
+    assert set(data) == {"case", "theory", "support", "statics", "modes"}  # support: issue 11
     assert set(data["statics"]) == STATICS_KEYS
     freqs = [m["frequency_hz"] for m in data["modes"]]
     assert freqs == sorted(freqs)

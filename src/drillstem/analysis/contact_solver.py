@@ -71,9 +71,10 @@ class _Newton:
         self.k_wob = self.k_wob - sp.diags(1.0 - self.free)  # = WOB · K_G(1 N), held rows 0
         self.ab_zero = _banded(self.k_zero, size)
         self.ab_wob = _banded(self.k_wob, size)
-        self.k_norm = float(np.max(np.sum(np.abs(self.ab_zero), axis=0))) * 2 + float(
-            np.max(np.sum(np.abs(self.ab_wob), axis=0))
-        ) * 2
+        self.k_norm = (
+            float(np.max(np.sum(np.abs(self.ab_zero), axis=0))) * 2
+            + float(np.max(np.sum(np.abs(self.ab_wob), axis=0))) * 2
+        )
         self.load = np.where(self.free, problem.load, 0.0)
         self.wall = problem.wall
         self.scale = max(float(np.max(np.abs(self.load), initial=0.0)), 1.0)

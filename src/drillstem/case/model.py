@@ -25,6 +25,7 @@ from .units import (
     Force,
     ForcePerLength,
     Frequency,
+    Inertia,
     Length,
     Mass,
     Number,
@@ -242,6 +243,26 @@ class Stabilizer(Strict):
 
     @model_validator(mode="after")
     def _one_position(self) -> Stabilizer:
+        if (self.depth is None) == (self.distance_from_bit is None):
+            raise ValueError(
+                f"give exactly one of depth or distance_from_bit (got depth={self.depth}, "
+                f"distance_from_bit={self.distance_from_bit})"
+            )
+        return self
+
+
+class LumpedMass(Strict):
+    """A lumped mass at a depth (bit, MWD, motor): mass and inertias added at its node."""
+
+    depth: NonNegativeLength | None = None
+    distance_from_bit: NonNegativeLength | None = None
+    mass: Annotated[Mass, Field(ge=0)] = 0.0
+    polar_inertia: Annotated[Inertia, Field(ge=0)] = 0.0  # about the string axis, kg·m²
+    transverse_inertia: Annotated[Inertia, Field(ge=0)] = 0.0  # about a diameter, kg·m²
+    name: str | None = None
+
+    @model_validator(mode="after")
+    def _one_position(self) -> LumpedMass:
         if (self.depth is None) == (self.distance_from_bit is None):
             raise ValueError(
                 f"give exactly one of depth or distance_from_bit (got depth={self.depth}, "
@@ -638,6 +659,7 @@ class Case(Strict):
     material: Material = Material()
     string: Annotated[list[Component], Field(min_length=1)]
     stabilizers: list[Stabilizer] = []
+    masses: list[LumpedMass] = []
     bit: Bit = Bit()
     wellbore: Wellbore = Wellbore()
     fluid: Fluid = Fluid()
@@ -679,6 +701,13 @@ class Case(Strict):
             for s in self.stabilizers
         ]
 
+    def mass_depths(self) -> list[float]:
+        """Depths of the lumped masses from the top node, m, in the order given."""
+        total = self.total_length
+        return [
+            m.depth if m.depth is not None else total - m.distance_from_bit for m in self.masses
+        ]
+
     def excitation_orders(self) -> dict[str, list[float]]:
         """Excitation orders per mode type (roller-cone bits add axial order 3)."""
         orders = self.analysis.excitation_orders
@@ -705,6 +734,14 @@ class Case(Strict):
             if value > total + 1e-9:
                 raise ValueError(
                     f"stabilizers[{i}].{key}: {value:g} m lies outside the string "
+                    f"(expected 0 to {total:g} m)"
+                )
+        for i, lumped in enumerate(self.masses):
+            key = "depth" if lumped.depth is not None else "distance_from_bit"
+            value = lumped.depth if lumped.depth is not None else lumped.distance_from_bit
+            if value > total + 1e-9:
+                raise ValueError(
+                    f"masses[{i}].{key}: {value:g} m lies outside the string "
                     f"(expected 0 to {total:g} m)"
                 )
         if self.simulation is not None:

@@ -31,6 +31,7 @@ DIMENSIONS: dict[str, tuple[str, str, str]] = {
     "pressure": ("[pressure]", "Pa", "a pressure or modulus (e.g. 2.1e11 or '30 ksi')"),
     "density": ("[mass] / [length] ** 3", "kg/m**3", "a density (e.g. 1298 or '10.8 lb/gal')"),
     "mass": ("[mass]", "kg", "a mass (e.g. 1500 or '3300 lb')"),
+    "inertia": ("[mass] * [length] ** 2", "kg*m**2", "a mass moment of inertia (e.g. 12 kg*m**2)"),
     "flow_rate": ("[length] ** 3 / [time]", "m**3/s", "a flow rate (e.g. 0.04 or '600 gal/min')"),
     "velocity": ("[length] / [time]", "m/s", "a velocity (e.g. 1.5 or '5 ft/s')"),
     "time": ("[time]", "s", "a time (e.g. 20 or '2 min')"),
@@ -130,6 +131,7 @@ ForcePerLength = Annotated[float, _si("force_per_length")]
 Pressure = Annotated[float, _si("pressure")]
 Density = Annotated[float, _si("density")]
 Mass = Annotated[float, _si("mass")]
+Inertia = Annotated[float, _si("inertia")]
 FlowRate = Annotated[float, _si("flow_rate")]
 Velocity = Annotated[float, _si("velocity")]
 Time = Annotated[float, _si("time")]

@@ -106,6 +106,8 @@ class FEModel:
         out = self.plane(M)
         pm = np.zeros(2 * self.n_nodes)
         pm[0::2] = self.mesh.point_mass
+        if self.mesh.point_transverse is not None:
+            pm[1::2] = self.mesh.point_transverse
         return (out + sp.diags(pm)).tocsr()
 
     def plane_geometric(self, n_top: np.ndarray, n_bottom: np.ndarray) -> sp.csr_matrix:

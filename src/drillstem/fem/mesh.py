@@ -45,6 +45,7 @@ class Mesh:
     tvd: np.ndarray | None = None  # per node, m (None: vertical, TVD = MD)
     cos_inclination: np.ndarray | None = None  # per element ΔTVD/ΔMD (None: vertical, 1)
     tool_joint_area: np.ndarray | None = None  # per element, smeared tool-joint steel, m²
+    point_transverse: np.ndarray | None = None  # per node, kg·m² about a diameter (masses)
 
     @property
     def node_tvd(self) -> np.ndarray:
@@ -99,7 +100,7 @@ class Mesh:
 
 def forced_points(case: Case, extra: tuple[float, ...] = ()) -> list[float]:
     """Depths that must be nodes: stabilizers, probes, casing shoes and extra points, m."""
-    points = list(case.stabilizer_depths())
+    points = list(case.stabilizer_depths()) + list(case.mass_depths())
     if case.simulation is not None:
         points += list(case.simulation.probes)
     points += [c.shoe_depth for c in case.wellbore.casing]
@@ -227,6 +228,16 @@ def build_mesh(
         point_polar=point_polar,
         **prop,
     )
+    if case.masses:
+        transverse = np.zeros(ne + 1)
+        for lumped, depth in zip(case.masses, case.mass_depths(), strict=True):
+            if depth < top - _TOL:
+                continue
+            node = int(np.argmin(np.abs(x - depth)))
+            point_mass[node] += lumped.mass
+            point_polar[node] += lumped.polar_inertia
+            transverse[node] += lumped.transverse_inertia
+        mesh.point_transverse = transverse
     if np.any(joint_area > 0):
         mesh.tool_joint_area = joint_area
     path = trajectory(case)
