@@ -228,7 +228,7 @@ def lateral_modes(
         + system.fe.bending.translational_mass * (system.fluid.added_mass[:, None, None])
     )
     modes: list[Mode] = []
-    if not rotating and support is None:
+    if not rotating and support is None and system.torque is None:
         cons = system.lateral_constraints(planes=1)
         lam, vecs = _solve(cons.reduce(K1), cons.reduce(M1), cons.reduce(C1), count)
         for j in range(len(lam)):

@@ -65,6 +65,20 @@ class StringSystem:
         return fluid_loads(self.case, self.mesh)
 
     @cached_property
+    def torque(self) -> np.ndarray | None:
+        """Drilling torque per element (N·m) for Greenhill's lateral stiffness: the torque-and-
+        drag profile on bottom from ``operation.bit_torque``; None where no bit torque is given
+        (a time run's bit law does not count: its torque is not a static state) or
+        ``analysis.greenhill`` is off."""
+        case = self.case
+        if not case.analysis.greenhill or not case.operation.bit_torque:
+            return None
+        from ..well.torque_drag import torque_drag
+
+        drilling = torque_drag(case, ("drilling",)).operations["drilling"]
+        return np.interp(self.mesh.element_midpoints, drilling.md_m, drilling.torque_nm)
+
+    @cached_property
     def support(self):
         """Lateral supports about the wall-contact state (``contact_support.LateralSupport``);
         None where today's pins hold (vertical hole, full-gauge rigid stabilizers)."""
@@ -227,9 +241,12 @@ class StringSystem:
         K, M, C = self.plane_block(force)
         fe = self.fe
         D = fe.lateral(C)
+        K2 = fe.lateral(K)
+        if self.torque is not None:  # Greenhill: the torque couples the two planes
+            K2 = K2 + fe.lateral_torque(self.torque)
         if spin != 0.0:
             D = D + spin * fe.lateral_gyroscopic()
-        return fe.lateral(K), fe.lateral(M), D.tocsr()
+        return K2.tocsr(), fe.lateral(M), D.tocsr()
 
     def translational_mass_weights(self) -> np.ndarray:
         """Row sums of the consistent translational mass per node (kg), for the whirl index."""

@@ -84,6 +84,7 @@ class Analysis(Strict):
     modes_per_type: Annotated[int, Field(ge=1, le=200)] = 10
     excitation_orders: ExcitationOrders = ExcitationOrders()
     bha_model: BhaModel = BhaModel()
+    greenhill: bool = True  # the torque's lateral stiffness where a drilling torque is known
 
     @model_validator(mode="after")
     def _rotary_inertia_only_for_eb(self) -> Analysis:

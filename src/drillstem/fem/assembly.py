@@ -159,6 +159,32 @@ class FEModel:
         pv, pw = self._plane_to_lateral
         return (pv @ plane_matrix @ pv.T + pw @ plane_matrix @ pw.T).tocsr()
 
+    @cached_property
+    def _torque_pattern(self) -> np.ndarray:
+        """∫ Nw'ᵀ Nφ' ds per element (ne, 4, 4): the pattern of the torque's lateral stiffness."""
+        from .elements import _integrate, shape_functions, shear_parameter
+
+        m = self.mesh
+        phi = (
+            shear_parameter(m.E * m.inertia, m.ks * m.G * m.area, m.length)
+            if self.theory == "timoshenko"
+            else np.zeros(m.n_elements)
+        )
+        sf = shape_functions(m.length, phi)
+        return _integrate(m.length, sf.dNw, sf.dNphi)
+
+    def lateral_torque(self, torque: np.ndarray) -> sp.csr_matrix:
+        """Greenhill's lateral stiffness of a torque M_t per element (N·m), both planes (N/m).
+
+        From E I v'''' + M_t w''' − (N v')' = 0 and E I w'''' − M_t v''' − (N w')' = 0 the weak
+        form couples δv' to M_t w'' and δw' to −M_t v''; its symmetric part is kept (Greenhill's
+        semi-tangential torque: (M_t / 2EI)² + P/EI = (π/L)² for a pinned span).
+        """
+        pv, pw = self._plane_to_lateral
+        a = self.plane(self._torque_pattern * torque[:, None, None])
+        coupling = pw @ a @ pv.T - pv @ a @ pw.T
+        return (0.5 * (coupling + coupling.T)).tocsr()
+
     def lateral_gyroscopic(self) -> sp.csr_matrix:
         """Gyroscopic matrix per unit spin (kg·m²): G_vw = ∫ρJ NφᵀNφ, G_wv = −G_vwᵀ."""
         pv, pw = self._plane_to_lateral
