@@ -109,6 +109,16 @@ def statics_table(result) -> Table:
             else f"{result.buckling_wob_n / 1e3:.1f} kN",
         ),
     ]
+    contact = getattr(result, "contact", None)
+    if contact is not None:  # the string lying on the wall (issue 11)
+        tangency = contact.tangency_md_m
+        rows += [
+            ("support", "contact with the wall"),
+            ("bit side force", f"{contact.bit_side_force_n / 1e3:+.2f} kN ({contact.tendency})"),
+            ("bit tilt", f"{contact.bit_tilt_deg:+.3f}°"),
+            ("tangency", "—" if tangency is None else f"{tangency:.1f} m"),
+            ("max penetration", f"{1e3 * contact.max_penetration_m:.3f} mm"),
+        ]
     for k, v in rows:
         table.add_row(k, v)
     return table
