@@ -272,3 +272,17 @@ def test_elastic_wall_penetrates_by_force_over_stiffness():
     touching = force > 0
     assert np.allclose(gap[touching], force[touching] / 1.0e8, rtol=1e-9, atol=1e-15)
     assert state.max_penetration_m == pytest.approx(np.max(force) / 1e8, rel=1e-9)
+
+
+def test_wall_buckling_wob_of_a_free_ended_collar_on_the_wall():
+    """Eigen-buckling of the tangent at the contact state: a collar lying along a horizontal
+    hole (no axial weight) is a beam on the trough's Winkler foundation k = w / r; with its top
+    end free it buckles at √(k E I) (semi-infinite beam with a free end, from the decaying
+    roots: P = E I s₁ s̄₁ = √(k E I)), within 1e-4; with the top pinned it is stiffer, below the
+    infinite beam's 2 √(k E I) (Dawson–Paslay) because of the lifted span over the bit."""
+    EI, w, r = section()
+    free = statics(load_case(pendulum(90.0, length=400.0))).contact
+    assert free.wall_buckling_wob_n == pytest.approx(np.sqrt(EI * w / r), rel=1e-4)
+    pinned = statics(load_case(pendulum(90.0, length=400.0, top_free=False))).contact
+    assert free.wall_buckling_wob_n < pinned.wall_buckling_wob_n < 2 * np.sqrt(EI * w / r)
+    assert pinned.to_dict()["wall_buckling_wob_n"] == pinned.wall_buckling_wob_n

@@ -60,6 +60,20 @@ class ContactState:
     springs: dict[int, float]
     inclination_rad: np.ndarray
     warnings: list[str] = field(default_factory=list)
+    wob_n: float = 0.0
+    _problem: object = field(default=None, repr=False)
+    _displacement: np.ndarray | None = field(default=None, repr=False)
+
+    @property
+    def wall_buckling_wob_n(self) -> float | None:
+        """Eigen-buckling WOB of the tangent stiffness at the contact state (N): the WOB at
+        which K_t − ΔW K_G(1 N) loses definiteness, contacts frozen with their normal and trough
+        stiffness (WELLBORE.md §3); None when not stable or no WOB buckles it."""
+        if not self.stable or self._problem is None:
+            return None
+        if "wall_buckling" not in self.__dict__:
+            self.__dict__["wall_buckling"] = _wall_buckling_wob(self)
+        return self.__dict__["wall_buckling"]
 
     @property
     def bit_side_force_magnitude_n(self) -> float:
@@ -116,6 +130,7 @@ class ContactState:
             "wall_supported": self.stable,
             "load_steps": self.steps,
             "newton_iterations": self.iterations,
+            "wall_buckling_wob_n": self.wall_buckling_wob_n,
         }
 
 
@@ -168,7 +183,42 @@ def _state(problem: ContactProblem, solution: ContactSolution) -> ContactState:
         pinned_nodes=problem.pinned_nodes,
         springs=problem.springs,
         inclination_rad=problem.inclination,
+        wob_n=float(problem.system.case.operation.wob),
+        _problem=problem,
+        _displacement=u,
     )
+
+
+def _wall_buckling_wob(state: ContactState) -> float | None:
+    import scipy.sparse as sp
+    import scipy.sparse.linalg as spla
+
+    problem = state._problem
+    u = state._displacement
+    wall = type(problem.wall)(problem.wall.nodes, problem.wall.clearance, state.wall_stiffness)
+    kvv, kww, kvw = wall.tangent_blocks(u)
+    iv, iw = 4 * wall.nodes, 4 * wall.nodes + 2
+    size = problem.stiffness.shape[0]
+    blocks = sp.coo_matrix(
+        (
+            np.concatenate([kvv, kww, kvw, kvw]),
+            (np.concatenate([iv, iw, iv, iw]), np.concatenate([iv, iw, iw, iv])),
+        ),
+        shape=(size, size),
+    )
+    free = np.setdiff1d(np.arange(size), problem.fixed)
+    tangent = (problem.stiffness + blocks).tocsr()[free][:, free].tocsc()
+    unit = problem.geometric_unit.tocsr()[free][:, free].tocsc()
+    try:
+        # the largest ν of K_G(1) x = ν K_t x: the extra WOB 1/ν
+        nu = spla.eigsh(
+            unit, k=1, M=tangent, which="LA", return_eigenvectors=False, v0=np.ones(len(free))
+        )[0]
+    except (spla.ArpackNoConvergence, RuntimeError):
+        return None
+    if not np.isfinite(nu) or nu <= 0:
+        return None
+    return float(state.wob_n + 1.0 / nu)
 
 
 def solve_contact_state(system: StringSystem, wob: float | None = None) -> ContactState:
