@@ -233,16 +233,28 @@ def contact_state(case: Case, refine: float = 1.0) -> ContactState | None:
     if not uses_contact(case) or missing_hole(case):
         return None
     key = ("contact_state", case.operation.wob, refine)
+    failed = case._derived.get(("contact_failed",) + key[1:])
+    if failed is not None:
+        raise ContactConvergenceError(failed)
     if key not in case._derived:
-        system = full_system(case, refine=refine)
-        finer = span_refinement(system)
-        if finer > MAX_REFINEMENT:
-            raise ContactConvergenceError(
-                f"operation.wob: {case.operation.wob:.0f} N compresses spans of the mesh beyond "
-                f"their own buckling load; the contact statics needs elements {finer}× shorter "
-                f"(string[i].element_length), more than the {MAX_REFINEMENT}× it refines itself"
-            )
-        if finer > 1:
-            system = full_system(case, refine=refine * finer)
-        case._derived[key] = solve_contact_state(system)
+        try:
+            case._derived[key] = _solve_cached(case, refine)
+        except ContactConvergenceError as exc:
+            case._derived[("contact_failed",) + key[1:]] = str(exc)
+            raise
     return case._derived[key]
+
+
+def _solve_cached(case: Case, refine: float) -> ContactState:
+    """The full string's contact state, on a mesh fine enough that no span buckles alone."""
+    system = full_system(case, refine=refine)
+    finer = span_refinement(system)
+    if finer > MAX_REFINEMENT:
+        raise ContactConvergenceError(
+            f"operation.wob: {case.operation.wob:.0f} N compresses spans of the mesh beyond "
+            f"their own buckling load; the contact statics needs elements {finer}× shorter "
+            f"(string[i].element_length), more than the {MAX_REFINEMENT}× it refines itself"
+        )
+    if finer > 1:
+        system = full_system(case, refine=refine * finer)
+    return solve_contact_state(system)

@@ -18,6 +18,7 @@ import scipy.sparse as sp
 
 from ..fem.constraints import Constraints, plane_constraints
 from ..fem.contact import support_stiffness
+from .contact_solver import ContactConvergenceError
 from .contact_statics import ContactState, contact_state
 
 _TOL = 1e-6  # m: two nodes this close in depth are the same node
@@ -42,7 +43,10 @@ def _match(full_depth: np.ndarray, depth: np.ndarray) -> np.ndarray:
 
 def lateral_support(system) -> LateralSupport | None:
     """The contact support of ``system`` (full string or BHA sub-model); None: today's pins."""
-    state = contact_state(system.case, system.refine)
+    try:
+        state = contact_state(system.case, system.refine)
+    except ContactConvergenceError:
+        return None  # statics has said so, and falls back to the free string's check
     if state is None:
         return None
     mesh = system.mesh
