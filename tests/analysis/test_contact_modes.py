@@ -148,3 +148,15 @@ def test_time_run_is_not_refused_and_stays_bounded():
     for probe in result.probes:
         assert np.all(np.isfinite(probe.lateral_m))
         assert np.max(np.abs(probe.lateral_m)) < 0.1
+
+
+def test_support_is_named_in_campbell_and_study_outputs():
+    from drillstem.analysis.campbell import campbell
+    from drillstem.study.vary import parameter_study
+
+    inclined = well(wob=20e3)
+    assert campbell(inclined, [0.0, 60.0], modes_per_type=2).to_dict()["support"] == "contact"
+    study = parameter_study(inclined, ["operation.wob=10000,20000"], rpm=0)
+    assert [p["support"] for p in study.to_dict()["points"]] == ["contact", "contact"]
+    vertical = campbell(well(inclination=0.0, wob=20e3), [0.0, 60.0], modes_per_type=2)
+    assert vertical.to_dict()["support"] == "pinned"

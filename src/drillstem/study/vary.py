@@ -139,6 +139,7 @@ def parameter_study(
         record = {"values": values, "modes": [], "error": None}
         try:
             result = modal(point, rpm=rpm, all_lateral=all_lateral)
+            record["support"] = result.statics.support  # contact or pinned (issue 11)
             record["modes"] = [
                 {
                     "type": m.type,

@@ -51,9 +51,11 @@ class WindowResult:
     safe_region: dict | None
     calibration: dict | None
     notes: list[str] = field(default_factory=list)
+    support: str = "pinned"  # contact: the lateral limits about the BHA lying on the wall
 
     def to_dict(self) -> dict:
         out = {
+            "support": self.support,
             "best": self.best,
             "drilled_average": self.drilled_average,
             "unsafe_bands": copy.deepcopy(self.bands),
@@ -245,8 +247,11 @@ def operating_window(
     from ..analysis.system import full_system
     from ..case.depth import case_at_depth
 
+    support = "pinned"
     for depth in (top, bottom):
         state = static_state(full_system(load_case(case_at_depth(data, depth, 0.0, rotary))))
+        if state.support == "contact":
+            support = "contact"
         if state.tvd_m is not None:
             # an inclined well: the hole's own limits (the wall supports the string)
             limit = state.hole_buckling_wob_n()
@@ -321,4 +326,5 @@ def operating_window(
         region,
         calibration,
         notes,
+        support,
     )
