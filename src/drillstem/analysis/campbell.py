@@ -34,10 +34,12 @@ class CampbellDiagram:
     orders: list[float]
     crossings: list[dict]
     warnings: list[str] = field(default_factory=list)
+    support: str = "pinned"  # contact: lateral branches about the wall-contact state
 
     def to_dict(self) -> dict:
         return {
             "case": self.case_name,
+            "support": self.support,
             "rpm": [float(r) for r in self.rpm],
             "branches": [
                 {
@@ -141,8 +143,9 @@ def campbell(
         warnings.append("the string has no BHA: no lateral branches")
         return CampbellDiagram(case.name, rpm, branches, _all_orders(orders), crossings, warnings)
     system = bha_system(case)
+    support = state.support
     solver = None
-    if not full_solve:
+    if not full_solve and system.support is None and system.torque is None:
         from .reduced import ReducedLateral
 
         solver = ReducedLateral(system, 2 * count, float(rpm[-1]) * RPM_TO_RAD_S)
@@ -170,7 +173,9 @@ def campbell(
             for n in orders["lateral"]:
                 crossings += _crossings(system, count, rpm, branch, n, solver)
     crossings.sort(key=lambda c: c["rpm"])
-    return CampbellDiagram(case.name, rpm, branches, _all_orders(orders), crossings, warnings)
+    return CampbellDiagram(
+        case.name, rpm, branches, _all_orders(orders), crossings, warnings, support
+    )
 
 
 def _all_orders(orders: dict[str, list[float]]) -> list[float]:

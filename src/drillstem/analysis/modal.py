@@ -92,6 +92,7 @@ class ModalResult:
         return {
             "case": self.case_name,
             "theory": self.theory,
+            "support": self.statics.support,
             "statics": self.statics.to_dict(),
             "modes": [m.to_dict() for m in self.modes],
         }
@@ -226,12 +227,13 @@ def lateral_modes(
     mesh = system.mesh
     gyro = solver.G if solver is not None else system.fe.lateral_gyroscopic()
     rotating = spin != 0.0 and not _is_zero(gyro)
+    support = system.support  # wall contact: the two planes differ (WELLBORE.md §4)
     element_mass = (
         system.fe.bending.mass
         + system.fe.bending.translational_mass * (system.fluid.added_mass[:, None, None])
     )
     modes: list[Mode] = []
-    if not rotating:
+    if not rotating and support is None and system.torque is None:
         K1, M1, C1 = system.plane_block(system.axial_force())
         cons = system.lateral_constraints(planes=1)
         lam, vecs = _solve(cons.reduce(K1), cons.reduce(M1), cons.reduce(C1), count)
@@ -246,13 +248,15 @@ def lateral_modes(
             if spin != 0.0:
                 modes[-1].whirl = "planar"
         return modes
-    if solver is not None:
+    if solver is not None and support is None and system.torque is None:
         cons = solver.cons
         lam, vecs = solver.solve(spin, 2 * count)
         weights = solver.weights
-    else:
+    else:  # the full solve; wall contact adds its supports (the two planes differ)
         K, M, D = system.lateral_block(system.axial_force(), spin)
         cons = system.lateral_constraints(planes=2)
+        if support is not None:
+            K, cons = K + support.stiffness, support.constraints
         lam, vecs = _solve(cons.reduce(K), cons.reduce(M), cons.reduce(D), 2 * count)
         weights = system.translational_mass_weights()
     fulls = cons.expand(vecs)  # all roots at once: (4 n_nodes, k)

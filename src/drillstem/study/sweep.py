@@ -84,6 +84,7 @@ def _string_point(data, depth, wob, rpm, mode_types, count) -> dict:
         "modes": [],
         "unsafe": [],
         "buckled": False,
+        "support": None,  # contact: the BHA lies on the wall (issue 11); pinned: today's pins
     }
     try:
         case = load_case(case_at_depth(data, depth, wob, rpm))
@@ -95,6 +96,7 @@ def _string_point(data, depth, wob, rpm, mode_types, count) -> dict:
             if kind in mode_types:
                 row["modes"] += _mode_dicts(bar_modes(system, kind, count, orders[kind]))
         row["tvd_m"] = float(state.node_tvd_m[-1])
+        row["support"] = state.support
         if state.buckled and "lateral" in mode_types:
             row["buckled"] = True
             found = state.buckling_wob_n
