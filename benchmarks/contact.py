@@ -18,9 +18,7 @@ import os
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")  # see benchmarks/modal.py
 
-import statistics  # noqa: E402
 import sys  # noqa: E402
-import time  # noqa: E402
 
 import numpy as np  # noqa: E402
 import scipy.sparse.linalg as spla  # noqa: E402
@@ -31,16 +29,7 @@ from drillstem.analysis.contact_statics import solve_contact_state  # noqa: E402
 from drillstem.analysis.system import full_system  # noqa: E402
 from drillstem.examples import example_path  # noqa: E402
 from drillstem.study.sweep import critical_speeds  # noqa: E402
-
-
-def median_time(action, runs: int = 5) -> float:
-    action()
-    times = []
-    for _ in range(runs):
-        t0 = time.perf_counter()
-        action()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times)
+from timing import median_time  # noqa: E402  (benchmarks/timing.py)
 
 
 def main() -> int:

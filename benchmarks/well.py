@@ -15,9 +15,7 @@ import os
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")  # see benchmarks/modal.py
 
-import statistics  # noqa: E402
 import sys  # noqa: E402
-import time  # noqa: E402
 
 import numpy as np  # noqa: E402
 
@@ -25,16 +23,7 @@ import drillstem as ds  # noqa: E402
 from drillstem.examples import example_path  # noqa: E402
 from drillstem.well.broomstick import broomstick  # noqa: E402
 from drillstem.well.torque_drag import torque_drag  # noqa: E402
-
-
-def median_time(action, runs: int = 5) -> float:
-    action()
-    times = []
-    for _ in range(runs):
-        t0 = time.perf_counter()
-        action()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times)
+from timing import median_time  # noqa: E402  (benchmarks/timing.py)
 
 
 def main() -> int:
