@@ -17,8 +17,8 @@ import numpy as np
 
 import drillstem as ds
 from drillstem.analysis.response import harmonic_response
-from drillstem.analysis.simulation import simulate
 from drillstem.case import read_mapping
+from drillstem.dynamics.simulation import simulate
 from drillstem.examples import example_path
 
 C4_RUNS = {

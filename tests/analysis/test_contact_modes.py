@@ -7,10 +7,10 @@ import pytest
 
 from drillstem.analysis.contact_statics import contact_state
 from drillstem.analysis.modal import modal
-from drillstem.analysis.simulation import simulate
 from drillstem.analysis.statics import statics
 from drillstem.analysis.system import bha_system, full_system
 from drillstem.case.loader import load_case
+from drillstem.dynamics.simulation import simulate
 from drillstem.fem.contact import WallContact
 
 HOLE = 0.3111

@@ -314,7 +314,7 @@ def simulate_command(
     """Time-domain run of the case's simulation section; summaries per probe."""
     from rich.progress import Progress
 
-    from ..analysis.simulation import simulate
+    from ..dynamics.simulation import simulate
     from ..report.tables import simulation_table
     from .outputs import SERIES_SUFFIXES
 

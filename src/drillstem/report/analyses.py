@@ -134,7 +134,7 @@ def run_analysis(
         from ..study.window import operating_window
 
         return operating_window(case, margin=_number_option(options, "margin"))
-    from ..analysis.simulation import simulate
+    from ..dynamics.simulation import simulate
 
     return simulate(case, progress=progress)
 

@@ -9,10 +9,10 @@ import scipy.sparse as sp
 from scipy.integrate import solve_ivp
 
 from conftest import component
-from drillstem.analysis.clearance import node_clearance
-from drillstem.analysis.integrators import integrate
-from drillstem.analysis.simulation import simulate
 from drillstem.case import CaseError, load_case
+from drillstem.dynamics.clearance import node_clearance
+from drillstem.dynamics.integrators import integrate
+from drillstem.dynamics.simulation import simulate
 from drillstem.fem.mesh import build_mesh
 
 E, RHO = 2.0e11, 7833.0

@@ -16,15 +16,15 @@ from pathlib import Path
 import numpy as np
 import scipy.sparse as sp
 
+from ..analysis.excitation import bit_excitation_kind, unbalance_sources
+from ..analysis.modal import RPM_TO_RAD_S
+from ..analysis.statics import require_stable, static_state
+from ..analysis.system import StringSystem, full_system
 from ..case.errors import CaseError
 from ..case.loader import load_case
 from ..case.model import Case
 from .clearance import FULL_CHECK_LIMIT, clearance_warning, first_exceedance, node_clearance
-from .excitation import bit_excitation_kind, unbalance_sources
 from .integrators import AUTO_FRACTION, KnownLoads, central_difference_limit, integrate
-from .modal import RPM_TO_RAD_S
-from .statics import require_stable, static_state
-from .system import StringSystem, full_system
 
 G0 = 9.80665  # m/s² per g
 #: severity thresholds of MODEL.md §12 (a value equal to a threshold is in the higher class)
@@ -142,7 +142,7 @@ class SimulationResult:
         raise CaseError(f"--out: {target.name!r} — expected a .csv or .parquet file")
 
     def plot(self, path=None):
-        from .plots import plot_simulation
+        from ..analysis.plots import plot_simulation
 
         return plot_simulation(self, path=path)
 

@@ -16,8 +16,8 @@ import numpy as np
 import pytest
 import scipy.sparse as sp
 
-from drillstem.analysis.integrators import KnownLoads, integrate
-from drillstem.analysis.stepping import BLOCK
+from drillstem.dynamics.integrators import KnownLoads, integrate
+from drillstem.dynamics.stepping import BLOCK
 
 STEPPERS = ["newmark", "central-difference"]
 

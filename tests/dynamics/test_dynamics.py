@@ -8,9 +8,9 @@ import pytest
 import drillstem as ds
 from conftest import component
 from drillstem.analysis.response import harmonic_response
-from drillstem.analysis.simulation import STICK_SLIP_CLASSES, classify, simulate
 from drillstem.analytical import RodSection, rod_frequencies
 from drillstem.case import read_mapping
+from drillstem.dynamics.simulation import STICK_SLIP_CLASSES, classify, simulate
 from drillstem.examples import example_path
 
 E, RHO, NU = 2.1e11, 7850.0, 0.29

@@ -1,0 +1,1 @@
+"""Time-domain dynamics: integrators, two-step stepping, banded solvers, the time run."""
