@@ -3,26 +3,60 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Any, Literal
+from typing import Annotated, Literal
 
 from pydantic import (
-    BaseModel,
-    BeforeValidator,
-    ConfigDict,
     Field,
     PrivateAttr,
-    field_validator,
     model_validator,
 )
 
-from .errors import shown
+from .fluid import Bingham as Bingham
+from .fluid import Fluid as Fluid
+from .fluid import FluidModel as FluidModel
+from .fluid import HerschelBulkley as HerschelBulkley  # re-exported: the schema's public names
+from .fluid import Newtonian as Newtonian
+from .fluid import PowerLaw as PowerLaw
+from .fluid import Rheology as Rheology
+from .runs import BitExcitation as BitExcitation  # re-exported: the schema's public names
+from .runs import BitTorqueExcitation as BitTorqueExcitation
+from .runs import DepthRange as DepthRange
+from .runs import LogSchedule as LogSchedule
+from .runs import Range as Range
+from .runs import Simulation as Simulation
+from .runs import Sweep as Sweep
+from .runs import TableSchedule as TableSchedule
+from .runs import TorqueOnBit as TorqueOnBit
+from .runs import Window as Window
+from .runs import Zone as Zone
+from .runs import _grid_size as _grid_size
+from .schema_base import (  # re-exported: the schema's public names
+    _BOOLEAN_FIELDS as _BOOLEAN_FIELDS,
+)
+from .schema_base import DEFAULT_ELEMENT_LENGTH as DEFAULT_ELEMENT_LENGTH
+from .schema_base import DEFAULT_ELEMENT_LENGTH_OTHER as DEFAULT_ELEMENT_LENGTH_OTHER
+from .schema_base import MAX_DENSITY_KG_M3 as MAX_DENSITY_KG_M3
+from .schema_base import MAX_ELEMENTS as MAX_ELEMENTS
+from .schema_base import MAX_FORCE_N as MAX_FORCE_N
+from .schema_base import MAX_GRID_POINTS as MAX_GRID_POINTS
+from .schema_base import MAX_LENGTH_M as MAX_LENGTH_M
+from .schema_base import MAX_MODULUS_PA as MAX_MODULUS_PA
+from .schema_base import MAX_RPM as MAX_RPM
+from .schema_base import MAX_SAMPLES as MAX_SAMPLES
+from .schema_base import ComponentKind as ComponentKind
+from .schema_base import Fixity as Fixity
+from .schema_base import Modulus as Modulus
+from .schema_base import NonNegativeLength as NonNegativeLength
+from .schema_base import Order as Order
+from .schema_base import PositiveLength as PositiveLength
+from .schema_base import SolidDensity as SolidDensity
+from .schema_base import Speed as Speed
+from .schema_base import Strict as Strict
+from .schema_base import _holds_boolean as _holds_boolean
 from .units import (
     GRAVITY,
     Angle,
-    Area,
     AxialDamping,
-    Density,
-    FlowRate,
     Force,
     ForcePerLength,
     Frequency,
@@ -30,87 +64,21 @@ from .units import (
     Length,
     Mass,
     Number,
-    Pressure,
-    RotarySpeed,
     Stiffness,
-    Time,
     Torque,
     TorsionalDamping,
     TorsionalStiffness,
-    Velocity,
-    Viscosity,
 )
-
-#: the only fields that take true/false
-_BOOLEAN_FIELDS = frozenset({"rotary_inertia", "gravity", "greenhill"})
-
-
-def _holds_boolean(value: Any) -> bool:
-    """True for a boolean, or a list/tuple of values (one level deep) holding one."""
-    if isinstance(value, bool):
-        return True
-    if isinstance(value, list | tuple):
-        return any(
-            isinstance(v, bool)
-            or (isinstance(v, list | tuple) and any(isinstance(w, bool) for w in v))
-            for v in value
-        )
-    return False
-
-
-ComponentKind = Literal[
-    "drill_pipe",
-    "heavy_weight_drill_pipe",
-    "drill_collar",
-    "sub",
-    "mwd",
-    "mud_motor",
-    "torsional_vibration_sub",
-    "imbalance_vibration_sub",
-    "shock_sub",
-    "bit",
-]
-Fixity = Literal["fixed", "free"]
-#: upper bounds that keep every later product finite and every mesh finite (docs/casefile.md)
-MAX_LENGTH_M = 1.0e5  # 100 km: longer than any well
-MAX_MODULUS_PA = 1.0e13  # fifty times steel's
-MAX_DENSITY_KG_M3 = 1.0e5  # four times osmium's
-MAX_RPM = 1.0e5
-MAX_FORCE_N = 1.0e10
-MAX_ELEMENTS = 200_000
-MAX_GRID_POINTS = 100_000
-MAX_SAMPLES = 10_000_000
-PositiveLength = Annotated[Length, Field(gt=0, le=MAX_LENGTH_M)]
-NonNegativeLength = Annotated[Length, Field(ge=0, le=MAX_LENGTH_M)]
-Modulus = Annotated[Pressure, Field(gt=0, le=MAX_MODULUS_PA)]
-SolidDensity = Annotated[Density, Field(gt=0, le=MAX_DENSITY_KG_M3)]
-Speed = Annotated[RotarySpeed, Field(ge=0, le=MAX_RPM)]
-Order = Annotated[float, Field(gt=0, le=1000)]
-
-#: default element length per component kind, m (documented in docs/casefile.md)
-DEFAULT_ELEMENT_LENGTH = {"drill_pipe": 10.0, "heavy_weight_drill_pipe": 5.0}
-DEFAULT_ELEMENT_LENGTH_OTHER = 2.0
-
-
-class Strict(BaseModel):
-    """Base: unknown keys are an error; assignment is validated; every float is finite and no
-    number is given as a boolean (pydantic would read ``true`` as 1)."""
-
-    model_config = ConfigDict(
-        extra="forbid", validate_assignment=True, frozen=False, allow_inf_nan=False
-    )
-
-    @model_validator(mode="before")
-    @classmethod
-    def _no_booleans_for_numbers(cls, data: Any) -> Any:
-        if isinstance(data, dict):
-            for key, value in data.items():
-                if key in cls.model_fields and key not in _BOOLEAN_FIELDS and _holds_boolean(value):
-                    raise ValueError(
-                        f"{key}: {shown(value)} holds a boolean; expected a number or a name, "
-                        "not true/false"
-                    )
-        return data
+from .wellbore import Caliper as Caliper
+from .wellbore import Casing as Casing
+from .wellbore import Contact as Contact
+from .wellbore import ContactFriction as ContactFriction
+from .wellbore import FrictionFactor as FrictionFactor  # re-exported: the schema's public names
+from .wellbore import HoleInterval as HoleInterval
+from .wellbore import SurveyAngle as SurveyAngle
+from .wellbore import SurveyStation as SurveyStation
+from .wellbore import Wellbore as Wellbore
+from .wellbore import _survey_angle as _survey_angle
 
 
 class ExcitationOrders(Strict):
@@ -324,222 +292,6 @@ class Bit(Strict):
     blades: Annotated[int, Field(ge=1, le=100)] | None = None
 
 
-FrictionFactor = Annotated[Number, Field(ge=0, le=2)]
-
-
-class Casing(Strict):
-    shoe_depth: PositiveLength
-    id: PositiveLength
-    friction: FrictionFactor | None = None  # None: wellbore.contact.friction.cased
-
-
-class HoleInterval(Strict):
-    """Open-hole diameter from the interval above down to ``md_bottom`` (MD, m)."""
-
-    md_bottom: PositiveLength
-    diameter: PositiveLength
-
-
-class Caliper(Strict):
-    """Open-hole diameter from a caliper curve of a log (LAS or CSV)."""
-
-    log: str
-    curve: str
-
-
-class ContactFriction(Strict):
-    cased: FrictionFactor = 0.25
-    open: FrictionFactor = 0.30
-
-
-class Contact(Strict):
-    """The borehole wall, one block for torque and drag, contact statics and time runs."""
-
-    friction: ContactFriction = ContactFriction()
-    stiffness: Annotated[Stiffness, Field(gt=0)] | Literal["rigid"] = 1.0e8
-    damping_ratio: Annotated[Number, Field(ge=0, lt=1)] = 0.1
-    friction_regularisation: Annotated[Velocity, Field(gt=0)] = 0.01
-    support: Literal["contact", "pinned"] = "contact"  # pinned: today's pins, no wall (issue 11)
-
-
-def _survey_angle(value: Any) -> float:
-    """An angle in degrees: a plain number is degrees, a string may carry a unit."""
-    if isinstance(value, bool):
-        raise ValueError(f"{value!r} is not an angle; expected degrees (e.g. 30 or '0.5 rad')")
-    if isinstance(value, int | float):
-        number = float(value)
-    else:
-        from .units import to_si
-
-        if isinstance(value, str):
-            text = value.strip()
-            try:
-                number = float(text)
-            except ValueError:
-                number = to_si(text, "angle") * 180.0 / 3.141592653589793
-        else:
-            raise ValueError(f"{value!r} is not an angle; expected degrees (e.g. 30 or '0.5 rad')")
-    if number != number or number in (float("inf"), float("-inf")):
-        raise ValueError(f"{value!r} is not finite; expected an angle in degrees")
-    return number
-
-
-SurveyAngle = Annotated[float, BeforeValidator(_survey_angle)]
-
-
-class SurveyStation(Strict):
-    """One survey station: measured depth (m), inclination and azimuth (degrees)."""
-
-    md: NonNegativeLength
-    inclination: SurveyAngle
-    azimuth: SurveyAngle
-
-    @model_validator(mode="before")
-    @classmethod
-    def _from_triple(cls, value: Any) -> Any:
-        if isinstance(value, list | tuple):
-            if len(value) != 3:
-                raise ValueError(
-                    f"{list(value)!r}: a station is [md, inclination, azimuth] (3 values)"
-                )
-            return {"md": value[0], "inclination": value[1], "azimuth": value[2]}
-        return value
-
-    @model_validator(mode="after")
-    def _range(self) -> SurveyStation:
-        if not 0.0 <= self.inclination <= 180.0:
-            raise ValueError(
-                f"inclination: {self.inclination:g}° is outside 0–180° (md {self.md:g} m)"
-            )
-        return self
-
-
-class Wellbore(Strict):
-    diameter: PositiveLength | None = None
-    casing: list[Casing] = []
-    hole: list[HoleInterval] = []
-    caliper: Caliper | None = None
-    survey: list[SurveyStation] | None = None
-    survey_file: str | None = None
-    contact: Contact = Contact()
-
-    @model_validator(mode="after")
-    def _check(self) -> Wellbore:
-        if self.survey is not None and self.survey_file is not None:
-            raise ValueError("give either survey or survey_file, not both")
-        if self.survey is not None:
-            if len(self.survey) == 0:
-                raise ValueError("survey: expected at least one station [md, inc, azi]")
-            for i in range(1, len(self.survey)):
-                if self.survey[i].md <= self.survey[i - 1].md:
-                    raise ValueError(
-                        f"survey[{i}].md: {self.survey[i].md:g} m does not increase (station "
-                        f"{i - 1} is at {self.survey[i - 1].md:g} m)"
-                    )
-        for i in range(1, len(self.hole)):
-            if self.hole[i].md_bottom <= self.hole[i - 1].md_bottom:
-                raise ValueError(
-                    f"hole[{i}].md_bottom: {self.hole[i].md_bottom:g} m does not increase"
-                )
-        if self.hole and self.caliper is not None:
-            raise ValueError("give either hole intervals or a caliper log, not both")
-        return self
-
-
-class HerschelBulkley(Strict):
-    model: Literal["herschel-bulkley"]
-    yield_stress: Annotated[Pressure, Field(ge=0)]
-    consistency: Annotated[Number, Field(gt=0)]
-    flow_index: Annotated[Number, Field(gt=0, le=2)]
-
-
-class PowerLaw(Strict):
-    model: Literal["power-law"]
-    consistency: Annotated[Number, Field(gt=0)]
-    flow_index: Annotated[Number, Field(gt=0, le=2)]
-
-
-class Bingham(Strict):
-    model: Literal["bingham"]
-    plastic_viscosity: Annotated[Viscosity, Field(gt=0)]
-    yield_point: Annotated[Pressure, Field(ge=0)]
-
-
-class Newtonian(Strict):
-    model: Literal["newtonian"]
-    viscosity: Annotated[Viscosity, Field(gt=0)]
-
-
-Rheology = Annotated[HerschelBulkley | PowerLaw | Bingham | Newtonian, Field(discriminator="model")]
-FluidModel = Literal[
-    "none", "added-mass", "reference", "dynamic-power-law", "dynamic-herschel-bulkley"
-]
-
-
-class Fluid(Strict):
-    model: FluidModel | None = None  # None: added-mass when a density is given, else none
-    density: Annotated[Density, Field(ge=0, le=MAX_DENSITY_KG_M3)] = 0.0
-    flow_rate: Annotated[FlowRate, Field(ge=0)] | None = None
-    annular_velocity: Annotated[Velocity, Field(ge=0)] | None = None
-    pipe_velocity: Annotated[Velocity, Field(ge=0)] | None = None
-    viscometer: dict[float, Annotated[float, Field(ge=0)]] | None = None
-    rheology: Rheology | None = None
-    friction_coefficient: Annotated[Number, Field(ge=0)] = 0.0125
-    bit_nozzles: list[Annotated[float, Field(gt=0)]] | None = None
-    total_flow_area: Annotated[Area, Field(gt=0)] | None = None
-    discharge_coefficient: Annotated[Number, Field(gt=0, le=1)] = 0.95
-    bit_pressure_load: Literal["effective-tension", "dissertation"] = "effective-tension"
-    yield_stress_method: Literal["dissertation", "api", "least-squares"] = "dissertation"
-    surface_pressure_loss: Annotated[Pressure, Field(ge=0)] = 0.0
-
-    @field_validator("viscometer", mode="before")
-    @classmethod
-    def _keys_as_numbers(cls, value: Any) -> Any:
-        if isinstance(value, dict):
-            out = {}
-            for key, reading in value.items():
-                try:
-                    speed = float(key)
-                except (TypeError, ValueError, OverflowError):
-                    speed = float("nan")
-                if isinstance(key, bool) or not 0 < speed <= MAX_RPM:
-                    raise ValueError(
-                        f"viscometer speed {shown(key)} is not a rotor speed (rpm, above 0 and "
-                        f"at most {MAX_RPM:g})"
-                    )
-                out[speed] = reading
-            return out
-        return value
-
-    @model_validator(mode="after")
-    def _check(self) -> Fluid:
-        if self.annular_velocity is not None and self.flow_rate is not None:
-            raise ValueError("give either flow_rate or annular_velocity, not both")
-        if self.pipe_velocity is not None and self.annular_velocity is None:
-            raise ValueError("pipe_velocity goes with annular_velocity only")
-        if self.annular_velocity is not None and self.resolved_model != "reference":
-            raise ValueError(
-                f"annular_velocity is for the reference model only, not {self.resolved_model}"
-            )
-        if self.bit_nozzles is not None and self.total_flow_area is not None:
-            raise ValueError("give either bit_nozzles or total_flow_area, not both")
-        if self.resolved_model != "none" and self.density <= 0:
-            raise ValueError(f"fluid model {self.resolved_model} needs a density > 0")
-        return self
-
-    @property
-    def resolved_model(self) -> str:
-        """The fluid model in force (the default depends on whether a density is given)."""
-        if self.model is not None:
-            return self.model
-        return "added-mass" if self.density > 0 else "none"
-
-    @property
-    def effective_density(self) -> float:
-        """Fluid density acting on the string, kg/m³ (0 for a dry string)."""
-        return 0.0 if self.resolved_model == "none" else self.density
-
-
 class Operation(Strict):
     wob: Annotated[Force, Field(ge=0, le=MAX_FORCE_N)] = 0.0
     rpm: Speed = 0.0
@@ -614,136 +366,6 @@ class Damping(Strict):
         if self.rayleigh is not None:
             return self.rayleigh.alpha, self.rayleigh.beta
         return 0.0, 0.0
-
-
-class BitExcitation(Strict):
-    amplitude: Length
-    order: Annotated[float, Field(gt=0)] = 3
-    # displacement: a sin(order ψ) imposed on a fixed bit; force: WOB a sin(order ψ) on a spring
-    # bit. None: chosen by boundary.bit.axial. A force on a fixed bit DOF is refused.
-    type: Literal["displacement", "force"] | None = None
-
-
-class BitTorqueExcitation(Strict):
-    amplitude: Torque
-    order: Annotated[float, Field(gt=0)] = 1
-
-
-class TorqueOnBit(Strict):
-    model: Literal["constant", "velocity-weakening", "series"]
-    value: Torque | None = None
-    static_friction: Annotated[Number, Field(ge=0)] = 0.8
-    dynamic_friction: Annotated[Number, Field(ge=0)] = 0.5
-    decay_rpm: Annotated[RotarySpeed, Field(gt=0)] = 10.0
-    regularization_rpm: Annotated[RotarySpeed, Field(gt=0)] = 0.1
-    bit_radius: PositiveLength | None = None
-    file: str | None = None
-
-
-class Simulation(Strict):
-    duration: Annotated[Time, Field(gt=0)] = 10.0
-    dt: Annotated[Time, Field(gt=0)] | Literal["auto"] = "auto"
-    method: Literal["central-difference", "newmark", "runge-kutta"] = "newmark"
-    # runge-kutta only: scipy's solve_ivp method and tolerances (implicit ones for stick-slip)
-    rk_method: Literal["RK45", "DOP853", "Radau", "BDF", "LSODA"] = "RK45"
-    rtol: Annotated[float, Field(gt=0, lt=1)] = 1e-6
-    atol: Annotated[float, Field(gt=0, le=1)] = 1e-9
-    output_interval: Annotated[Time, Field(gt=0)] = 0.01
-    probes: list[NonNegativeLength] = []
-    spin_up: Annotated[Time, Field(ge=0)] = 0.0
-    summary_start: Annotated[Time, Field(ge=0)] | None = None
-    bit_excitation: BitExcitation | None = None
-    bit_torque_excitation: BitTorqueExcitation | None = None
-    torque_on_bit: TorqueOnBit | None = None
-
-    @model_validator(mode="after")
-    def _sample_count(self) -> Simulation:
-        samples = self.duration / self.output_interval
-        if samples > MAX_SAMPLES:
-            raise ValueError(
-                f"output_interval: {self.output_interval:g} s makes {samples:.3g} samples over "
-                f"{self.duration:g} s; at most {MAX_SAMPLES:g}"
-            )
-        if self.dt != "auto" and self.duration / self.dt > 100 * MAX_SAMPLES:
-            raise ValueError(
-                f"dt: {self.dt:g} s makes {self.duration / self.dt:.3g} steps; "
-                f"at most {100 * MAX_SAMPLES:g}"
-            )
-        return self
-
-
-def _grid_size(start: float, stop: float, step: float) -> None:
-    if stop < start:
-        raise ValueError(f"stop: {stop:g} is below start {start:g}")
-    if (stop - start) / step + 1 > MAX_GRID_POINTS:
-        raise ValueError(
-            f"step: {step:g} makes more than {MAX_GRID_POINTS} points from {start:g} to {stop:g}"
-        )
-
-
-class Range(Strict):
-    """A WOB (N) or rpm grid: non-negative, stop included."""
-
-    start: Annotated[float, Field(ge=0)]
-    stop: Annotated[float, Field(ge=0)]
-    step: Annotated[float, Field(gt=0)]
-
-    @model_validator(mode="after")
-    def _size(self) -> Range:
-        _grid_size(self.start, self.stop, self.step)
-        return self
-
-
-class DepthRange(Strict):
-    start: PositiveLength
-    stop: PositiveLength
-    step: PositiveLength
-
-    @model_validator(mode="after")
-    def _size(self) -> DepthRange:
-        _grid_size(self.start, self.stop, self.step)
-        return self
-
-
-class TableSchedule(Strict):
-    """(depth m, value) pairs; the value (WOB in N or rpm) is not negative."""
-
-    table: list[tuple[Annotated[float, Field(ge=0)], Annotated[float, Field(ge=0)]]]
-
-
-class LogSchedule(Strict):
-    log: str
-    curve: str
-
-
-class Sweep(Strict):
-    depths: DepthRange | list[PositiveLength]
-    wob: Annotated[Force, Field(ge=0, le=MAX_FORCE_N)] | TableSchedule | LogSchedule | None = None
-    rpm: Speed | TableSchedule | LogSchedule | None = None
-    margin: Annotated[float, Field(gt=0, lt=1)] = 0.1
-    mode_types: list[Literal["axial", "torsional", "lateral"]] = ["axial", "torsional", "lateral"]
-
-
-class Zone(Strict):
-    top: NonNegativeLength
-    bottom: PositiveLength
-
-
-class Window(Strict):
-    zone: Zone | None = None
-    log: str | None = None
-    wob: Range | None = None
-    rpm: Range | None = None
-    margin: Annotated[float, Field(gt=0, lt=1)] = 0.1
-    rop_model: Literal["warren", "bourgoyne-young"] = "warren"
-    rop_constants: dict[str, Any] | None = None
-    ucs: dict[str, Any] | None = None
-    mse_efficiency: Annotated[float, Field(gt=0, le=1)] = 0.35
-    bit_wear: Annotated[float, Field(ge=0)] = 0.0
-    f_hyd: Annotated[float, Field(gt=0)] = 1.0
-    bit_friction: Annotated[float, Field(gt=0)] = 0.5
-    max_torque: Torque | None = None
-    founder_wob: Force | None = None
 
 
 class Case(Strict):
