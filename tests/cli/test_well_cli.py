@@ -128,8 +128,10 @@ def test_friction_calibration_recovers_the_factors(jwell, tmp_path):
     )
     assert result.exit_code == 0, result.output
     fit = json.loads(result.stdout)["calibration"]
-    assert fit["friction_open"] == pytest.approx(0.36, abs=0.01)
-    assert fit["friction_cased"] == pytest.approx(0.17, abs=0.03)
+    # 1 % noise on 39 torques: the fit lands within 0.002 of the truth (0.3611 and 0.1693 with
+    # this seed); 0.005 leaves room for BLAS rounding, not for a wrong model
+    assert fit["friction_open"] == pytest.approx(0.36, abs=0.005)
+    assert fit["friction_cased"] == pytest.approx(0.17, abs=0.005)
     low, high = fit["friction_open_95"]
     assert low < 0.36 < high
     assert (tmp_path / "b.png").stat().st_size > 10_000

@@ -452,22 +452,15 @@ class Case(Strict):
                 f"string: the element lengths make about {elements:.3g} elements; at most "
                 f"{MAX_ELEMENTS} (give longer element_length values)"
             )
-        for i, stab in enumerate(self.stabilizers):
-            key = "depth" if stab.depth is not None else "distance_from_bit"
-            value = stab.depth if stab.depth is not None else stab.distance_from_bit
-            if value > total + 1e-9:
-                raise ValueError(
-                    f"stabilizers[{i}].{key}: {value:g} m lies outside the string "
-                    f"(expected 0 to {total:g} m)"
-                )
-        for i, lumped in enumerate(self.masses):
-            key = "depth" if lumped.depth is not None else "distance_from_bit"
-            value = lumped.depth if lumped.depth is not None else lumped.distance_from_bit
-            if value > total + 1e-9:
-                raise ValueError(
-                    f"masses[{i}].{key}: {value:g} m lies outside the string "
-                    f"(expected 0 to {total:g} m)"
-                )
+        for name, items in (("stabilizers", self.stabilizers), ("masses", self.masses)):
+            for i, item in enumerate(items):
+                key = "depth" if item.depth is not None else "distance_from_bit"
+                value = item.depth if item.depth is not None else item.distance_from_bit
+                if value > total + 1e-9:
+                    raise ValueError(
+                        f"{name}[{i}].{key}: {value:g} m lies outside the string "
+                        f"(expected 0 to {total:g} m)"
+                    )
         if self.simulation is not None:
             for i, probe in enumerate(self.simulation.probes):
                 if probe > total + 1e-9:

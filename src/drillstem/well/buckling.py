@@ -148,8 +148,7 @@ def buckling_sections(case: Case, grid: StringGrid, axial_force=None) -> list[Bu
     of MD giving the effective axial force in N, tension > 0), the state of each section."""
     limits = point_limits(grid)
     mid = grid.middles.md
-    kinds = np.where(limits.criterion == "vertical", "vertical", limits.criterion)
-    curved_kind = np.char.startswith(kinds.astype(str), "he-")
+    curved_kind = np.char.startswith(limits.criterion.astype(str), "he-")
     key = np.stack([grid.component, curved_kind.astype(int)], axis=1)
     change = np.flatnonzero(np.any(np.diff(key, axis=0) != 0, axis=1)) + 1
     starts = np.concatenate([[0], change])

@@ -196,7 +196,13 @@ def survey_stations(case: Case) -> tuple[np.ndarray, np.ndarray, np.ndarray] | N
 def trajectory(case: Case) -> Trajectory | None:
     """The case's well path, or None for a vertical well (no survey): cached on the case."""
     wellbore = case.wellbore
-    key = ("trajectory", id(wellbore), id(wellbore.survey), wellbore.survey_file)
+    # keyed by the survey itself, so a survey assigned later is never served from the cache
+    stations = (
+        None
+        if wellbore.survey is None
+        else tuple((s.md, s.inclination, s.azimuth) for s in wellbore.survey)
+    )
+    key = ("trajectory", stations, wellbore.survey_file)
     cache = case._derived
     if key not in cache:
         stations = survey_stations(case)
