@@ -21,11 +21,16 @@ from .fluid import Rheology as Rheology
 from .runs import BitExcitation as BitExcitation  # re-exported: the schema's public names
 from .runs import BitTorqueExcitation as BitTorqueExcitation
 from .runs import DepthRange as DepthRange
+from .runs import HookDrive as HookDrive
 from .runs import LogSchedule as LogSchedule
 from .runs import Range as Range
+from .runs import RGDBitRock as RGDBitRock
+from .runs import Sensor as Sensor
 from .runs import Simulation as Simulation
+from .runs import SpeedController as SpeedController
 from .runs import Sweep as Sweep
 from .runs import TableSchedule as TableSchedule
+from .runs import TopDrive as TopDrive
 from .runs import TorqueOnBit as TorqueOnBit
 from .runs import Window as Window
 from .runs import Zone as Zone

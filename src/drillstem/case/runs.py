@@ -20,11 +20,16 @@ from .schema_base import (
 )
 from .units import (
     Force,
+    Inertia,
     Length,
     Number,
+    Pressure,
     RotarySpeed,
     Time,
     Torque,
+    TorsionalDamping,
+    TorsionalStiffness,
+    Velocity,
 )
 
 
@@ -52,7 +57,70 @@ class TorqueOnBit(Strict):
     file: str | None = None
 
 
+class RGDBitRock(Strict):
+    """Richard–Germay–Detournay bit–rock law (WELLBORE.md §6; symbols in docs/model.md)."""
+
+    model: Literal["rgd"]
+    blades: Annotated[int, Field(ge=1, le=64)]  # n
+    epsilon: Annotated[Pressure, Field(gt=0, le=1e10)]  # ε, intrinsic specific energy, Pa
+    zeta: Annotated[Number, Field(gt=0, le=10)]  # ζ, cutting-face force ratio
+    sigma: Annotated[Pressure, Field(ge=0, le=1e10)]  # σ, wear-flat contact stress, Pa
+    gamma: Annotated[Number, Field(gt=0, le=10)]  # γ, bit geometry number
+    mu: Annotated[Number, Field(ge=0, le=5)]  # μ, wear-flat friction coefficient
+    contact_length: Annotated[Length, Field(ge=0, le=0.1)]  # ℓ, total wear-flat length, m
+    bit_radius: PositiveLength | None = None  # a; default bit.diameter / 2
+    # regularisation of the set-valued contact laws at V = 0 and Ω = 0
+    velocity_regularisation: Annotated[Velocity, Field(gt=0)] = 1.0e-4  # m/s
+    regularization_rpm: Annotated[RotarySpeed, Field(gt=0)] = 0.1
+
+    @model_validator(mode="after")
+    def _mu_gamma_zeta(self) -> RGDBitRock:
+        if self.mu * self.gamma * self.zeta >= 1:
+            raise ValueError(
+                f"mu·gamma·zeta = {self.mu * self.gamma * self.zeta:.4g}; the law needs "
+                "μγζ < 1 (else the bit drills faster under less weight)"
+            )
+        return self
+
+
+class HookDrive(Strict):
+    """The top of a coupled run with a free bit: driven at a speed (m/s, down) or held at a load
+    (N); with neither, the speed is the steady rate of penetration of the static WOB."""
+
+    speed: Annotated[Velocity, Field(ge=-10, le=10)] | None = None
+    load: Annotated[Force, Field(ge=0, le=MAX_FORCE_N)] | None = None
+
+    @model_validator(mode="after")
+    def _one(self) -> HookDrive:
+        if self.speed is not None and self.load is not None:
+            raise ValueError("give the hook a speed or a load, not both")
+        return self
+
+
+class SpeedController(Strict):
+    """PI speed loop of the top drive: kp (N·m·s/rad), ki (N·m/rad)."""
+
+    kp: Annotated[TorsionalDamping, Field(ge=0)]
+    ki: Annotated[TorsionalStiffness, Field(ge=0)] = 0.0
+
+
+class TopDrive(Strict):
+    """The surface drive as an inertia (kg·m²) under a PI speed loop (default: fixed speed)."""
+
+    inertia: Annotated[Inertia, Field(gt=0, le=1e6)]
+    controller: SpeedController
+
+
+class Sensor(Strict):
+    """A downhole sensor at ``radius`` (m) from the string axis, rotating with the string."""
+
+    radius: Annotated[Length, Field(ge=0, le=1.0)]
+
+
 class Simulation(Strict):
+    # linear: the one-way coupled blocks about the static state; coupled: all DOFs together with
+    # wall contact, friction and the bit–rock law (issue 12)
+    model: Literal["linear", "coupled"] = "linear"
     duration: Annotated[Time, Field(gt=0)] = 10.0
     dt: Annotated[Time, Field(gt=0)] | Literal["auto"] = "auto"
     method: Literal["central-difference", "newmark", "runge-kutta"] = "newmark"
@@ -67,6 +135,24 @@ class Simulation(Strict):
     bit_excitation: BitExcitation | None = None
     bit_torque_excitation: BitTorqueExcitation | None = None
     torque_on_bit: TorqueOnBit | None = None
+    bit_rock: RGDBitRock | None = None  # coupled only
+    hook: HookDrive | None = None  # coupled with a free bit only
+    top_drive: TopDrive | None = None  # default: the top turns at operation.rpm
+    sensor: Sensor | None = None
+
+    @model_validator(mode="after")
+    def _coupled_only(self) -> Simulation:
+        if self.model == "linear":
+            for name in ("bit_rock", "hook", "top_drive"):
+                if getattr(self, name) is not None:
+                    raise ValueError(f"{name}: needs model: coupled (the linear run has none)")
+        if self.bit_rock is not None and self.torque_on_bit is not None:
+            raise ValueError(
+                "bit_rock and torque_on_bit: give one bit law (the RGD law has its own torque)"
+            )
+        if self.hook is not None and self.bit_rock is None:
+            raise ValueError("hook: drives the string only with a free bit (bit_rock: rgd)")
+        return self
 
     @model_validator(mode="after")
     def _sample_count(self) -> Simulation:

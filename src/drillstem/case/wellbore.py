@@ -57,6 +57,9 @@ class Contact(Strict):
     damping_ratio: Annotated[Number, Field(ge=0, lt=1)] = 0.1
     friction_regularisation: Annotated[Velocity, Field(gt=0)] = 0.01
     support: Literal["contact", "pinned"] = "contact"  # pinned: today's pins, no wall (issue 11)
+    # normal law of the time run: linear k δ (stiffness in N/m) or Hertz-type k δ^1.5 (N/m^1.5);
+    # statics and modes use the linear law with the same number
+    law: Literal["linear", "hertz"] = "linear"
 
 
 def _survey_angle(value: Any) -> float:
