@@ -182,25 +182,7 @@ def _torque_law(case: Case, omega):
         value = tob.value
         return lambda t, x, v: (-value, 0.0)
     if tob.model == "series":
-        if tob.file is None:
-            raise CaseError(
-                "simulation.torque_on_bit.file: a series needs a CSV file (time_s, torque_nm)"
-            )
-        path = Path(tob.file)
-        if not path.is_absolute() and case.source_dir is not None:
-            path = case.source_dir / path
-        try:
-            data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-        except (OSError, ValueError) as exc:
-            raise CaseError(
-                f"simulation.torque_on_bit.file: cannot read {str(path)!r} ({exc})"
-            ) from None
-        if data.shape[1] < 2 or np.any(np.diff(data[:, 0]) <= 0):
-            raise CaseError(
-                "simulation.torque_on_bit.file: expected two columns time_s, "
-                "torque_nm with increasing times"
-            )
-        times, torques = data[:, 0], data[:, 1]
+        times, torques = _torque_series(case)
         return lambda t, x, v: (-float(np.interp(t, times, torques)), 0.0)
     radius = tob.bit_radius or (case.bit.diameter / 2 if case.bit.diameter else None)
     if radius is None:
@@ -224,6 +206,30 @@ def _torque_law(case: Case, omega):
     return law
 
 
+def _torque_series(case: Case) -> tuple[np.ndarray, np.ndarray]:
+    """(times s, torques N·m) of ``simulation.torque_on_bit.file``."""
+    tob = case.simulation.torque_on_bit
+    if tob.file is None:
+        raise CaseError(
+            "simulation.torque_on_bit.file: a series needs a CSV file (time_s, torque_nm)"
+        )
+    path = Path(tob.file)
+    if not path.is_absolute() and case.source_dir is not None:
+        path = case.source_dir / path
+    try:
+        data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    except (OSError, ValueError) as exc:
+        raise CaseError(
+            f"simulation.torque_on_bit.file: cannot read {str(path)!r} ({exc})"
+        ) from None
+    if data.shape[1] < 2 or np.any(np.diff(data[:, 0]) <= 0):
+        raise CaseError(
+            "simulation.torque_on_bit.file: expected two columns time_s, "
+            "torque_nm with increasing times"
+        )
+    return data[:, 0].copy(), data[:, 1].copy()
+
+
 def _probe_nodes(system: StringSystem, depths: list[float]) -> list[int]:
     return [int(np.argmin(np.abs(system.mesh.x - d))) for d in depths]
 
@@ -234,6 +240,10 @@ def simulate(case: Case | dict | str, *, progress=None) -> SimulationResult:
     sim = case.simulation
     if sim is None:
         raise CaseError("simulation: the case has no simulation section (see docs/casefile.md)")
+    if sim.model == "coupled":
+        from .coupled import coupled_run
+
+        return coupled_run(case, progress=progress)
     system = full_system(case)
     state = static_state(system, find_buckling_wob=False)  # only a buckled case is refused
     require_stable(state, "a time run")

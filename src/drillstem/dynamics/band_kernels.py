@@ -1,0 +1,117 @@
+"""Compiled banded solves and sparse products for the coupled time step (numba).
+
+The coupled run solves the same fixed matrices as :mod:`.banded` every step, but from inside a
+compiled loop, where a call back into LAPACK through scipy would cost more than the solve. The
+matrices of a Newmark step, ``M/Δt² + D/(2Δt) + K/4``, have a positive-definite symmetric part
+(M, K and the Rayleigh and tool damping symmetric, gyroscopic terms skew), so their LU
+factorisation exists without row interchanges and is stable; it is made once, in band storage
+``B[i, j − i + p]`` (p lower, q upper bandwidth), and each step is one forward and one backward
+band sweep. :func:`band_factor` checks the factorisation against the matrix (a wrong factor is
+refused, not used).
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+import scipy.sparse as sp
+from numba import njit
+
+from .banded import bandwidths
+
+__all__ = ["BandLU", "CSR", "band_factor", "band_solve", "csr", "csr_add_product"]
+
+FACTOR_RTOL = 1e-10  # relative residual of a test solve that the factorisation must meet
+
+
+class BandLU(NamedTuple):
+    """LU factors of a band matrix without interchanges: unit L below, U on and above."""
+
+    band: np.ndarray  # (n, p + q + 1)
+    lower: int
+    upper: int
+
+
+class CSR(NamedTuple):
+    """A sparse matrix as the three CSR arrays (for the compiled products)."""
+
+    indptr: np.ndarray
+    indices: np.ndarray
+    data: np.ndarray
+
+
+def csr(A) -> CSR:
+    """``A`` (any scipy.sparse or dense) as CSR arrays, duplicates summed."""
+    m = sp.csr_matrix(A, dtype=float)
+    m.sum_duplicates()
+    return CSR(m.indptr.astype(np.int64), m.indices.astype(np.int64), m.data.astype(float))
+
+
+@njit(cache=True)
+def _factor_in_place(B, p, q):  # pragma: no cover - compiled
+    n = B.shape[0]
+    for k in range(n):
+        pivot = B[k, p]
+        if pivot == 0.0 or not np.isfinite(pivot):
+            return k
+        for i in range(k + 1, min(k + p, n - 1) + 1):
+            li = B[i, k - i + p] / pivot
+            B[i, k - i + p] = li
+            if li != 0.0:
+                for j in range(k + 1, min(k + q, n - 1) + 1):
+                    B[i, j - i + p] -= li * B[k, j - k + p]
+    return -1
+
+
+@njit(cache=True)
+def band_solve(B, p, q, b, out):  # pragma: no cover - compiled
+    """out = A⁻¹ b with the factors of :func:`band_factor` (``out`` may be ``b``)."""
+    n = B.shape[0]
+    for i in range(n):
+        s = b[i]
+        for k in range(max(0, i - p), i):
+            s -= B[i, k - i + p] * out[k]
+        out[i] = s
+    for i in range(n - 1, -1, -1):
+        s = out[i]
+        for j in range(i + 1, min(i + q, n - 1) + 1):
+            s -= B[i, j - i + p] * out[j]
+        out[i] = s / B[i, p]
+
+
+@njit(cache=True)
+def csr_add_product(indptr, indices, data, x, scale, y):  # pragma: no cover - compiled
+    """y += scale · A x."""
+    for i in range(indptr.shape[0] - 1):
+        s = 0.0
+        for k in range(indptr[i], indptr[i + 1]):
+            s += data[k] * x[indices[k]]
+        y[i] += scale * s
+
+
+def band_factor(A, name: str = "matrix") -> BandLU:
+    """Factorise the square sparse ``A`` in band storage; refuses a singular or unstable one."""
+    A = sp.csr_matrix(A, dtype=float)
+    n = A.shape[0]
+    p, q = bandwidths(A) if n else (0, 0)
+    B = np.zeros((n, p + q + 1))
+    coo = A.tocoo()
+    np.add.at(B, (coo.row, coo.col - coo.row + p), coo.data)
+    dense_check = B.copy()
+    failed = _factor_in_place(B, p, q)
+    if failed >= 0:
+        raise ValueError(f"{name}: zero pivot at row {failed} (the step matrix is singular)")
+    if n:
+        rng = np.random.default_rng(7)
+        x = rng.standard_normal(n)
+        b = A @ x
+        out = np.empty(n)
+        band_solve(B, p, q, b, out)
+        error = np.linalg.norm(out - x) / np.linalg.norm(x)
+        if not error < FACTOR_RTOL * max(1.0, np.abs(dense_check).max() / np.abs(B[:, p]).min()):
+            raise ValueError(
+                f"{name}: the banded factorisation without interchanges is inaccurate "
+                f"(relative error {error:.2e}); the step matrix is not positive real"
+            )
+    return BandLU(B, int(p), int(q))

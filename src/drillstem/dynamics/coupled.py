@@ -1,0 +1,288 @@
+"""The coupled time run (``simulation.model: coupled``): all DOFs together with the wall.
+
+Axial, torsional and both lateral planes of the full string are integrated together about the
+static (contact) state: wall contact with friction at every node and stabilizer, the dynamic
+axial force in the lateral geometric stiffness, the gyroscopic term at each element's speed, the
+unbalance at each node's angle, and the bit law (velocity-weakening torque, or RGD with a free bit
+driven from the hook). Newmark average acceleration for the linear part, the contact forces
+explicit (:mod:`.coupled_kernel`); ``coupled_run(case, contact=False, coupling=False)`` is the
+linear one-way run integrated the same way.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+
+from ..analysis.excitation import unbalance_sources
+from ..analysis.statics import require_stable, static_state
+from ..case.errors import CaseError
+from ..case.loader import load_case
+from ..case.model import Case
+from ..fem.elements import series_stiffness
+from .band_kernels import band_factor, band_solve, csr
+from .bit_rock import depth_of_cut, rgd_parameters
+from .coupled_kernel import FRICTION_LIMIT, NON_FINITE, run_steps, unbalance_load
+from .coupled_results import assemble_result
+from .coupled_setup import (
+    AUTO_FRACTION,
+    build_blocks,
+    initial_law,
+    newmark_step,
+    rock_start,
+    time_step_limits,
+    torque_law,
+)
+from .coupled_wall import wall_and_system
+from .integrators import StabilityLimitError
+from .scalar_laws import NONE, RGD_AXIAL
+
+__all__ = ["coupled_run", "REFERENCE_FORCE_N"]
+
+REFERENCE_FORCE_N = 2.0e4  # normal force at which dt: auto resolves the friction slope
+CHUNK = 4096  # steps per compiled call (progress and Ctrl-C between them)
+FINE_LIMIT = 4_000_000  # per-step probe records kept (probes × steps), else a stride
+
+
+def _check(case: Case) -> None:
+    sim = case.simulation
+    if sim.method != "newmark":
+        raise CaseError(
+            f"simulation.method: {sim.method!r} — the coupled run integrates with 'newmark' "
+            "(the linear part implicit, the contact and bit laws explicit)"
+        )
+    for name in ("bit_excitation", "bit_torque_excitation"):
+        if getattr(sim, name) is not None:
+            raise CaseError(
+                f"simulation.{name}: the coupled run gets its bit excitation from the bit–rock "
+                "law (simulation.bit_rock); remove it"
+            )
+    for i, depth in enumerate(sim.probes):
+        if depth > case.total_length + 1e-9:
+            raise CaseError(
+                f"simulation.probes[{i}]: {depth:g} m is below the bit "
+                f"({case.total_length:g} m); expected a depth along the string"
+            )
+
+
+def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool = True,
+                progress=None):  # fmt: skip
+    """Run the case's simulation section as a coupled run; see the module docstring."""
+    case = load_case(case)
+    sim = case.simulation
+    if sim is None:
+        raise CaseError("simulation: the case has no simulation section (see docs/casefile.md)")
+    _check(case)
+    system, wall = wall_and_system(case, contact)
+    state = static_state(system, find_buckling_wob=False)
+    require_stable(state, "a time run")
+    warnings = list(state.warnings)
+    rgd = sim.bit_rock is not None
+    blocks = build_blocks(system, wall, rgd)
+    rgd_params = rgd_parameters(case) if rgd else None
+    # the time step
+    limits = time_step_limits(blocks, wall, REFERENCE_FORCE_N)
+    limit = min(limits["contact_s"], limits["friction_s"])
+    if sim.dt == "auto":
+        dt = AUTO_FRACTION * limit if math.isfinite(limit) else 1e-3
+        dt = min(dt, sim.output_interval)
+    else:
+        dt = float(sim.dt)
+        if dt > limits["contact_s"]:
+            raise StabilityLimitError(
+                f"simulation.dt: {dt:.4g} s is above the contact's stability limit "
+                f"{limits['contact_s']:.4g} s (wellbore.contact.stiffness on the node masses); "
+                f"use dt ≤ {limits['contact_s']:.4g} s or dt: auto"
+            )
+    every = max(1, int(round(sim.output_interval / dt)))
+    total = every * math.ceil(max(1, math.ceil(sim.duration / dt - 1e-9)) / every)
+    start = sim.summary_start if sim.summary_start is not None else sim.spin_up
+    if start >= total * dt:
+        raise CaseError(
+            f"simulation.summary_start: {start:g} s is not before the end of the run "
+            f"({total * dt:g} s)"
+        )
+    summary_step = int(math.ceil(start / dt - 1e-9))
+    # factorisations
+    Kt, Mt, Ct = blocks.torsion
+    Ka, Ma, Ca = blocks.axial
+    Kl, Ml, Dl = blocks.lateral
+    tors_f = newmark_step(Kt, Mt, Ct, dt, "torsion")
+    axial_f = newmark_step(Ka, Ma, Ca, dt, "axial")
+    lat_f = newmark_step(Kl, Ml, Dl, dt, "lateral")
+    mass_t = band_factor(Mt, "torsional inertia")
+
+    def unit_response(factor, size, j):
+        z = np.zeros(size)
+        if j >= 0:
+            e = np.zeros(size)
+            e[j] = 1.0
+            band_solve(factor[0].band, factor[0].lower, factor[0].upper, e, z)
+        return z
+
+    n_t, n_a, n_l = Kt.shape[0], Ka.shape[0], Kl.shape[0]
+    kind_t, lp_t, st, sv = torque_law(case, blocks.bit_t, rgd_params)
+    z_t = unit_response(tors_f, n_t, blocks.bit_t)
+    kind_a, lp_a = NONE, np.zeros(11)
+    profile = np.zeros(8)
+    dw = np.zeros(5)
+    hook_speed = 0.0
+    if rgd:
+        lp_a, profile, d0, w_f0, hook_speed = rock_start(case, blocks)
+        kind_a = RGD_AXIAL
+        dw[:] = [d0, w_f0, case.operation.wob, 0.0, 0.0]
+    z_a = unit_response(axial_f, n_a, blocks.bit_a)
+    omega_f = blocks.omega_f
+    w0 = omega_f if sim.spin_up <= 0 else 0.0
+    F_t = np.zeros(3)
+    if kind_t != NONE:
+        aux = np.array([w0, 0.0, dw[0], dw[1]])
+        F_t[:] = initial_law(kind_t, lp_t, st, sv, aux)
+    dw[3] = -F_t[1]
+    F_a = np.zeros(3)
+    if rgd:
+        _, surface = depth_of_cut(profile, lp_a[1], 0.0, 0.0, -1, 0.0)
+        ramp0 = 1.0 if sim.spin_up <= 0 else 0.0
+        F_a[:] = initial_law(kind_a, lp_a, st, sv, np.array([0.0, hook_speed * ramp0, surface, 0]))
+    # loads at t = 0
+    me_elem, phase, node_me = unbalance_sources(system)
+    loaded_e = np.flatnonzero(me_elem)
+    loaded_n = np.flatnonzero(node_me)
+    unb = (
+        loaded_e.astype(np.int64),
+        me_elem[loaded_e].astype(float),
+        phase[loaded_e].astype(float),
+        np.ascontiguousarray(system.fe.plane_load_pattern, dtype=float),
+        loaded_n.astype(np.int64),
+        np.abs(node_me[loaded_n]).astype(float),
+        np.angle(node_me[loaded_n]).astype(float),
+    )
+    wdot0 = omega_f / sim.spin_up if sim.spin_up > 0 else 0.0
+    inertia = -(Mt @ np.ones(n_t))
+    fc_t = inertia * wdot0
+    zeros_nodes = np.zeros(system.mesh.n_nodes)
+    fc_l = np.zeros(n_l)
+    unbalance_load(fc_l, blocks.pos_l, unb, 0.0, w0, wdot0, zeros_nodes, zeros_nodes, zeros_nodes)
+    hook_ramp = 1.0 if sim.spin_up > 0 else 0.0
+    ramp0 = 0.0 if sim.spin_up > 0 else 1.0
+    wdot_ramp0 = 1.0 / sim.spin_up if sim.spin_up > 0 else 0.0
+    fc_a = blocks.top_load - hook_speed * (blocks.mass1 * wdot_ramp0 + blocks.damp1 * ramp0)
+    # initial torsional acceleration (equilibrium at rest)
+    a_t = np.zeros(n_t)
+    rhs0 = fc_t.copy()
+    if blocks.bit_t >= 0:
+        rhs0[blocks.bit_t] += F_t[1]
+    band_solve(mass_t.band, mass_t.lower, mass_t.upper, rhs0, a_t)
+    tors = (
+        tors_f[0].band, tors_f[0].lower, tors_f[0].upper, tors_f[1], tors_f[2],
+        np.zeros(n_t), np.zeros(n_t), np.zeros(n_t), a_t, fc_t.copy(), fc_t,
+        inertia, mass_t.band, mass_t.lower, mass_t.upper, csr(Ct), csr(Kt), z_t, blocks.bit_t,
+    )  # fmt: skip
+    axial = (
+        axial_f[0].band, axial_f[0].lower, axial_f[0].upper, axial_f[1], axial_f[2],
+        np.zeros(n_a), np.zeros(n_a), np.zeros(n_a), fc_a.copy(), fc_a,
+        blocks.mass1, blocks.damp1, blocks.stiff1, blocks.top_load, z_a, blocks.bit_a,
+    )  # fmt: skip
+    lat = (
+        lat_f[0].band, lat_f[0].lower, lat_f[0].upper, lat_f[1], lat_f[2],
+        np.zeros(n_l), np.zeros(n_l), np.zeros(n_l), fc_l.copy(), fc_l,
+    )  # fmt: skip
+    laws = (kind_t, lp_t, st, sv, kind_a, lp_a, F_t, F_a)
+    rock = (profile, np.array([-1.0, 0.0]), dw)
+    if wall is not None and wall.size:
+        minv_l, minv_t = limits["minv"]
+        wall_arrays = (
+            wall.nodes, wall.clearance, wall.stiffness, wall.damping, wall.mass, wall.friction,
+            wall.radius, wall.static_y, wall.static_z, wall.force_y, wall.force_z, wall.law,
+            wall.regularisation, True,
+        )  # fmt: skip
+    else:
+        e0 = np.zeros(0)
+        minv_l = minv_t = e0
+        wall_arrays = (np.zeros(0, np.int64), e0, e0, e0, e0, e0, e0, e0, e0, e0, e0, 0, 1.0, False)
+    guard = (np.ascontiguousarray(minv_l, float), np.ascontiguousarray(minv_t, float))
+    mesh = system.mesh
+    bending = system.fe.bending
+    kax = np.asarray(series_stiffness(mesh.E * mesh.area / mesh.length, mesh.series_axial), float)
+    elem = (
+        kax,
+        np.ascontiguousarray(bending.geometric_top + bending.geometric_bottom),
+        np.ascontiguousarray(bending.polar_mass),
+        bool(coupling),
+        bool(coupling),
+        omega_f,
+    )
+    # probes and outputs
+    depths = list(sim.probes)
+    if not any(abs(d - case.total_length) < 1e-6 for d in depths):
+        depths.append(case.total_length)
+    probe_nodes = np.array([int(np.argmin(np.abs(mesh.x - d))) for d in depths], dtype=np.int64)
+    samples = total // every + 1
+    n_p = probe_nodes.size
+    fine_steps = total - summary_step
+    stride = max(1, math.ceil(fine_steps * n_p / FINE_LIMIT))
+    out = (
+        every,
+        np.zeros(samples),
+        np.zeros((samples, n_p, 4)),
+        np.full((samples, n_p), w0 * 30.0 / math.pi),
+        np.zeros((samples, n_p)),
+        np.zeros((samples, n_p)),
+        np.zeros((samples, 5)),
+        probe_nodes,
+        np.zeros((fine_steps // stride + 1, n_p, 5)),
+        stride,
+    )
+    out[6][0] = [dw[2], dw[3], dw[0], 0.0, 0.0]
+    m = wall.size if wall is not None else 0
+    stats = (
+        np.zeros(m, np.int64), np.zeros(m, np.int64), np.zeros(m), np.zeros(m, np.int64),
+        np.full(m, -np.inf), np.array([np.inf, -np.inf, 0.0, 0.0, 0.0]),
+    )  # fmt: skip
+    status = np.zeros(3, np.int64)
+    ref = np.array([omega_f, sim.spin_up, hook_speed, hook_ramp, summary_step, 0.0])
+    args = (ref, tors, axial, lat, blocks.pos_t, blocks.pos_a, blocks.pos_l, laws, rock,
+            wall_arrays, guard, elem, unb, out, stats, status)  # fmt: skip
+    run_steps(0, 0, dt, *args)  # compiles (or loads the cache) outside the timed run
+    wall_time = 0.0
+    done = 0
+    stopped = None
+    for n0 in range(0, total, CHUNK):
+        n1 = min(total, n0 + CHUNK)
+        tic = time.perf_counter()
+        run_steps(n0, n1, dt, *args)
+        wall_time += time.perf_counter() - tic
+        if status[0] != 0:
+            stopped = _stop_message(int(status[0]), int(status[1]), int(status[2]), dt, mesh,
+                                    wall, blocks)  # fmt: skip
+            done = int(status[1])
+            break
+        done = n1
+        if progress is not None:
+            progress(done / total)
+    return assemble_result(
+        case, system, wall, blocks, dt, total, every, done, summary_step, depths, probe_nodes,
+        out, stats, stopped, warnings, wall_time, limits, hook_speed, rgd,
+    )  # fmt: skip
+
+
+def _stop_message(code, step, index, dt, mesh, wall, blocks) -> str:
+    t = step * dt
+    if code == FRICTION_LIMIT:
+        return (
+            f"stopped at t = {t:.6g} s: the wall friction at md {mesh.x[index]:.1f} m needs a "
+            f"smaller step than dt = {dt:.4g} s (its slope μF_n/v_ε outgrew 2m/Δt); use a "
+            "smaller simulation.dt or a larger wellbore.contact.friction_regularisation"
+        )
+    if code == NON_FINITE:
+        where = "at the bit law" if index < 0 else "in the lateral state"
+        if index >= 0:
+            node = int(blocks.free_l[index] // 4) if index < blocks.free_l.size else index
+            where = f"at md {mesh.x[min(node, mesh.n_nodes - 1)]:.1f} m"
+        return (
+            f"stopped at t = {t:.6g} s: the solution is no longer finite {where}; the run blew "
+            "up (use a smaller simulation.dt)"
+        )
+    return f"stopped at t = {t:.6g} s (code {code})"

@@ -1,0 +1,540 @@
+"""The compiled step loop of the coupled run (numba; its cache on, no fastmath).
+
+One Newmark step (average acceleration, two-step form of :mod:`.stepping`) on the three blocks,
+in the order torsion → axial → lateral, each with its own fixed banded factorisation:
+
+    A₂ x_{n+1} = ¼ f_{n+1} + ½ f_n + ¼ f_{n−1} + g_n − A₁ x_n − A₀ x_{n−1} (+ the bit law),
+
+``f`` the loads that are known once the blocks before are solved (the spin-up's inertia, the hook,
+the unbalance at each node's new angle), ``g_n`` the explicit forces of the state at step n (wall
+contact and friction with its torque and axial drag, the dynamic axial force's geometric
+stiffness, the gyroscopic term at each element's actual speed minus the factorised one). The
+explicit part is the central-difference treatment of those forces inside an implicit linear step,
+so its stability limit is that of central difference on them (ω Δt ≤ 2 for the contact
+stiffness; Δt ≤ 2m/c for a friction slope c) and the model's ``auto`` step respects it; the run
+stops where a friction slope outgrows the step. The bit laws are implicit (:mod:`.scalar_laws`).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from .band_kernels import band_solve, csr_add_product
+from .bit_rock import depth_of_cut, profile_advance, rgd_axial
+from .contact_law import wall_force
+from .scalar_laws import RGD_AXIAL, RGD_TORQUE, law_value, solve_law
+
+OK, NON_FINITE, FRICTION_LIMIT = 0, 1, 2
+G0 = 9.80665
+
+
+@njit(cache=True)
+def _reference(t, omega_f, spin_up):  # pragma: no cover - compiled
+    """(Ω, Ω̇, ∫Ω) of the set speed at t: a linear ramp over spin_up, then constant."""
+    if spin_up > 0.0:
+        if t < spin_up:
+            return omega_f * t / spin_up, omega_f / spin_up, 0.5 * omega_f * t * t / spin_up
+        return omega_f, 0.0, 0.5 * omega_f * spin_up + omega_f * (t - spin_up)
+    return omega_f, 0.0, omega_f * t
+
+
+@njit(cache=True)
+def unbalance_load(out, pos_l, unb, ang, w, wdot, theta, theta_v, theta_a):  # pragma: no cover
+    """out = the unbalance loads (N) at reference angle ``ang``, speed ``w`` and acceleration
+    ``wdot`` (rad, rad/s, rad/s²) with each node's twist, its rate and acceleration added."""
+    ub_e, ub_me, ub_ph, pattern, ub_n, ub_amp, ub_nph = (
+        unb[0],
+        unb[1],
+        unb[2],
+        unb[3],
+        unb[4],
+        unb[5],
+        unb[6],
+    )
+    out[:] = 0.0
+    for k in range(ub_e.shape[0]):
+        e = ub_e[k]
+        psi = ang + 0.5 * (theta[e] + theta[e + 1]) + ub_ph[k]
+        dpsi = w + 0.5 * (theta_v[e] + theta_v[e + 1])
+        ddpsi = wdot + 0.5 * (theta_a[e] + theta_a[e + 1])
+        cs, sn = math.cos(psi), math.sin(psi)
+        lv = ub_me[k] * (dpsi * dpsi * cs + ddpsi * sn)
+        lw = ub_me[k] * (dpsi * dpsi * sn - ddpsi * cs)
+        for r in range(4):
+            dof = 4 * (e + r // 2) + r % 2
+            jv = pos_l[dof]
+            jw = pos_l[dof + 2]
+            if jv >= 0:
+                out[jv] += pattern[e, r] * lv
+            if jw >= 0:
+                out[jw] += pattern[e, r] * lw
+    for k in range(ub_n.shape[0]):
+        node = ub_n[k]
+        psi = ang + theta[node] + ub_nph[k]
+        dpsi = w + theta_v[node]
+        ddpsi = wdot + theta_a[node]
+        cs, sn = math.cos(psi), math.sin(psi)
+        jv = pos_l[4 * node]
+        jw = pos_l[4 * node + 2]
+        if jv >= 0:
+            out[jv] += ub_amp[k] * (dpsi * dpsi * cs + ddpsi * sn)
+        if jw >= 0:
+            out[jw] += ub_amp[k] * (dpsi * dpsi * sn - ddpsi * cs)
+
+
+@njit(cache=True)
+def _step_rhs(rhs, a1, a0, x, xp, f_next, f_cur, f_prev, g, first):  # pragma: no cover
+    n = rhs.shape[0]
+    if first:
+        for i in range(n):
+            rhs[i] = 0.25 * (f_next[i] + f_cur[i]) + 0.5 * g[i]
+        return
+    for i in range(n):
+        rhs[i] = 0.25 * f_next[i] + 0.5 * f_cur[i] + 0.25 * f_prev[i] + g[i]
+    csr_add_product(a1[0], a1[1], a1[2], x, -1.0, rhs)
+    csr_add_product(a0[0], a0[1], a0[2], xp, -1.0, rhs)
+
+
+@njit(cache=True)
+def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a step needs
+    n0,
+    n1,
+    dt,
+    ref,  # [Ω_f, spin_up, hook speed, hook ramps (1/0), summary step, α_damping unused]
+    tors,  # (B, p, q, A1, A0, x, xp, v, a, f_prev, f_cur, inertia, M_lu, Mp, Mq, C, K, z, j)
+    axial,  # (B, p, q, A1, A0, x, xp, v, f_prev, f_cur, mass1, damp1, stiff1, top_load, z, j)
+    lat,  # (B, p, q, A1, A0, x, xp, v, f_prev, f_cur, G1diag unused)
+    pos_t,
+    pos_a,
+    pos_l,
+    laws,  # (kind_t, lp_t, st, sv, kind_a, lp_a, F_t[3], F_a[3])
+    rock,  # (profile, state[2], dw[4] = [d, W_f, W, T])
+    wall,  # (nodes, clear, k, damp, mass, mu, radius, p0y, p0z, f0y, f0z, law, v_eps, on)
+    guard,  # (minv_lat, minv_tors) per contact node
+    elem,  # (kax, kg (ne,4,4), pm (ne,4,4), parametric on, gyro on, omega_f)
+    unb,  # (elements, me, phase, pattern (ne,4), nodes, amp, nphase)
+    out,  # sampling arrays
+    stats,  # contact stats
+    status,  # [code, step, index]
+):  # pragma: no cover - compiled
+    B_t, p_t, q_t, A1_t, A0_t, x_t, xp_t, v_t, a_t, fp_t, fc_t, inertia, Mlu, Mp, Mq, C_t, K_t = (
+        tors[0],
+        tors[1],
+        tors[2],
+        tors[3],
+        tors[4],
+        tors[5],
+        tors[6],
+        tors[7],
+        tors[8],
+        tors[9],
+        tors[10],
+        tors[11],
+        tors[12],
+        tors[13],
+        tors[14],
+        tors[15],
+        tors[16],
+    )
+    z_t, j_t = tors[17], tors[18]
+    B_a, p_a, q_a, A1_a, A0_a, x_a, xp_a, v_a, fp_a, fc_a = (
+        axial[0],
+        axial[1],
+        axial[2],
+        axial[3],
+        axial[4],
+        axial[5],
+        axial[6],
+        axial[7],
+        axial[8],
+        axial[9],
+    )
+    mass1, damp1, stiff1, top_load, z_a, j_a = (
+        axial[10],
+        axial[11],
+        axial[12],
+        axial[13],
+        axial[14],
+        axial[15],
+    )
+    B_l, p_l, q_l, A1_l, A0_l, x_l, xp_l, v_l, fp_l, fc_l = (
+        lat[0],
+        lat[1],
+        lat[2],
+        lat[3],
+        lat[4],
+        lat[5],
+        lat[6],
+        lat[7],
+        lat[8],
+        lat[9],
+    )
+    kind_t, lp_t, st, sv, kind_a, lp_a, F_t, F_a = (
+        laws[0],
+        laws[1],
+        laws[2],
+        laws[3],
+        laws[4],
+        laws[5],
+        laws[6],
+        laws[7],
+    )
+    profile, pstate, dw = rock[0], rock[1], rock[2]
+    nodes, clear, kc, damp, cmass, mu, radius = (
+        wall[0],
+        wall[1],
+        wall[2],
+        wall[3],
+        wall[4],
+        wall[5],
+        wall[6],
+    )
+    p0y, p0z, f0y, f0z, claw, v_eps, contact_on = (
+        wall[7],
+        wall[8],
+        wall[9],
+        wall[10],
+        wall[11],
+        wall[12],
+        wall[13],
+    )
+    minv_l, minv_t = guard[0], guard[1]
+    kax, kg, pm, parametric, gyro, omega_f = elem[0], elem[1], elem[2], elem[3], elem[4], elem[5]
+    every, out_t, out_lat, out_rpm, out_tacc, out_ax, out_bit, probe_nodes = (
+        out[0],
+        out[1],
+        out[2],
+        out[3],
+        out[4],
+        out[5],
+        out[6],
+        out[7],
+    )
+    fine, fine_stride = out[8], out[9]
+    in_contact, contact_steps, contact_max, impacts, max_pen = (
+        stats[0],
+        stats[1],
+        stats[2],
+        stats[3],
+        stats[4],
+    )
+    bit_stats = stats[5]  # [W min, W max, steps W ≤ 0, steps, d sum]
+
+    spin_up, hook_speed, hook_ramp, summary_step = ref[1], ref[2], ref[3], int(ref[4])
+    n_t, n_a, n_l = x_t.shape[0], x_a.shape[0], x_l.shape[0]
+    n_nodes = pos_t.shape[0]
+    ne = n_nodes - 1
+    g_t = np.zeros(n_t)
+    g_a = np.zeros(n_a)
+    g_l = np.zeros(n_l)
+    rhs_t = np.zeros(n_t)
+    rhs_a = np.zeros(n_a)
+    rhs_l = np.zeros(n_l)
+    new_t = np.zeros(n_t)
+    new_a = np.zeros(n_a)
+    new_l = np.zeros(n_l)
+    fn_t = np.zeros(n_t)
+    fn_a = np.zeros(n_a)
+    fn_l = np.zeros(n_l)
+    tmp_t = np.zeros(n_t)
+    theta = np.zeros(n_nodes)
+    theta_v = np.zeros(n_nodes)
+    theta_a = np.zeros(n_nodes)
+    theta0 = np.zeros(n_nodes)
+    theta_v0 = np.zeros(n_nodes)
+    theta_a0 = np.zeros(n_nodes)
+    aux = np.zeros(4)
+    n_contacts = nodes.shape[0]
+    n_probes = probe_nodes.shape[0]
+
+    for n in range(n0, n1):
+        t = n * dt
+        t1 = t + dt
+        w_ref, _, _ = _reference(t, omega_f, spin_up)
+        w_ref1, wdot_ref1, ang_ref1 = _reference(t1, omega_f, spin_up)
+        ramp = w_ref / omega_f if (hook_ramp > 0 and omega_f > 0) else 1.0
+        ramp1 = w_ref1 / omega_f if (hook_ramp > 0 and omega_f > 0) else 1.0
+        wdot1 = wdot_ref1 / omega_f if (hook_ramp > 0 and omega_f > 0) else 0.0
+        first = n == 0
+        # ---- explicit forces of the state at step n
+        g_t[:] = 0.0
+        g_a[:] = 0.0
+        g_l[:] = 0.0
+        for i in range(n_nodes):
+            jt = pos_t[i]
+            theta_v[i] = v_t[jt] if jt >= 0 else 0.0
+            theta_v0[i] = theta_v[i]
+            theta_a0[i] = a_t[jt] if jt >= 0 else 0.0
+            theta0[i] = x_t[jt] if jt >= 0 else 0.0
+        if contact_on:
+            for c in range(n_contacts):
+                node = nodes[c]
+                jy = pos_l[4 * node]
+                jz = pos_l[4 * node + 2]
+                uy = x_l[jy] if jy >= 0 else 0.0
+                uz = x_l[jz] if jz >= 0 else 0.0
+                vy = v_l[jy] if jy >= 0 else 0.0
+                vz = v_l[jz] if jz >= 0 else 0.0
+                ja = pos_a[node]
+                vx = hook_speed * ramp + (v_a[ja] if ja >= 0 else 0.0)
+                w_node = w_ref + theta_v[node]
+                fy, fz, fx, mx, fnorm, pen = wall_force(
+                    p0y[c] + uy,
+                    p0z[c] + uz,
+                    vy,
+                    vz,
+                    vx,
+                    w_node,
+                    clear[c],
+                    kc[c],
+                    damp[c],
+                    cmass[c],
+                    mu[c],
+                    radius[c],
+                    v_eps,
+                    claw,
+                )
+                if not math.isfinite(fy + fz + fx + mx):
+                    status[0], status[1], status[2] = NON_FINITE, n, node
+                    return
+                slope = mu[c] * fnorm / v_eps
+                if slope * dt * minv_l[c] > 2.0 or slope * radius[c] ** 2 * dt * minv_t[c] > 2.0:
+                    status[0], status[1], status[2] = FRICTION_LIMIT, n, node
+                    return
+                if jy >= 0:
+                    g_l[jy] += fy - f0y[c]
+                if jz >= 0:
+                    g_l[jz] += fz - f0z[c]
+                jt = pos_t[node]
+                if jt >= 0:
+                    g_t[jt] += mx
+                if ja >= 0:
+                    g_a[ja] += fx
+                if pen > max_pen[c]:
+                    max_pen[c] = pen
+                if n >= summary_step and fnorm > 0.0:
+                    contact_steps[c] += 1
+                    if fnorm > contact_max[c]:
+                        contact_max[c] = fnorm
+                    if in_contact[c] == 0:
+                        impacts[c] += 1
+                in_contact[c] = 1 if fnorm > 0.0 else 0
+        if parametric or gyro:
+            for e in range(ne):
+                dn = 0.0
+                if parametric:
+                    ja0, ja1 = pos_a[e], pos_a[e + 1]
+                    u0 = x_a[ja0] if ja0 >= 0 else 0.0
+                    u1 = x_a[ja1] if ja1 >= 0 else 0.0
+                    dn = kax[e] * (u1 - u0)
+                spin = w_ref - omega_f
+                if gyro:
+                    spin += 0.5 * (theta_v[e] + theta_v[e + 1])
+                for plane in range(2):
+                    other = 2 - 2 * plane
+                    sign = -1.0 if plane == 0 else 1.0
+                    for r in range(4):
+                        row = pos_l[4 * (e + r // 2) + 2 * plane + r % 2]
+                        if row < 0:
+                            continue
+                        s = 0.0
+                        for col in range(4):
+                            dof = 4 * (e + col // 2) + col % 2
+                            jc = pos_l[dof + 2 * plane]
+                            if jc >= 0 and dn != 0.0:
+                                s -= dn * kg[e, r, col] * x_l[jc]
+                            jo = pos_l[dof + other]
+                            if jo >= 0 and spin != 0.0:
+                                # v rows: −δΩ g u̇_w; w rows: +δΩ gᵀ u̇_v
+                                coef = pm[e, r, col] if plane == 0 else pm[e, col, r]
+                                s += sign * spin * coef * v_l[jo]
+                        g_l[row] += s
+        # ---- torsion
+        for i in range(n_t):
+            fn_t[i] = inertia[i] * wdot_ref1
+        _step_rhs(rhs_t, A1_t, A0_t, x_t, xp_t, fn_t, fc_t, fp_t, g_t, first)
+        if j_t >= 0 and not first:
+            rhs_t[j_t] += 0.5 * F_t[1] + 0.25 * F_t[0]
+        if j_t >= 0 and first:
+            rhs_t[j_t] += 0.25 * F_t[1]
+        band_solve(B_t, p_t, q_t, rhs_t, new_t)
+        if j_t >= 0 and kind_t > 0:
+            xj = new_t[j_t]
+            va = 2.0 * (xj - x_t[j_t]) / dt - v_t[j_t]
+            aux[0] = w_ref1
+            aux[2] = dw[0]
+            aux[3] = dw[1]
+            guess = 2.0 * F_t[1] - F_t[0]
+            value = solve_law(
+                kind_t, lp_t, st, sv, t1, xj, 0.25 * z_t[j_t], va, 0.5 * z_t[j_t] / dt, guess, aux
+            )
+            if not math.isfinite(value):
+                status[0], status[1], status[2] = NON_FINITE, n, -1
+                return
+            for i in range(n_t):
+                new_t[i] += 0.25 * value * z_t[i]
+            F_t[0], F_t[1] = F_t[1], value
+            F_t[2] = value
+        for i in range(n_t):
+            vn = 2.0 * (new_t[i] - x_t[i]) / dt - v_t[i]
+            xp_t[i] = x_t[i]
+            x_t[i] = new_t[i]
+            v_t[i] = vn
+        # torsional accelerations from the equilibrium at n+1 (they drive the unbalance)
+        for i in range(n_t):
+            tmp_t[i] = fn_t[i] + g_t[i]
+        if j_t >= 0:
+            tmp_t[j_t] += F_t[1]
+        csr_add_product(C_t[0], C_t[1], C_t[2], v_t, -1.0, tmp_t)
+        csr_add_product(K_t[0], K_t[1], K_t[2], x_t, -1.0, tmp_t)
+        band_solve(Mlu, Mp, Mq, tmp_t, a_t)
+        for i in range(n_t):
+            fp_t[i] = fc_t[i]
+            fc_t[i] = fn_t[i]
+        for i in range(n_nodes):
+            jt = pos_t[i]
+            theta[i] = x_t[jt] if jt >= 0 else 0.0
+            theta_v[i] = v_t[jt] if jt >= 0 else 0.0
+            theta_a[i] = a_t[jt] if jt >= 0 else 0.0
+        # ---- axial
+        s_hook = 0.0
+        if hook_speed != 0.0:
+            # ∫ V ramp dt of the hook's rigid-body motion (same ramp as the set speed)
+            if hook_ramp > 0 and spin_up > 0 and t1 < spin_up:
+                s_hook = hook_speed * 0.5 * t1 * t1 / spin_up
+            elif hook_ramp > 0 and spin_up > 0:
+                s_hook = hook_speed * (0.5 * spin_up + (t1 - spin_up))
+            else:
+                s_hook = hook_speed * t1
+        for i in range(n_a):
+            fn_a[i] = top_load[i] - hook_speed * (mass1[i] * wdot1 + damp1[i] * ramp1)
+            fn_a[i] -= stiff1[i] * s_hook
+        _step_rhs(rhs_a, A1_a, A0_a, x_a, xp_a, fn_a, fc_a, fp_a, g_a, first)
+        if j_a >= 0 and not first:
+            rhs_a[j_a] += 0.5 * F_a[1] + 0.25 * F_a[0]
+        if j_a >= 0 and first:
+            rhs_a[j_a] += 0.25 * F_a[1]
+        band_solve(B_a, p_a, q_a, rhs_a, new_a)
+        bit = n_nodes - 1
+        phi0 = 0.0
+        phi1 = 0.0
+        x_bit0 = 0.0
+        if kind_a == RGD_AXIAL:
+            _, _, ang_ref0 = _reference(t, omega_f, spin_up)
+            jb = pos_t[bit]
+            phi0 = ang_ref0 + (xp_t[jb] if jb >= 0 else 0.0)
+            phi1 = ang_ref1 + theta[bit]
+            x_bit0 = dw[4]
+            _, surface = depth_of_cut(profile, lp_a[1], phi1, 0.0, int(pstate[0]), pstate[1])
+            xj = new_a[j_a]
+            va = 2.0 * (xj - x_a[j_a]) / dt - v_a[j_a]
+            aux[0] = s_hook
+            aux[1] = hook_speed * ramp1
+            aux[2] = surface
+            guess = 2.0 * F_a[1] - F_a[0]
+            value = solve_law(
+                kind_a, lp_a, st, sv, t1, xj, 0.25 * z_a[j_a], va, 0.5 * z_a[j_a] / dt, guess, aux
+            )
+            if not math.isfinite(value):
+                status[0], status[1], status[2] = NON_FINITE, n, -2
+                return
+            for i in range(n_a):
+                new_a[i] += 0.25 * value * z_a[i]
+            F_a[0], F_a[1] = F_a[1], value
+        for i in range(n_a):
+            vn = 2.0 * (new_a[i] - x_a[i]) / dt - v_a[i]
+            xp_a[i] = x_a[i]
+            x_a[i] = new_a[i]
+            v_a[i] = vn
+            fp_a[i] = fc_a[i]
+            fc_a[i] = fn_a[i]
+        if kind_a == RGD_AXIAL:
+            x_bit1 = s_hook + x_a[j_a]
+            d1, _ = depth_of_cut(profile, lp_a[1], phi1, x_bit1, int(pstate[0]), pstate[1])
+            weight, _, _, w_f = rgd_axial(d1, aux[1] + v_a[j_a], lp_a)
+            profile_advance(profile, lp_a[1], phi0, phi1, x_bit0, x_bit1, pstate)
+            dw[0], dw[1], dw[2] = d1, w_f, weight
+            dw[4] = x_bit1
+            aux[0] = w_ref1
+            aux[2] = d1
+            aux[3] = w_f
+            torque, _, _ = law_value(RGD_TORQUE, lp_t, st, sv, t1, 0.0, theta_v[bit], aux)
+            dw[3] = -torque
+        elif kind_t > 0 and j_t >= 0:
+            dw[3] = -F_t[1]
+        # ---- lateral: unbalance at each node's new angle
+        unbalance_load(fn_l, pos_l, unb, ang_ref1, w_ref1, wdot_ref1, theta, theta_v, theta_a)
+        _step_rhs(rhs_l, A1_l, A0_l, x_l, xp_l, fn_l, fc_l, fp_l, g_l, first)
+        band_solve(B_l, p_l, q_l, rhs_l, new_l)
+        for i in range(n_l):
+            if not math.isfinite(new_l[i]):
+                status[0], status[1], status[2] = NON_FINITE, n, i
+                return
+        # ---- samples (step n, now that x_{n+1} is known) and the per-step records
+        if n >= summary_step and kind_a == RGD_AXIAL:
+            weight = dw[2]
+            if weight < bit_stats[0]:
+                bit_stats[0] = weight
+            if weight > bit_stats[1]:
+                bit_stats[1] = weight
+            if weight <= 0.0:
+                bit_stats[2] += 1
+            bit_stats[3] += 1
+            bit_stats[4] += dw[0]
+        record = n % every == 0
+        stride_hit = n >= summary_step and (n - summary_step) % fine_stride == 0
+        if record or stride_hit:
+            k = n // every
+            kf = (n - summary_step) // fine_stride
+            w_n, wdot_n, ang_n = _reference(t, omega_f, spin_up)
+            for pi in range(n_probes):
+                node = probe_nodes[pi]
+                jy = pos_l[4 * node]
+                jz = pos_l[4 * node + 2]
+                ay = 0.0
+                az = 0.0
+                if jy >= 0 and n > 0:
+                    ay = (new_l[jy] - 2.0 * x_l[jy] + xp_l[jy]) / (dt * dt)
+                if jz >= 0 and n > 0:
+                    az = (new_l[jz] - 2.0 * x_l[jz] + xp_l[jz]) / (dt * dt)
+                if record and k < out_t.shape[0]:
+                    out_lat[k, pi, 0] = x_l[jy] if jy >= 0 else 0.0
+                    out_lat[k, pi, 1] = x_l[jz] if jz >= 0 else 0.0
+                    out_lat[k, pi, 2] = ay
+                    out_lat[k, pi, 3] = az
+                    ja = pos_a[node]
+                    out_ax[k, pi] = xp_a[ja] if ja >= 0 else 0.0
+                if stride_hit and kf < fine.shape[0]:
+                    fine[kf, pi, 0] = ay
+                    fine[kf, pi, 1] = az
+                    fine[kf, pi, 2] = ang_n + theta0[node]
+                    fine[kf, pi, 3] = w_n + theta_v0[node]
+                    fine[kf, pi, 4] = wdot_n + theta_a0[node]
+            if record and k < out_t.shape[0]:
+                out_t[k] = t
+        # the lateral state moves on
+        for i in range(n_l):
+            vn = 2.0 * (new_l[i] - x_l[i]) / dt - v_l[i]
+            xp_l[i] = x_l[i]
+            x_l[i] = new_l[i]
+            v_l[i] = vn
+            fp_l[i] = fc_l[i]
+            fc_l[i] = fn_l[i]
+        # torsion and axial samples at n+1 (their state is already there)
+        n_next = n + 1
+        if n_next % every == 0:
+            k = n_next // every
+            if k < out_t.shape[0]:
+                for pi in range(n_probes):
+                    node = probe_nodes[pi]
+                    out_rpm[k, pi] = (w_ref1 + theta_v[node]) * 30.0 / math.pi
+                    out_tacc[k, pi] = wdot_ref1 + theta_a[node]
+                out_bit[k, 0] = dw[2]
+                out_bit[k, 1] = dw[3]
+                out_bit[k, 2] = dw[0]
+                out_bit[k, 3] = theta[1] - theta[0]
+                out_bit[k, 4] = s_hook + (x_a[j_a] if j_a >= 0 else 0.0)
+    status[0] = OK

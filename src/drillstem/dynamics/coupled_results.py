@@ -1,0 +1,243 @@
+"""What a coupled run reports: probe series and summaries, whirl, contact, shocks, the bit.
+
+Lateral positions are from the hole axis (static contact state plus the motion). Accelerations
+are the central differences of the displacements, every step at the probes over the summary
+window (impacts last milliseconds: output samples would miss them), so peaks, RMS and shock
+counts are per step; the CSV keeps the output samples.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .sensor import sensor_acceleration
+from .shocks import lateral_shocks
+from .simulation import (
+    G0,
+    LATERAL_PEAK_CLASSES,
+    LATERAL_RMS_CLASSES,
+    STICK_SLIP_CLASSES,
+    ProbeSeries,
+    SimulationResult,
+    classify,
+)
+from .whirl import whirl
+
+PENETRATION_TOLERANCE = 0.1  # of the clearance: deeper, the contact stiffness is too soft
+
+
+@dataclass
+class CoupledProbe(ProbeSeries):
+    """A probe of a coupled run: ProbeSeries plus the orbit and the run-level numbers."""
+
+    y_m: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    z_m: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    clearance_m: float = math.nan
+    details: dict = field(default_factory=dict)
+
+    def summary(self, mask: np.ndarray, surface_rpm: float) -> dict:
+        out = super().summary(mask, surface_rpm)
+        out.update(self.details)
+        return out
+
+
+@dataclass
+class CoupledResult(SimulationResult):
+    """A coupled run: the linear run's outputs plus the coupled ones (``run``, ``bit``)."""
+
+    model: str = "coupled"
+    run: dict = field(default_factory=dict)
+    bit_series: dict = field(default_factory=dict)
+    stopped: str | None = None
+
+    def to_dict(self) -> dict:
+        out = super().to_dict()
+        out["model"] = self.model
+        out.update(self.run)
+        out["stopped"] = self.stopped
+        return out
+
+    def to_frame(self):
+        frame = super().to_frame()
+        for p in self.probes:
+            tag = f"{p.depth_m:g}m"
+            frame[f"y_m_{tag}"] = p.y_m
+            frame[f"z_m_{tag}"] = p.z_m
+        for name, values in self.bit_series.items():
+            frame[name] = values
+        return frame
+
+    def plot(self, path=None):
+        from ..analysis.plots import plot_simulation
+
+        return plot_simulation(self, path=path)
+
+    def plot_orbits(self, path=None):
+        from .orbit_plots import plot_orbits
+
+        return plot_orbits(
+            [p for p in self.probes if math.isfinite(p.clearance_m) and p.clearance_m > 0], path
+        )
+
+
+def _contact_summary(steps, max_force, impacts, window) -> dict:
+    share = float(steps / window) if window else 0.0
+    return {"time_share": share, "max_force_n": float(max_force), "impacts": int(impacts)}
+
+
+def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_step, depths,
+                    probe_nodes, out, stats, stopped, warnings, wall_time, limits, hook_speed,
+                    rgd) -> CoupledResult:  # fmt: skip
+    """The result object of a coupled run from the kernel's arrays."""
+    sim = case.simulation
+    mesh = system.mesh
+    n_samples = done // every + 1
+    t = out[1][:n_samples]
+    t = np.arange(n_samples) * every * dt
+    lat = out[2][:n_samples]
+    rpm = out[3][:n_samples]
+    tacc = out[4][:n_samples]
+    ax = out[5][:n_samples]
+    bit = out[6][:n_samples]
+    fine = out[8]
+    stride = out[9]
+    window_steps = max(done - summary_step, 0)
+    n_fine = min(fine.shape[0], window_steps // stride + (1 if window_steps else 0))
+    fine = fine[:n_fine]
+    u_static = wall.displacement if wall is not None else np.zeros(4 * mesh.n_nodes)
+    contact_index = {int(j): c for c, j in enumerate(wall.nodes)} if wall is not None else {}
+    in_steps, max_force, impacts, max_pen = stats[1], stats[2], stats[3], stats[4]
+    clearance_all = _node_clearances(system, wall)
+    omega_f = blocks.omega_f
+    shift = _hook_shift(t, hook_speed, sim.spin_up)
+    mask = t >= (sim.summary_start if sim.summary_start is not None else sim.spin_up) - 1e-12
+    probes = []
+    for i, (depth, node) in enumerate(zip(depths, probe_nodes, strict=True)):
+        y = u_static[4 * node] + lat[:, i, 0]
+        z = u_static[4 * node + 2] + lat[:, i, 1]
+        accel_g = np.hypot(lat[:, i, 2], lat[:, i, 3]) / G0
+        details: dict = {}
+        if n_fine:
+            ay, az = fine[:, i, 0], fine[:, i, 1]
+            shocks = lateral_shocks(np.hypot(ay, az) / G0)
+            details["lateral_shocks"] = shocks
+            details["lateral_rms_g"] = shocks["rms_g"]
+            details["lateral_peak_g"] = shocks["peak_g"]
+            details["lateral_rms_class"] = shocks["lateral_rms_class"]
+            details["lateral_peak_class"] = shocks["lateral_peak_class"]
+            if sim.sensor is not None:
+                sensed = sensor_acceleration(
+                    ay, az, fine[:, i, 2], fine[:, i, 3], fine[:, i, 4], sim.sensor.radius
+                )
+                details["sensor"] = {
+                    "radius_m": sim.sensor.radius,
+                    "radial": lateral_shocks(sensed.radial_g),
+                    "tangential": lateral_shocks(sensed.tangential_g),
+                }
+        if mask.sum() >= 8:
+            details["whirl"] = whirl(t[mask], y[mask], z[mask], rpm[mask, i] * math.pi / 30.0)
+        c = contact_index.get(int(node))
+        if c is not None:
+            details["contact"] = _contact_summary(in_steps[c], max_force[c], impacts[c],
+                                                  window_steps)  # fmt: skip
+        else:
+            details["contact"] = _contact_summary(0, 0.0, 0, window_steps)
+        probes.append(
+            CoupledProbe(
+                float(depth),
+                np.hypot(y, z),
+                accel_g,
+                rpm[:, i].copy(),
+                tacc[:, i].copy(),
+                ax[:, i] + shift,
+                tvd_m=float(mesh.node_tvd[node]),
+                y_m=y,
+                z_m=z,
+                clearance_m=float(clearance_all[node]),
+                details=details,
+            )
+        )
+    run: dict = {"wall_time_s": float(wall_time), "simulated_s": float(done * dt)}
+    run["time_step_limits_s"] = {"contact": limits["contact_s"], "friction": limits["friction_s"]}
+    if wall is not None and wall.size:
+        worst = int(np.argmax(in_steps))
+        contact_run = _contact_summary(in_steps[worst], float(max_force.max()),
+                                       int(impacts.sum()), window_steps)  # fmt: skip
+        contact_run["time_share_depth_m"] = float(mesh.x[wall.nodes[worst]])
+        contact_run["nodes_touching_share"] = float(np.mean(in_steps > 0))
+        over = max_pen / np.maximum(wall.clearance, 1e-300)
+        deepest = int(np.argmax(max_pen))
+        contact_run["max_penetration_m"] = float(max(max_pen[deepest], 0.0))
+        contact_run["max_penetration_depth_m"] = float(mesh.x[wall.nodes[deepest]])
+        run["contact"] = contact_run
+        loose = (wall.clearance > 0) & (over > PENETRATION_TOLERANCE)
+        if np.any(loose):
+            j = int(np.argmax(np.where(loose, over, -np.inf)))
+            warnings.append(
+                f"the string entered the wall by {max_pen[j]:.3g} m at md "
+                f"{mesh.x[wall.nodes[j]]:.1f} m, more than {PENETRATION_TOLERANCE:g} of the "
+                f"clearance {wall.clearance[j]:.3g} m: wellbore.contact.stiffness is too soft"
+            )
+    else:
+        run["contact"] = None
+        warnings.append("no wall in this run (no hole size, or wellbore.contact.support: pinned)")
+    surface_torque = blocks.top_element_stiffness * bit[:, 3]
+    bit_series = {"bit_wob_n": bit[:, 0], "bit_torque_nm": bit[:, 1], "surface_torque_nm":
+                  surface_torque, "bit_axial_m": bit[:, 4]}  # fmt: skip
+    if rgd:
+        bit_series["depth_of_cut_m"] = bit[:, 2]
+        bs = stats[5]
+        counted = max(bs[3], 1.0)
+        run["bit"] = {
+            "wob_min_n": float(bs[0]),
+            "wob_max_n": float(bs[1]),
+            "bounce_share": float(bs[2] / counted),
+            "depth_of_cut_mean_m": float(bs[4] / counted),
+            "torque_mean_nm": float(np.mean(bit[mask, 1])) if mask.any() else 0.0,
+            "rate_of_penetration_m_h": float(hook_speed * 3600.0),
+        }
+    elif case.simulation.torque_on_bit is not None:
+        run["bit"] = {"torque_mean_nm": float(np.mean(bit[mask, 1])) if mask.any() else 0.0}
+    run["surface_torque_nm"] = {
+        "mean": float(np.mean(surface_torque[mask])) if mask.any() else 0.0,
+        "min": float(np.min(surface_torque[mask])) if mask.any() else 0.0,
+        "max": float(np.max(surface_torque[mask])) if mask.any() else 0.0,
+    }
+    bit_probe = probes[-1].summary(mask, case.operation.rpm) if mask.any() else {}
+    peak = max((p.details.get("lateral_peak_g", 0.0) for p in probes), default=0.0)
+    rms = max((p.details.get("lateral_rms_g", 0.0) for p in probes), default=0.0)
+    run["severity"] = {
+        "stick_slip": bit_probe.get("stick_slip", 0.0),
+        "stick_slip_class": classify(bit_probe.get("stick_slip", 0.0), STICK_SLIP_CLASSES),
+        "lateral_peak_g": peak,
+        "lateral_peak_class": classify(peak, LATERAL_PEAK_CLASSES),
+        "lateral_rms_g": rms,
+        "lateral_rms_class": classify(rms, LATERAL_RMS_CLASSES),
+    }
+    if stopped is not None:
+        warnings.append(stopped)
+    start = sim.summary_start if sim.summary_start is not None else sim.spin_up
+    result = CoupledResult(
+        case.name, "newmark", float(dt), int(done), t, probes, start, case.operation.rpm,
+        warnings, run=run, bit_series=bit_series, stopped=stopped,
+    )  # fmt: skip
+    return result
+
+
+def _hook_shift(t: np.ndarray, speed: float, spin_up: float) -> np.ndarray:
+    """s(t) (m): the hook's rigid-body motion, ramped with the set speed."""
+    if speed == 0.0:
+        return np.zeros_like(t)
+    if spin_up > 0:
+        return speed * np.where(t < spin_up, 0.5 * t * t / spin_up, 0.5 * spin_up + t - spin_up)
+    return speed * t
+
+
+def _node_clearances(system, wall) -> np.ndarray:
+    out = np.full(system.mesh.n_nodes, math.nan)
+    if wall is not None:
+        out[wall.nodes] = wall.clearance
+    return out

@@ -1,0 +1,276 @@
+"""The arrays of a coupled run: blocks and their Newmark factorisations, laws, loads, elements.
+
+Everything the compiled loop of :mod:`.coupled_kernel` reads, built once from the case (SI).
+The blocks are the linear ones of the static state (MODEL.md §5.5): torsion with the top drive
+(its inertia, and the PI loop as a spring ki and a dashpot kp to the set angle), axial with a
+free bit under the RGD law (the hook's motion as a rigid-body shift s(t) of the whole string, so
+that the top stays a fixed DOF), both lateral planes with the gyroscopic matrix at the final
+speed. Reference speeds: the top is set to Ω(t) (a ramp over spin_up), the twist is relative to
+∫Ω dt.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+
+from ..analysis.excitation import unbalance_sources
+from ..analysis.modal import RPM_TO_RAD_S
+from ..case.errors import CaseError
+from ..case.model import AxialSpring, Case
+from ..fem.constraints import Constraints, nodal_constraints, plane_constraints
+from ..fem.elements import series_stiffness
+from .band_kernels import band_factor, csr
+from .bit_rock import initial_profile, rgd_parameters, steady_depth_of_cut
+from .coupled_wall import Wall
+from .scalar_laws import (
+    CONSTANT,
+    NONE,
+    RGD_AXIAL,
+    RGD_TORQUE,
+    SERIES,
+    VELOCITY_WEAKENING,
+    law_value,
+)
+from .stepping import _coefficients
+
+__all__ = ["Blocks", "build_blocks", "torque_law", "time_step_limits"]
+
+AUTO_FRACTION = 0.5  # dt: auto is this fraction of the explicit part's limit
+DENSE_INVERSE_LIMIT = 4000  # DOFs: up to this size M⁻¹ is formed to find the contact limit
+
+
+@dataclass
+class Blocks:
+    """Reduced blocks and DOF maps of a coupled run."""
+
+    torsion: tuple  # (K, M, C) reduced
+    axial: tuple
+    lateral: tuple  # (K, M, D at Ω_f)
+    pos_t: np.ndarray  # node → reduced torsion DOF (−1 fixed)
+    pos_a: np.ndarray
+    pos_l: np.ndarray  # two-plane DOF (4 per node) → reduced lateral DOF (−1 fixed)
+    free_l: np.ndarray
+    bit_t: int  # reduced DOF of the bit twist, −1 when fixed
+    bit_a: int
+    omega_f: float  # rad/s
+    hook_speed: float  # m/s (0: none or a held load)
+    top_load: np.ndarray  # constant axial load on the reduced DOFs (a held hook load), N
+    mass1: np.ndarray  # (M 1) on the reduced axial DOFs, kg
+    damp1: np.ndarray  # (C 1), N·s/m
+    stiff1: np.ndarray  # (K 1), N/m
+    top_element_stiffness: float  # torsional stiffness of the top element, N·m/rad
+
+
+def _positions(size: int, cons: Constraints) -> np.ndarray:
+    pos = -np.ones(size, dtype=np.int64)
+    pos[cons.free] = np.arange(cons.free.size)
+    return pos
+
+
+def build_blocks(system, wall: Wall | None, rgd: bool) -> Blocks:
+    """The reduced blocks of ``system`` for a coupled run with the wall (or the linear run's
+    supports without it) and, for ``rgd``, a free bit driven from the hook."""
+    case: Case = system.case
+    sim = case.simulation
+    mesh = system.mesh
+    n = mesh.n_nodes
+    top, bit = system.top_node, system.bit_node
+    force = system.axial_force()
+    # torsion, with the top drive
+    kt, mt, ct = system.torsion_block(force)
+    fixed_t = []
+    if case.boundary.bit.torsion == "fixed":
+        fixed_t.append(bit)
+    drive = sim.top_drive
+    if drive is None:
+        if system._top()["torsion"] == "fixed":
+            fixed_t.append(top)
+    else:
+        e = sp.csr_matrix(([1.0], ([top], [top])), shape=kt.shape)
+        mt = mt + drive.inertia * e
+        kt = kt + drive.controller.ki * e
+        ct = ct + drive.controller.kp * e
+    cons_t = nodal_constraints(n, fixed_t)
+    # axial: a free bit under the RGD law
+    ka, ma, ca = system.axial_block()
+    hook_speed = 0.0
+    top_load = np.zeros(n)
+    if rgd:
+        if isinstance(case.boundary.bit.axial, AxialSpring):
+            raise CaseError(
+                "boundary.bit.axial: the RGD law is the bit's axial support in a coupled run; "
+                "remove the rock spring"
+            )
+        hook = sim.hook
+        fixed_a = [top]
+        if hook is not None and hook.load is not None:
+            fixed_a = []
+            static_hook_load = float(force.top[0])
+            top_load[top] = -(hook.load - static_hook_load)
+        cons_a = nodal_constraints(n, fixed_a)
+    else:
+        cons_a = system.axial_constraints()
+    # lateral: top and bit, the wall elsewhere; without a wall the linear run's supports
+    kl, ml, dl = system.lateral_block(force, 0.0)
+    if wall is None:
+        cons_l = system.lateral_constraints(planes=2)
+        if system.support is not None:
+            kl, cons_l = kl + system.support.stiffness, system.support.constraints
+    else:
+        pins = []
+        if system._top()["lateral"] == "fixed":
+            pins.append(top)
+        if case.boundary.bit.lateral == "fixed":
+            pins.append(bit)
+        slopes = [j for j in system.slope_fixed_nodes() if j in (top, bit)]
+        cons_l = plane_constraints(n, pins, slopes, planes=2)
+    omega_f = case.operation.rpm * RPM_TO_RAD_S
+    g1 = system.fe.lateral_gyroscopic()
+    lateral = tuple(cons_l.reduce(a) for a in (kl, ml, dl + omega_f * g1))
+    ones = np.ones(n)
+    free_a = cons_a.free
+    stiffness_top = series_stiffness(
+        mesh.G[:1] * mesh.polar[:1] / mesh.length[:1], mesh.series_torsion[:1]
+    )
+    return Blocks(
+        torsion=tuple(cons_t.reduce(a) for a in (kt, mt, ct)),
+        axial=tuple(cons_a.reduce(a) for a in (ka, ma, ca)),
+        lateral=lateral,
+        pos_t=_positions(n, cons_t),
+        pos_a=_positions(n, cons_a),
+        pos_l=_positions(4 * n, cons_l),
+        free_l=cons_l.free,
+        bit_t=int(_positions(n, cons_t)[bit]),
+        bit_a=int(_positions(n, cons_a)[bit]),
+        omega_f=omega_f,
+        hook_speed=hook_speed,
+        top_load=top_load[free_a],
+        mass1=(ma @ ones)[free_a],
+        damp1=(ca @ ones)[free_a],
+        stiff1=(ka @ ones)[free_a],
+        top_element_stiffness=float(stiffness_top[0]),
+    )
+
+
+def newmark_step(K, M, D, dt: float, name: str):
+    """(factor of A₂, CSR A₁, CSR A₀) of the Newmark two-step form."""
+    A2, A1, A0, _ = _coefficients(M, D, K, dt, "newmark")
+    return band_factor(A2, name), csr(A1), csr(A0)
+
+
+def torque_law(case: Case, bit_t: int, rgd_params: np.ndarray | None):
+    """(kind, parameters, series times, series values) of the torque law on the bit twist."""
+    sim = case.simulation
+    empty = np.zeros(1)
+    if rgd_params is not None:
+        if bit_t < 0:
+            raise CaseError(
+                "boundary.bit.torsion: the RGD law turns the bit; its twist must be free"
+            )
+        return RGD_TORQUE, rgd_params, empty, empty
+    tob = sim.torque_on_bit
+    if tob is None:
+        return NONE, empty, empty, empty
+    if bit_t < 0:
+        raise CaseError(
+            "simulation.torque_on_bit: the bit twist is fixed (boundary.bit.torsion); "
+            "a torque on a fixed DOF does nothing"
+        )
+    if tob.model == "constant":
+        if tob.value is None:
+            raise CaseError("simulation.torque_on_bit.value: a constant torque needs a value (N·m)")
+        return CONSTANT, np.array([tob.value]), empty, empty
+    if tob.model == "series":
+        from .simulation import _torque_series
+
+        times, torques = _torque_series(case)
+        return SERIES, empty, times, torques
+    radius = tob.bit_radius or (case.bit.diameter / 2 if case.bit.diameter else None)
+    if radius is None:
+        raise CaseError("simulation.torque_on_bit.bit_radius: give it or bit.diameter")
+    params = np.array(
+        [
+            case.operation.wob,
+            2 * radius / 3,
+            tob.static_friction,
+            tob.dynamic_friction,
+            tob.decay_rpm * RPM_TO_RAD_S,
+            tob.regularization_rpm * RPM_TO_RAD_S,
+        ]
+    )
+    return VELOCITY_WEAKENING, params, empty, empty
+
+
+def rock_start(case: Case, blocks: Blocks):
+    """(axial law parameters, profile, d₀, W_f0, hook speed) of a free bit under the RGD law."""
+    params = rgd_parameters(case)
+    wob = case.operation.wob
+    d0 = steady_depth_of_cut(params, wob)
+    hook = case.simulation.hook
+    speed = d0 * blocks.omega_f / (2 * math.pi)
+    if hook is not None and hook.load is not None:
+        speed = 0.0
+    elif hook is not None and hook.speed is not None:
+        speed = hook.speed
+    axial_params = np.append(params, wob)
+    w_f0 = params[4] * params[0] * params[7]  # σ a ℓ
+    return axial_params, initial_profile(params, d0), d0, w_f0, speed
+
+
+def initial_law(kind, lp, st, sv, aux) -> float:
+    """A law's value at t = 0 about the static state (the state at rest)."""
+    return float(law_value(kind, lp, st, sv, 0.0, 0.0, 0.0, aux)[0])
+
+
+def contact_limit(blocks: Blocks, wall: Wall) -> tuple[float, np.ndarray, np.ndarray]:
+    """(Δt limit of the contact stiffness, (M⁻¹)_jj lateral and torsional per contact node)."""
+    Ml = blocks.lateral[1]
+    Mt = blocks.torsion[1]
+    nl = Ml.shape[0]
+    jy = blocks.pos_l[4 * wall.nodes]
+    jz = blocks.pos_l[4 * wall.nodes + 2]
+    jt = blocks.pos_t[wall.nodes]
+    lumped = 1.0 / np.maximum(wall.mass, 1e-300)
+    if nl <= DENSE_INVERSE_LIMIT:
+        minv = np.linalg.inv(Ml.toarray())
+        diag_l = np.where(jy >= 0, np.diag(minv)[np.maximum(jy, 0)], lumped)
+        dofs = np.concatenate([jy[jy >= 0], jz[jz >= 0]])
+        k = np.concatenate([wall.stiffness[jy >= 0], wall.stiffness[jz >= 0]])
+        if wall.law == 1:  # Hertz: the tangent stiffness at a penetration of 1 % of the clearance
+            delta = 0.01 * np.maximum(np.concatenate([wall.clearance[jy >= 0]] * 2), 1e-3)
+            k = 1.5 * k * np.sqrt(delta)
+        sub = minv[np.ix_(dofs, dofs)]
+        root = np.sqrt(k)
+        lam = float(np.linalg.eigvalsh(0.5 * (sub + sub.T) * root[:, None] * root[None, :])[-1])
+    else:  # lumped masses with a factor 3 for the consistent mass
+        diag_l = 3.0 * lumped
+        lam = float(np.max(wall.stiffness * diag_l))
+    mt_inv = np.linalg.inv(Mt.toarray()) if Mt.shape[0] <= DENSE_INVERSE_LIMIT else None
+    if mt_inv is not None:
+        diag_t = np.where(jt >= 0, np.diag(mt_inv)[np.maximum(jt, 0)], 0.0)
+    else:
+        diag_t = np.where(jt >= 0, 3.0 / np.maximum(Mt.diagonal()[np.maximum(jt, 0)], 1e-300), 0.0)
+    zeta = float(np.max(wall.damping / (2 * np.sqrt(wall.stiffness * wall.mass))))
+    if wall.law == 1:
+        zeta = float(np.max(wall.damping))
+    omega = math.sqrt(max(lam, 0.0))
+    limit = 2.0 / omega * (math.sqrt(1 + zeta * zeta) - zeta) if omega > 0 else math.inf
+    return limit, diag_l, diag_t
+
+
+def time_step_limits(blocks: Blocks, wall: Wall | None, reference_force: float) -> dict:
+    """Stability limits (s) of the explicit part: the contact stiffness and the friction slope
+    μ F_ref / v_ε at the reference normal force (N); Δt ≤ 2 m/c for the friction."""
+    if wall is None or wall.size == 0:
+        return {"contact_s": math.inf, "friction_s": math.inf, "minv": None}
+    limit, diag_l, diag_t = contact_limit(blocks, wall)
+    slope = wall.friction * reference_force / wall.regularisation
+    with np.errstate(divide="ignore"):
+        lat = np.where(slope > 0, 2.0 / (slope * diag_l), np.inf)
+        tors = np.where(slope * diag_t > 0, 2.0 / (slope * wall.radius**2 * diag_t), np.inf)
+    friction = float(min(lat.min(), tors.min()))
+    return {"contact_s": limit, "friction_s": friction, "minv": (diag_l, diag_t)}

@@ -1,0 +1,147 @@
+"""The wall of a coupled run: which nodes may touch it, their clearance, stiffness, friction and
+the static contact state the run starts from (WELLBORE.md §4–5).
+
+Every free node with a known hole is a contact node: the string's nodes with their contact
+radius (tool-joint or component OD / 2) and the stabilizers with their blade gauge / 2. A
+full-gauge stabilizer, a pin in the statics, is a contact node with zero clearance; its static
+reaction is carried by the penetration R/k it needs. The static lateral displacement comes from
+the contact statics, so the wall force at the start equals the static one, which is subtracted:
+the run starts in equilibrium with the contact statics.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..analysis.contact_model import contact_problem, missing_hole, uses_contact
+from ..analysis.contact_solver import ContactConvergenceError
+from ..analysis.contact_statics import contact_state
+from ..analysis.system import StringSystem, full_system
+from ..case.errors import CaseError
+from ..case.model import Case
+from ..well.hole import wall_friction
+from .contact_law import HERTZ, LINEAR, wall_force
+
+__all__ = ["Wall", "wall_and_system"]
+
+
+@dataclass
+class Wall:
+    """Contact nodes of a coupled run (arrays per contact node, SI)."""
+
+    nodes: np.ndarray  # mesh node indices
+    clearance: np.ndarray  # m
+    stiffness: np.ndarray  # N/m (N/m^1.5 for the Hertz law)
+    damping: np.ndarray  # N·s/m (linear law) or the damping ratio (Hertz law)
+    mass: np.ndarray  # lumped translational mass, kg
+    friction: np.ndarray  # μ
+    radius: np.ndarray  # contact radius, m
+    static_y: np.ndarray  # static position from the hole axis (with a pin's penetration), m
+    static_z: np.ndarray
+    force_y: np.ndarray  # the wall's static force on the node, N
+    force_z: np.ndarray
+    law: int
+    regularisation: float  # v_ε, m/s
+    displacement: np.ndarray  # static two-plane displacement of every node (4 per node), m
+
+    @property
+    def size(self) -> int:
+        return int(self.nodes.size)
+
+
+def wall_and_system(case: Case, contact: bool = True) -> tuple[StringSystem, Wall | None]:
+    """The full-string system of the run (the contact statics' mesh when there is one) and its
+    wall; None where the run has no wall (``contact=False``, no hole size, support: pinned)."""
+    if not contact or case.wellbore is None or missing_hole(case):
+        return full_system(case), None
+    settings = case.wellbore.contact
+    if settings.support == "pinned":
+        return full_system(case), None
+    if settings.stiffness == "rigid":
+        raise CaseError(
+            "wellbore.contact.stiffness: 'rigid' cannot be integrated in time; give the wall's "
+            "stiffness in N/m (e.g. 1e8) for a coupled run"
+        )
+    state = None
+    if uses_contact(case):
+        try:
+            state = contact_state(case)
+        except ContactConvergenceError as exc:
+            raise CaseError(
+                f"simulation.model: coupled needs the contact statics to start from, which did "
+                f"not converge ({exc})"
+            ) from None
+    system = state._problem.system if state is not None else full_system(case)
+    problem = state._problem if state is not None else contact_problem(system)
+    n = system.mesh.n_nodes
+    u_static = np.zeros(4 * n) if state is None else np.asarray(state._displacement, float)
+    lateral = system._top()["lateral"] == "fixed"
+    excluded = {n - 1} if case.boundary.bit.lateral == "fixed" else set()
+    if lateral:
+        excluded.add(0)
+    k_wall = float(settings.stiffness)
+    nodes, clearance, stiffness = [], [], []
+    wall = problem.wall
+    for node, c, k in zip(wall.nodes, wall.clearance, wall.stiffness, strict=True):
+        if int(node) not in excluded:
+            nodes.append(int(node))
+            clearance.append(float(c))
+            stiffness.append(float(k))
+    extra = [j for j in problem.pinned_nodes if j not in excluded] + [
+        j for j in problem.springs if j not in excluded
+    ]
+    for j in extra:
+        nodes.append(int(j))
+        clearance.append(0.0)
+        stiffness.append(float(problem.springs.get(j, k_wall)))
+    order = np.argsort(nodes)
+    nodes_a = np.asarray(nodes, dtype=np.int64)[order]
+    clear_a = np.asarray(clearance)[order]
+    k_a = np.asarray(stiffness)[order]
+    y0 = u_static[4 * nodes_a].copy()
+    z0 = u_static[4 * nodes_a + 2].copy()
+    law = HERTZ if settings.law == "hertz" else LINEAR
+    if state is not None:  # a pin's reaction carried by the penetration it needs
+        pins = set(problem.pinned_nodes)
+        for c, j in enumerate(nodes_a):
+            if int(j) in pins:
+                fy, fz = state.force_n[j]
+                magnitude = float(np.hypot(fy, fz))
+                if magnitude > 0:
+                    depth = magnitude / k_a[c]
+                    if law == HERTZ:
+                        depth = depth ** (2.0 / 3.0)
+                    y0[c] += depth * fy / magnitude
+                    z0[c] += depth * fz / magnitude
+    mass = system.translational_mass_weights()[nodes_a]
+    zeta = settings.damping_ratio
+    damping = zeta * np.ones_like(k_a) if law == HERTZ else 2.0 * zeta * np.sqrt(k_a * mass)
+    radius = problem.outer_radius[nodes_a]
+    mu = wall_friction(case, system.mesh.x[nodes_a])
+    fy0 = np.zeros(nodes_a.size)
+    fz0 = np.zeros(nodes_a.size)
+    for c in range(nodes_a.size):
+        out = wall_force(
+            y0[c], z0[c], 0.0, 0.0, 0.0, 0.0, clear_a[c], k_a[c], damping[c], mass[c], 0.0,
+            radius[c], settings.friction_regularisation, law,
+        )  # fmt: skip
+        fy0[c], fz0[c] = out[0], out[1]
+    result = Wall(
+        nodes_a,
+        clear_a,
+        k_a,
+        damping,
+        mass,
+        mu,
+        radius,
+        y0,
+        z0,
+        fy0,
+        fz0,
+        law,
+        float(settings.friction_regularisation),
+        u_static,
+    )
+    return system, result
