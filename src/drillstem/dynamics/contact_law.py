@@ -5,7 +5,8 @@ and axially at ``ẋ`` (m/s), and turns at ``Ω_node`` (rad/s). With r = |(y, z)
 δ = r − c (c the radial clearance, m), ê_n = (y, z)/r toward the wall and ê_t = ê_x × ê_n:
 
 - normal force F_n = k δ + c_d δ̇ (linear) or k δ^1.5 + c_d(δ) δ̇ (Hertz-type), clamped F_n ≥ 0;
-- slip velocity v_s = (u̇·ê_t + r_out Ω_node) ê_t + ẋ ê_x, friction F_f = −μ F_n v_s / √(|v_s|² + v_ε²);
+- slip velocity v_s = (u̇·ê_t + r_out Ω_node) ê_t + ẋ ê_x;
+- friction F_f = −μ F_n v_s / √(|v_s|² + v_ε²);
 - the torque about the string axis M_x = r_out (F_f·ê_t), which brakes the rotation.
 
 For the Hertz law the damping is a ratio ζ of the tangent stiffness, c_d(δ) = 2ζ √(1.5 k δ^½ m)

@@ -196,12 +196,17 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
         wall_arrays = (
             wall.nodes, wall.clearance, wall.stiffness, wall.damping, wall.mass, wall.friction,
             wall.radius, wall.static_y, wall.static_z, wall.force_y, wall.force_z, wall.law,
-            wall.regularisation, True,
+            wall.regularisation, True, wall.pin_nodes, wall.pin_force, wall.pin_friction,
+            wall.pin_radius,
         )  # fmt: skip
     else:
         e0 = np.zeros(0)
         minv_l = minv_t = e0
-        wall_arrays = (np.zeros(0, np.int64), e0, e0, e0, e0, e0, e0, e0, e0, e0, e0, 0, 1.0, False)
+        i0 = np.zeros(0, np.int64)
+        wall_arrays = (i0, e0, e0, e0, e0, e0, e0, e0, e0, e0, e0, 0, 1.0, False, i0, e0, e0, e0)
+        if wall is not None:
+            wall_arrays = wall_arrays[:13] + (True, wall.pin_nodes, wall.pin_force,
+                                              wall.pin_friction, wall.pin_radius)  # fmt: skip
     guard = (np.ascontiguousarray(minv_l, float), np.ascontiguousarray(minv_t, float))
     mesh = system.mesh
     bending = system.fe.bending

@@ -201,6 +201,7 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
         wall[12],
         wall[13],
     )
+    pin_nodes, pin_force, pin_mu, pin_radius = wall[14], wall[15], wall[16], wall[17]
     minv_l, minv_t = guard[0], guard[1]
     kax, kg, pm, parametric, gyro, omega_f = elem[0], elem[1], elem[2], elem[3], elem[4], elem[5]
     every, out_t, out_lat, out_rpm, out_tacc, out_ax, out_bit, probe_nodes = (
@@ -322,6 +323,19 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
                     if in_contact[c] == 0:
                         impacts[c] += 1
                 in_contact[c] = 1 if fnorm > 0.0 else 0
+        if contact_on:
+            for c in range(pin_nodes.shape[0]):
+                jt = pos_t[pin_nodes[c]]
+                if jt < 0 or pin_force[c] == 0.0:
+                    continue
+                slip = pin_radius[c] * (w_ref + theta_v[pin_nodes[c]])
+                g_t[jt] -= (
+                    pin_radius[c]
+                    * pin_mu[c]
+                    * pin_force[c]
+                    * slip
+                    / math.sqrt(slip * slip + v_eps * v_eps)
+                )
         if parametric or gyro:
             for e in range(ne):
                 dn = 0.0

@@ -111,7 +111,6 @@ def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_
     contact_index = {int(j): c for c, j in enumerate(wall.nodes)} if wall is not None else {}
     in_steps, max_force, impacts, max_pen = stats[1], stats[2], stats[3], stats[4]
     clearance_all = _node_clearances(system, wall)
-    omega_f = blocks.omega_f
     shift = _hook_shift(t, hook_speed, sim.spin_up)
     mask = t >= (sim.summary_start if sim.summary_start is not None else sim.spin_up) - 1e-12
     probes = []
@@ -184,7 +183,7 @@ def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_
     else:
         run["contact"] = None
         warnings.append("no wall in this run (no hole size, or wellbore.contact.support: pinned)")
-    surface_torque = blocks.top_element_stiffness * bit[:, 3]
+    surface_torque = -blocks.top_element_stiffness * bit[:, 3]  # the drive's torque on the string
     bit_series = {"bit_wob_n": bit[:, 0], "bit_torque_nm": bit[:, 1], "surface_torque_nm":
                   surface_torque, "bit_axial_m": bit[:, 4]}  # fmt: skip
     if rgd:

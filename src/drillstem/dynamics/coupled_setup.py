@@ -17,7 +17,6 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from ..analysis.excitation import unbalance_sources
 from ..analysis.modal import RPM_TO_RAD_S
 from ..case.errors import CaseError
 from ..case.model import AxialSpring, Case
@@ -29,7 +28,6 @@ from .coupled_wall import Wall
 from .scalar_laws import (
     CONSTANT,
     NONE,
-    RGD_AXIAL,
     RGD_TORQUE,
     SERIES,
     VELOCITY_WEAKENING,
@@ -121,13 +119,18 @@ def build_blocks(system, wall: Wall | None, rgd: bool) -> Blocks:
         if system.support is not None:
             kl, cons_l = kl + system.support.stiffness, system.support.constraints
     else:
-        pins = []
+        pins = [int(j) for j in wall.pin_nodes if int(j) not in wall.springs]
         if system._top()["lateral"] == "fixed":
             pins.append(top)
         if case.boundary.bit.lateral == "fixed":
             pins.append(bit)
-        slopes = [j for j in system.slope_fixed_nodes() if j in (top, bit)]
+        slopes = [j for j in system.slope_fixed_nodes() if j in pins]
         cons_l = plane_constraints(n, pins, slopes, planes=2)
+        if wall.springs:
+            diag = np.zeros(4 * n)
+            for node, k in wall.springs.items():
+                diag[4 * node] = diag[4 * node + 2] = k
+            kl = kl + sp.diags(diag)
     omega_f = case.operation.rpm * RPM_TO_RAD_S
     g1 = system.fe.lateral_gyroscopic()
     lateral = tuple(cons_l.reduce(a) for a in (kl, ml, dl + omega_f * g1))
@@ -265,12 +268,23 @@ def contact_limit(blocks: Blocks, wall: Wall) -> tuple[float, np.ndarray, np.nda
 def time_step_limits(blocks: Blocks, wall: Wall | None, reference_force: float) -> dict:
     """Stability limits (s) of the explicit part: the contact stiffness and the friction slope
     μ F_ref / v_ε at the reference normal force (N); Δt ≤ 2 m/c for the friction."""
-    if wall is None or wall.size == 0:
+    if wall is None:
         return {"contact_s": math.inf, "friction_s": math.inf, "minv": None}
-    limit, diag_l, diag_t = contact_limit(blocks, wall)
+    if wall.size:
+        limit, diag_l, diag_t = contact_limit(blocks, wall)
+    else:
+        limit, diag_l, diag_t = math.inf, np.zeros(0), np.zeros(0)
     slope = wall.friction * reference_force / wall.regularisation
     with np.errstate(divide="ignore"):
         lat = np.where(slope > 0, 2.0 / (slope * diag_l), np.inf)
         tors = np.where(slope * diag_t > 0, 2.0 / (slope * wall.radius**2 * diag_t), np.inf)
-    friction = float(min(lat.min(), tors.min()))
+    friction = float(min(lat.min(), tors.min())) if lat.size else math.inf
+    if wall.pin_nodes.size:  # the full-gauge stabilizers' torque at their static reaction
+        jt = blocks.pos_t[wall.pin_nodes]
+        Mt = blocks.torsion[1]
+        inv = 1.0 / np.maximum(Mt.diagonal()[np.maximum(jt, 0)], 1e-300)
+        pin_slope = wall.pin_friction * wall.pin_force * wall.pin_radius**2 / wall.regularisation
+        with np.errstate(divide="ignore"):
+            pin_limit = np.where((jt >= 0) & (pin_slope > 0), 2.0 / (pin_slope * inv), np.inf)
+        friction = min(friction, float(pin_limit.min()))
     return {"contact_s": limit, "friction_s": friction, "minv": (diag_l, diag_t)}

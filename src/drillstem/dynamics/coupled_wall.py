@@ -2,11 +2,13 @@
 the static contact state the run starts from (WELLBORE.md §4–5).
 
 Every free node with a known hole is a contact node: the string's nodes with their contact
-radius (tool-joint or component OD / 2) and the stabilizers with their blade gauge / 2. A
-full-gauge stabilizer, a pin in the statics, is a contact node with zero clearance; its static
-reaction is carried by the penetration R/k it needs. The static lateral displacement comes from
+radius (tool-joint or component OD / 2) and the under-gauge stabilizers with their blade
+gauge / 2. The static lateral displacement comes from
 the contact statics, so the wall force at the start equals the static one, which is subtracted:
-the run starts in equilibrium with the contact statics.
+the run starts in equilibrium with the contact statics. A full-gauge stabilizer stays what it is
+in the statics and modes, a pin (rigid) or a spring (elastic) in both planes: as a zero-gap
+frictional contact it would carry a circulatory force μk|u| that whirls it backward at once. Its
+friction still brakes the rotation, with its static reaction as the normal force.
 """
 
 from __future__ import annotations
@@ -45,10 +47,32 @@ class Wall:
     law: int
     regularisation: float  # v_ε, m/s
     displacement: np.ndarray  # static two-plane displacement of every node (4 per node), m
+    # full-gauge stabilizers: pins (rigid) or springs (elastic) as in the statics, braking the
+    # rotation with their static reaction
+    pin_nodes: np.ndarray = None
+    pin_force: np.ndarray = None  # N
+    pin_friction: np.ndarray = None
+    pin_radius: np.ndarray = None  # m
+    springs: dict = None  # node → stiffness N/m
 
     @property
     def size(self) -> int:
         return int(self.nodes.size)
+
+
+def lumped_mass(system: StringSystem) -> np.ndarray:
+    """Translational mass per node (kg): half of each adjacent element's steel and added fluid
+    mass, plus the point masses."""
+    mesh = system.mesh
+    per_length = mesh.rho * mesh.area
+    fluid = system.fluid
+    if fluid.density > 0:
+        per_length = per_length + fluid.added_mass
+    half = 0.5 * per_length * mesh.length
+    out = np.zeros(mesh.n_nodes)
+    out[:-1] += half
+    out[1:] += half
+    return out + mesh.point_mass
 
 
 def wall_and_system(case: Case, contact: bool = True) -> tuple[StringSystem, Wall | None]:
@@ -81,7 +105,6 @@ def wall_and_system(case: Case, contact: bool = True) -> tuple[StringSystem, Wal
     excluded = {n - 1} if case.boundary.bit.lateral == "fixed" else set()
     if lateral:
         excluded.add(0)
-    k_wall = float(settings.stiffness)
     nodes, clearance, stiffness = [], [], []
     wall = problem.wall
     for node, c, k in zip(wall.nodes, wall.clearance, wall.stiffness, strict=True):
@@ -89,13 +112,13 @@ def wall_and_system(case: Case, contact: bool = True) -> tuple[StringSystem, Wal
             nodes.append(int(node))
             clearance.append(float(c))
             stiffness.append(float(k))
-    extra = [j for j in problem.pinned_nodes if j not in excluded] + [
-        j for j in problem.springs if j not in excluded
-    ]
-    for j in extra:
-        nodes.append(int(j))
-        clearance.append(0.0)
-        stiffness.append(float(problem.springs.get(j, k_wall)))
+    pin_nodes = np.array(
+        sorted({int(j) for j in problem.pinned_nodes} - excluded | set(problem.springs)),
+        dtype=np.int64,
+    )
+    pin_force = np.zeros(pin_nodes.size)
+    if state is not None:
+        pin_force = np.hypot(state.force_n[pin_nodes, 0], state.force_n[pin_nodes, 1])
     order = np.argsort(nodes)
     nodes_a = np.asarray(nodes, dtype=np.int64)[order]
     clear_a = np.asarray(clearance)[order]
@@ -103,19 +126,7 @@ def wall_and_system(case: Case, contact: bool = True) -> tuple[StringSystem, Wal
     y0 = u_static[4 * nodes_a].copy()
     z0 = u_static[4 * nodes_a + 2].copy()
     law = HERTZ if settings.law == "hertz" else LINEAR
-    if state is not None:  # a pin's reaction carried by the penetration it needs
-        pins = set(problem.pinned_nodes)
-        for c, j in enumerate(nodes_a):
-            if int(j) in pins:
-                fy, fz = state.force_n[j]
-                magnitude = float(np.hypot(fy, fz))
-                if magnitude > 0:
-                    depth = magnitude / k_a[c]
-                    if law == HERTZ:
-                        depth = depth ** (2.0 / 3.0)
-                    y0[c] += depth * fy / magnitude
-                    z0[c] += depth * fz / magnitude
-    mass = system.translational_mass_weights()[nodes_a]
+    mass = lumped_mass(system)[nodes_a]
     zeta = settings.damping_ratio
     damping = zeta * np.ones_like(k_a) if law == HERTZ else 2.0 * zeta * np.sqrt(k_a * mass)
     radius = problem.outer_radius[nodes_a]
@@ -143,5 +154,10 @@ def wall_and_system(case: Case, contact: bool = True) -> tuple[StringSystem, Wal
         law,
         float(settings.friction_regularisation),
         u_static,
+        pin_nodes,
+        pin_force,
+        wall_friction(case, system.mesh.x[pin_nodes]),
+        problem.outer_radius[pin_nodes],
+        {int(j): float(k) for j, k in problem.springs.items()},
     )
     return system, result
