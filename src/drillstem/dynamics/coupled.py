@@ -254,8 +254,9 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     wall_time = 0.0
     done = 0
     stopped = None
-    for n0 in range(0, total, CHUNK):
-        n1 = min(total, n0 + CHUNK)
+    steps = total + 1  # one step past the end: the last sample's central differences
+    for n0 in range(0, steps, CHUNK):
+        n1 = min(steps, n0 + CHUNK)
         tic = time.perf_counter()
         run_steps(n0, n1, dt, *args)
         wall_time += time.perf_counter() - tic
@@ -264,7 +265,7 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
                                     wall, blocks)  # fmt: skip
             done = int(status[1])
             break
-        done = n1
+        done = min(n1, total)
         if progress is not None:
             progress(done / total)
     return assemble_result(
