@@ -68,8 +68,14 @@ def _check(case: Case) -> None:
 
 
 def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool = True,
+                lateral_velocity: np.ndarray | None = None, record_energy: bool = False,
                 progress=None):  # fmt: skip
-    """Run the case's simulation section as a coupled run; see the module docstring."""
+    """Run the case's simulation section as a coupled run; see the module docstring.
+
+    ``lateral_velocity`` (m/s, two-plane DOFs, 4 per node) starts the lateral block moving;
+    ``record_energy`` keeps the lateral block's energy (kinetic + strain + contact, J) at every
+    output sample in ``result.run["lateral_energy_j"]`` (for checks of the integration).
+    """
     case = load_case(case)
     sim = case.simulation
     if sim is None:
@@ -185,9 +191,14 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
         np.zeros(n_a), np.zeros(n_a), np.zeros(n_a), fc_a.copy(), fc_a,
         blocks.mass1, blocks.damp1, blocks.stiff1, blocks.top_load, z_a, blocks.bit_a,
     )  # fmt: skip
+    v0_l = np.zeros(n_l)
+    if lateral_velocity is not None:
+        v0_l = np.asarray(lateral_velocity, float)[blocks.free_l].copy()
+    kick = (Ml @ v0_l) / dt  # the one-step form's start with a velocity
+    energy = np.zeros(total // every + 1 if record_energy else 0)
     lat = (
         lat_f[0].band, lat_f[0].lower, lat_f[0].upper, lat_f[1], lat_f[2],
-        np.zeros(n_l), np.zeros(n_l), np.zeros(n_l), fc_l.copy(), fc_l,
+        np.zeros(n_l), np.zeros(n_l), v0_l, fc_l.copy(), fc_l, csr(Ml), csr(Kl), kick, energy,
     )  # fmt: skip
     laws = (kind_t, lp_t, st, sv, kind_a, lp_a, F_t, F_a)
     rock = (profile, np.array([-1.0, 0.0]), dw)
@@ -268,10 +279,13 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
         done = min(n1, total)
         if progress is not None:
             progress(done / total)
-    return assemble_result(
+    result = assemble_result(
         case, system, wall, blocks, dt, total, every, done, summary_step, depths, probe_nodes,
         out, stats, stopped, warnings, wall_time, limits, hook_speed, rgd,
     )  # fmt: skip
+    if record_energy:
+        result.run["lateral_energy_j"] = energy[: result.t.size].tolist()
+    return result
 
 
 def _stop_message(code, step, index, dt, mesh, wall, blocks) -> str:

@@ -86,6 +86,30 @@ def unbalance_load(out, pos_l, unb, ang, w, wdot, theta, theta_v, theta_a):  # p
 
 
 @njit(cache=True)
+def _lateral_energy(x, v, M, K, wall, pos_l, work):  # pragma: no cover - compiled
+    """½vᵀMv + ½xᵀKx + the contact energy (J) of the lateral block."""
+    work[:] = 0.0
+    csr_add_product(M[0], M[1], M[2], v, 0.5, work)
+    total = 0.0
+    for i in range(x.shape[0]):
+        total += v[i] * work[i]
+    work[:] = 0.0
+    csr_add_product(K[0], K[1], K[2], x, 0.5, work)
+    for i in range(x.shape[0]):
+        total += x[i] * work[i]
+    nodes, clear, kc, p0y, p0z, law = wall[0], wall[1], wall[2], wall[7], wall[8], wall[11]
+    for c in range(nodes.shape[0]):
+        jy = pos_l[4 * nodes[c]]
+        jz = pos_l[4 * nodes[c] + 2]
+        y = p0y[c] + (x[jy] if jy >= 0 else 0.0)
+        z = p0z[c] + (x[jz] if jz >= 0 else 0.0)
+        delta = math.sqrt(y * y + z * z) - clear[c]
+        if delta > 0.0:
+            total += 0.4 * kc[c] * delta**2.5 if law == 1 else 0.5 * kc[c] * delta * delta
+    return total
+
+
+@njit(cache=True)
 def _step_rhs(rhs, a1, a0, x, xp, f_next, f_cur, f_prev, g, first):  # pragma: no cover
     n = rhs.shape[0]
     if first:
@@ -172,6 +196,7 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
         lat[8],
         lat[9],
     )
+    M_l, K_l, kick, energy = lat[10], lat[11], lat[12], lat[13]
     kind_t, lp_t, st, sv, kind_a, lp_a, F_t, F_a = (
         laws[0],
         laws[1],
@@ -482,6 +507,9 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
         # ---- lateral: unbalance at each node's new angle
         unbalance_load(fn_l, pos_l, unb, ang_ref1, w_ref1, wdot_ref1, theta, theta_v, theta_a)
         _step_rhs(rhs_l, A1_l, A0_l, x_l, xp_l, fn_l, fc_l, fp_l, g_l, first)
+        if first:
+            for i in range(n_l):
+                rhs_l[i] += kick[i]
         band_solve(B_l, p_l, q_l, rhs_l, new_l)
         for i in range(n_l):
             if not math.isfinite(new_l[i]):
@@ -529,6 +557,8 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
                     fine[kf, pi, 4] = wdot_n + theta_a0[node]
             if record and k < out_t.shape[0]:
                 out_t[k] = t
+                if energy.shape[0] > 0:
+                    energy[k] = _lateral_energy(x_l, v_l, M_l, K_l, wall, pos_l, rhs_l)
         # the lateral state moves on
         for i in range(n_l):
             vn = 2.0 * (new_l[i] - x_l[i]) / dt - v_l[i]

@@ -1,0 +1,122 @@
+"""Verification of the coupled run's contact dynamics (issue 12, point 4; WELLBORE.md §5)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from drillstem.dynamics.contact_law import LINEAR, rebound_ratio, wall_force
+from drillstem.dynamics.coupled import coupled_run
+
+HOLE = 0.31
+COLLAR = {"kind": "drill_collar", "length": 30.0, "od": 0.216, "id": 0.054, "element_length": 1.0}
+
+
+def collar_span(**simulation) -> dict:
+    """A 30 m collar span pinned at both ends in a vertical 0.31 m hole: no gravity, no fluid,
+    no damping, so that the wall is all there is."""
+    sim = {"model": "coupled", "duration": 1.0, "dt": 2e-5, "output_interval": 1e-3}
+    sim.update(simulation)
+    return {
+        "name": "collar span",
+        "analysis": {"gravity": False},
+        "material": {"youngs_modulus": 2.1e11, "density": 7850, "poisson_ratio": 0.29},
+        "string": [COLLAR],
+        "bit": {"diameter": HOLE},
+        "wellbore": {
+            "diameter": HOLE,
+            "contact": {"friction": {"open": 0.0, "cased": 0.0}, "damping_ratio": 0.0},
+        },
+        "operation": {"wob": 0.0, "rpm": 0.0},
+        "damping": {"rayleigh": {"alpha": 0.0, "beta": 0.0}},
+        "simulation": sim,
+    }
+
+
+def kick(case: dict, speed: float) -> np.ndarray:
+    """A lateral velocity (m/s) of a half sine along the span, in the y plane."""
+    n = int(COLLAR["length"] / COLLAR["element_length"]) + 1
+    x = np.linspace(0.0, 1.0, n)
+    v = np.zeros(4 * n)
+    v[0::4] = speed * np.sin(np.pi * x)
+    return v
+
+
+def test_energy_is_conserved_over_ten_seconds_of_impacts():
+    """No damping, no friction, an elastic wall: the lateral energy (kinetic + strain + contact)
+    stays within 0.1 % over 10 s of impacts at ω_c Δt ≤ 0.05 (ω_c from the contact stiffness on
+    the consistent mass: the explicit part's own frequency)."""
+    case = collar_span(duration=10.0)
+    result = coupled_run(case, lateral_velocity=kick(case, 1.0), record_energy=True)
+    assert result.stopped is None
+    omega_c = 2.0 / result.run["time_step_limits_s"]["contact"]
+    assert omega_c * result.dt_s <= 0.05
+    energy = np.asarray(result.run["lateral_energy_j"])
+    assert result.run["contact"]["impacts"] >= 20  # it does hit the wall, again and again
+    drift = np.max(np.abs(energy - energy[0])) / energy[0]
+    assert drift < 1e-3, drift
+
+
+def _impact(zeta: float, clamped: bool, steps_per_period: int = 2000) -> float:
+    """Rebound/approach speed of one mass hitting the wall, integrated with the coupled run's
+    explicit treatment of the wall force (central difference of the force at x_n)."""
+    k, m = 1.0e8, 100.0
+    c = 2.0 * zeta * math.sqrt(k * m)
+    omega = math.sqrt(k / m)
+    dt = 2 * math.pi / omega / steps_per_period
+    v_in = 1.0
+    x, v = 0.0, v_in  # at the wall (clearance 0.01 m measured from x = 0.01)
+    y0 = 0.01
+    for _ in range(10 * steps_per_period):
+        if clamped:
+            fy = wall_force(y0 + x, 0.0, v, 0.0, 0.0, 0.0, y0, k, c, m, 0.0, 0.1, 1.0, LINEAR)[0]
+        else:  # a dashpot that may pull: the same law without the clamp
+            delta = x
+            fy = -(k * delta + c * v) if delta > 0 else 0.0
+        a = fy / m
+        v_half = v + 0.5 * dt * a
+        x += dt * v_half
+        if clamped:
+            fy = wall_force(y0 + x, 0.0, v_half, 0.0, 0.0, 0.0, y0, k, c, m, 0.0, 0.1, 1.0, LINEAR)[0]
+        else:
+            fy = -(k * x + c * v_half) if x > 0 else 0.0
+        v = v_half + 0.5 * dt * fy / m
+        if x < 0 and v < 0:
+            return -v / v_in
+    raise AssertionError("no rebound")
+
+
+@pytest.mark.parametrize("zeta", [0.05, 0.1, 0.3])
+@pytest.mark.parametrize("clamped", [True, False])
+def test_rebound_speed_ratio(zeta, clamped):
+    """Spring–dashpot impact: the rebound ratio is Schwager and Pöschel's clamped value, and
+    exp(−ζπ/√(1−ζ²)) for a dashpot that may pull; 2000 steps per contact period leave an error of
+    order ζ ω Δt / 2 ≈ 5e-4 from the half-step velocity in the dashpot: tolerance 2e-3."""
+    assert _impact(zeta, clamped) == pytest.approx(rebound_ratio(zeta, clamped), abs=2e-3)
+
+
+def test_rebound_formulas():
+    assert rebound_ratio(0.0) == 1.0
+    assert rebound_ratio(0.1, clamped=False) == pytest.approx(math.exp(-0.1 * math.pi / math.sqrt(0.99)))
+    assert rebound_ratio(0.3) > rebound_ratio(0.3, clamped=False)  # the clamp keeps more energy
+    with pytest.raises(ValueError, match="damping ratio"):
+        rebound_ratio(1.0)
+
+
+def test_wall_force_directions_and_torque():
+    """A node on the wall at +y turning with Ω > 0: the normal force pushes it back (−y), the
+    friction acts along −ê_t = −z and brakes the rotation (M_x < 0)."""
+    fy, fz, fx, mx, fn, delta = wall_force(
+        0.011, 0.0, 0.0, 0.0, 0.0, 10.0, 0.01, 1e8, 0.0, 100.0, 0.3, 0.1, 0.01, LINEAR
+    )
+    assert delta == pytest.approx(0.001)
+    assert fn == pytest.approx(1e5)
+    assert fy == pytest.approx(-1e5)
+    regularised = 1.0 / math.sqrt(1.0 + 0.01**2)  # slip 1 m/s against v_ε = 0.01 m/s
+    assert fz == pytest.approx(-0.3 * 1e5 * regularised, rel=1e-12)
+    assert mx == pytest.approx(-0.1 * 0.3 * 1e5 * regularised, rel=1e-12)
+    assert fx == 0.0
+    # a gap: nothing
+    assert wall_force(0.005, 0.0, 1.0, 0.0, 0.0, 10.0, 0.01, 1e8, 0.0, 100.0, 0.3, 0.1, 0.01, 0)[4] == 0.0
