@@ -159,3 +159,36 @@ def run_on_dask(
         for k, future in bha.items():
             if k not in lateral and future.status == "finished":
                 lateral[k] = future.result()
+
+
+def map_on_dask(
+    client, data, items: list, function: Callable, results: list, progress, chunk_points: int = 1
+) -> None:
+    """``results[i]`` from ``function(data, [items ...])`` run in chunks of ``chunk_points``
+    on ``client`` (``data`` scattered once); filled in place, so on an interrupt the finished
+    chunks stay. One point per task by default: for runs of seconds each, the scheduling
+    overhead is small and a lost worker costs one point."""
+    from dask.distributed import as_completed
+
+    total = len(items)
+    chunks = [list(range(i, min(i + chunk_points, total))) for i in range(0, total, chunk_points)]
+    shared = client.scatter(data, broadcast=True)
+    tasks = [
+        client.submit(
+            pinned(function),
+            shared,
+            [items[i] for i in chunk],
+            pure=False,
+            retries=TASK_RETRIES,
+        )
+        for chunk in chunks
+    ]
+    chunk_of = {task.key: chunk for task, chunk in zip(tasks, chunks, strict=True)}
+    done = 0
+    for future in as_completed(tasks):
+        chunk = chunk_of[future.key]
+        for i, result in zip(chunk, future.result(), strict=True):
+            results[i] = result
+        done += len(chunk)
+        if progress is not None:
+            progress(done / total)

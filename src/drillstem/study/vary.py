@@ -122,8 +122,19 @@ def parameter_study(
     *,
     all_lateral: bool = False,
     rpm: float | None = None,
-) -> StudyResult:
-    """Modes at every point of the grid of ``varies`` (``FIELD=START:STOP:STEP`` each)."""
+    run: str = "modes",
+    **simulation_options,
+):
+    """Modes at every point of the grid of ``varies`` (``FIELD=START:STOP:STEP`` each): a
+    ``StudyResult``; with ``run="simulate"`` a time run per point instead (``workers``,
+    ``scheduler`` …: see ``vary_simulate.simulation_study``), a ``SimulationStudy``."""
+    if run == "simulate":
+        from .vary_simulate import simulation_study
+
+        return simulation_study(case, varies, **simulation_options)
+    if run != "modes" or simulation_options:
+        unknown = f"run: {run!r}" if run != "modes" else f"{', '.join(simulation_options)}"
+        raise CaseError(f"parameter_study: {unknown} — expected run='modes' or run='simulate'")
     case = load_case(case)
     data = case.model_dump(exclude_none=True)
     grids = [parse_vary(v) for v in varies]
