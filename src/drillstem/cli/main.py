@@ -13,6 +13,7 @@ from rich.text import Text
 
 from ..case.errors import CaseError
 from ..case.output_units import active_units
+from . import study_simulate as sim
 from .units_option import series_in_units, vary_in_si, with_units
 
 if TYPE_CHECKING:
@@ -429,10 +430,23 @@ def study_command(
     csv: Annotated[Path | None, typer.Option("--csv", help="Write the tidy table to CSV.")] = None,
     json_out: JsonOpt = False,
     plot: PlotOpt = None,
+    simulate: sim.SimulateOpt = False,
+    out_file: sim.OutOpt = None,
+    workers: sim.WorkersOpt = None,
+    scheduler: sim.SchedulerOpt = None,
+    connect_timeout: sim.ConnectTimeoutOpt = 10.0,
 ) -> None:
-    """Parameter study: frequencies and critical speeds over a grid of case fields."""
+    """Parameter study: frequencies and critical speeds over a grid of case fields, or with
+    --simulate a time run per point (stick-slip / lateral-shock map)."""
     from ..study.vary import parameter_study as study
 
+    sim.refuse_mode_options(simulate, rpm, all_lateral, workers, scheduler)
+    table = sim.table_path(csv, out_file)
+    if simulate:
+        return sim.simulation_study_command(
+            case_file, vary, table, json_out, plot, workers, scheduler, connect_timeout
+        )
+    csv = table and table[1]
     _check_outputs(_csv_out(csv), _plot_out(plot))
     _check_rpm(rpm)
     case = _load(case_file)
