@@ -152,7 +152,7 @@ def _point_error(row: dict, fields: list[str]) -> str:
     return f"{values}: {row['error']}"
 
 
-def _short(error: str | None, width: int = 40) -> str | None:
-    if error is None or len(error) <= width:
+def _short(error, width: int = 40):
+    if not isinstance(error, str) or len(error) <= width:
         return error
     return error[: width - 1] + "…"

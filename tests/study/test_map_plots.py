@@ -1,0 +1,124 @@
+"""The vibration map: cell colours, SS text, shock hatches and whirl letters asserted from the
+matplotlib objects (Agg), on rows with known classes and on a real time-run study."""
+
+from __future__ import annotations
+
+import pytest
+from matplotlib.colors import to_rgba
+
+from drillstem.case.errors import CaseError
+from drillstem.case.output_units import use_units
+from drillstem.study.map_plots import (
+    FAILED_COLOUR,
+    STICK_SLIP_COLOURS,
+    map_cells,
+    plot_vibration_map,
+)
+from drillstem.study.vary_simulate import SimulationStudy, simulation_study
+
+FIELDS = ["operation.wob", "operation.rpm"]
+
+
+def _row(wob, rpm, ss, peak, whirl=None, **extra):
+    row = {"operation.wob": wob, "operation.rpm": rpm, "stick_slip": ss, "lateral_peak_g": peak}
+    if whirl is not None:
+        row["whirl_direction"] = whirl
+    return {**row, **extra, "error": extra.pop("error", None)}
+
+
+def _cells(fig) -> dict[tuple[int, int], object]:
+    (ax, *_) = fig.axes
+    return {
+        tuple(int(v) for v in p.get_gid().split()[1:]): p
+        for p in ax.patches
+        if (p.get_gid() or "").startswith("cell ")
+    }
+
+
+def _texts(fig, gid) -> dict[tuple[int, int], str]:
+    (ax, *_) = fig.axes
+    return {
+        (round(t.get_position()[0]), round(t.get_position()[1])): t.get_text()
+        for t in ax.texts
+        if t.get_gid() == gid
+    }
+
+
+def test_classes_on_their_thresholds_hatches_and_whirl_letters(tmp_path):
+    # classes from the values alone (the thresholds of MODEL.md §12; a value on a threshold is
+    # in the higher class) and from the rows' own class where they have one
+    rows = [
+        _row(10e3, 60.0, 0.49, 14.9, "forward"),
+        _row(20e3, 60.0, 0.5, 15.0, "backward"),
+        _row(30e3, 60.0, 1.0, 35.0, "mixed"),
+        _row(10e3, 120.0, 0.2, 3.0, "none"),
+        _row(20e3, 120.0, 0.2, 3.0, "backward", stick_slip_class="severe"),  # the run's class
+        {"operation.wob": 30e3, "operation.rpm": 120.0, "error": "blown up at t = 0.3 s"},
+    ]
+    study = SimulationStudy("grid", FIELDS, rows)
+    xs, ys, cells = map_cells(study)
+    assert xs == [10e3, 20e3, 30e3] and ys == [60.0, 120.0]
+    by_place = {(c.column, c.row): c for c in cells}
+    assert [by_place[(i, 0)].stick_slip_class for i in range(3)] == ["low", "moderate", "severe"]
+    assert [by_place[(i, 0)].shock_class for i in range(3)] == ["normal", "moderate", "severe"]
+    assert by_place[(1, 1)].stick_slip_class == "severe"
+
+    fig = plot_vibration_map(study, tmp_path / "map.png")
+    assert (tmp_path / "map.png").stat().st_size > 10_000
+    patches = _cells(fig)
+    assert set(patches) == {(i, j) for i in range(3) for j in range(2)}
+    expected = {
+        (0, 0): ("low", None),
+        (1, 0): ("moderate", "//"),
+        (2, 0): ("severe", "xx"),
+        (0, 1): ("low", None),
+        (1, 1): ("severe", None),
+    }
+    for place, (ss_class, hatch) in expected.items():
+        assert patches[place].get_facecolor() == to_rgba(STICK_SLIP_COLOURS[ss_class]), place
+        assert patches[place].get_hatch() == hatch, place
+    assert patches[(2, 1)].get_facecolor() == to_rgba(FAILED_COLOUR)
+    assert _texts(fig, "stick-slip") == {
+        (0, 0): "0.49",
+        (1, 0): "0.50",
+        (2, 0): "1.00",
+        (0, 1): "0.20",
+        (1, 1): "0.20",
+    }
+    # letters in the cells' corners (0.42 from the centre): F, B, M; no letter for no whirl
+    assert _texts(fig, "whirl") == {(0, 0): "F", (1, 0): "B", (2, 0): "M", (1, 1): "B"}
+    (ax, *_) = fig.axes
+    assert [t.get_text() for t in ax.get_xticklabels()] == ["10", "20", "30"]  # kN
+    assert ax.get_xlabel() == "WOB, kN" and ax.get_ylabel() == "rotary speed, rpm"
+    assert "no result" in [t.get_text() for t in ax.get_legend().get_texts()]
+    assert "failed" in [t.get_text() for t in ax.texts]
+
+
+def test_field_units_and_one_field(tmp_path):
+    rows = [_row(44482.216, 60.0, 0.3, 1.0), _row(88964.432, 60.0, 0.6, 1.0)]
+    with use_units("field"):
+        fig = plot_vibration_map(SimulationStudy("grid", FIELDS, rows), tmp_path / "f.png")
+    (ax, *_) = fig.axes
+    assert [t.get_text() for t in ax.get_xticklabels()] == ["10", "20"]  # klbf
+    assert ax.get_xlabel() == "WOB, klbf"
+    one = SimulationStudy("grid", ["operation.wob"], [{k: v for k, v in r.items()} for r in rows])
+    fig = plot_vibration_map(one, tmp_path / "one.png")
+    assert set(_cells(fig)) == {(0, 0), (1, 0)}
+    assert not _texts(fig, "whirl")  # the rows have no whirl: no letters
+    with pytest.raises(CaseError, match="one or two --vary fields, not 3"):
+        map_cells(SimulationStudy("grid", [*FIELDS, "fluid.density"], rows))
+
+
+def test_a_real_study_s_map_shows_its_rows(tmp_path, short_case):
+    study = simulation_study(short_case, ["operation.wob=20000,60000", "operation.rpm=60,120"])
+    fig = study.plot(tmp_path / "real.png")
+    texts = _texts(fig, "stick-slip")
+    patches = _cells(fig)
+    for row in study.rows:
+        place = (
+            [20000.0, 60000.0].index(row["operation.wob"]),
+            [60.0, 120.0].index(row["operation.rpm"]),
+        )
+        assert texts[place] == f"{row['stick_slip']:.2f}"
+        colour = STICK_SLIP_COLOURS[row["stick_slip_class"]]
+        assert patches[place].get_facecolor() == to_rgba(colour)
