@@ -131,6 +131,7 @@ def plot_vibration_map(study, path=None):
                 va="top",
                 fontsize=8,
                 fontweight="bold",
+                bbox={"boxstyle": "round,pad=0.1", "facecolor": "white", "alpha": 0.8, "lw": 0},
                 gid="whirl",
             )
     x_labels, x_axis = _ticks(xs, study.fields[0])
