@@ -79,7 +79,9 @@ def _impact(zeta: float, clamped: bool, steps_per_period: int = 2000) -> float:
         v_half = v + 0.5 * dt * a
         x += dt * v_half
         if clamped:
-            fy = wall_force(y0 + x, 0.0, v_half, 0.0, 0.0, 0.0, y0, k, c, m, 0.0, 0.1, 1.0, LINEAR)[0]
+            fy = wall_force(y0 + x, 0.0, v_half, 0.0, 0.0, 0.0, y0, k, c, m, 0.0, 0.1, 1.0, LINEAR)[
+                0
+            ]
         else:
             fy = -(k * x + c * v_half) if x > 0 else 0.0
         v = v_half + 0.5 * dt * fy / m
@@ -99,7 +101,9 @@ def test_rebound_speed_ratio(zeta, clamped):
 
 def test_rebound_formulas():
     assert rebound_ratio(0.0) == 1.0
-    assert rebound_ratio(0.1, clamped=False) == pytest.approx(math.exp(-0.1 * math.pi / math.sqrt(0.99)))
+    assert rebound_ratio(0.1, clamped=False) == pytest.approx(
+        math.exp(-0.1 * math.pi / math.sqrt(0.99))
+    )
     assert rebound_ratio(0.3) > rebound_ratio(0.3, clamped=False)  # the clamp keeps more energy
     with pytest.raises(ValueError, match="damping ratio"):
         rebound_ratio(1.0)
@@ -119,4 +123,37 @@ def test_wall_force_directions_and_torque():
     assert mx == pytest.approx(-0.1 * 0.3 * 1e5 * regularised, rel=1e-12)
     assert fx == 0.0
     # a gap: nothing
-    assert wall_force(0.005, 0.0, 1.0, 0.0, 0.0, 10.0, 0.01, 1e8, 0.0, 100.0, 0.3, 0.1, 0.01, 0)[4] == 0.0
+    assert (
+        wall_force(0.005, 0.0, 1.0, 0.0, 0.0, 10.0, 0.01, 1e8, 0.0, 100.0, 0.3, 0.1, 0.01, 0)[4]
+        == 0.0
+    )
+
+
+def test_rolling_backward_whirl():
+    """A collar span thrown at the wall with friction high enough to roll without slip whirls
+    backward at −Ω R/(R_h − R) (WELLBORE.md §5). The whirl speed is the slope of the unwrapped
+    angle of y + i z over the last 2 s; within 5 % (the regularised friction lets it slip a
+    little, v_ε = 0.01 m/s against r Ω = 0.68 m/s)."""
+    case = collar_span(duration=4.0, probes=[15.0], summary_start=2.0, output_interval=0.002)
+    case["operation"]["rpm"] = 60.0
+    case["wellbore"]["contact"]["friction"] = {"open": 0.5, "cased": 0.5}
+    case["wellbore"]["contact"]["damping_ratio"] = 0.1
+    result = coupled_run(case, lateral_velocity=kick(case, 1.0))
+    assert result.stopped is None
+    probe = result.probes[0]
+    mask = result.summary_mask
+    angle = np.unwrap(np.angle(probe.y_m[mask] + 1j * probe.z_m[mask]))
+    whirl_speed = np.polyfit(result.t[mask], angle, 1)[0]
+    omega = 60.0 * math.pi / 30.0
+    radius, hole = COLLAR["od"] / 2, HOLE / 2
+    expected = -omega * radius / (hole - radius)
+    assert whirl_speed == pytest.approx(expected, rel=0.05)
+    summary = result.to_dict()["probes"][0]
+    assert summary["whirl"]["direction"] == "backward"
+    assert summary["contact"]["time_share"] == pytest.approx(1.0)
+    # never through the wall by more than the stated tolerance (0.1 of the clearance), and the
+    # deepest penetration the run reports bounds every sample's
+    contact = result.run["contact"]
+    assert np.max(probe.lateral_m) <= hole - radius + contact["max_penetration_m"] + 1e-12
+    assert 0 < contact["max_penetration_m"] <= 0.1 * (hole - radius)
+    assert not any("entered the wall" in w for w in result.warnings)

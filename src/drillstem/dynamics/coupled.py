@@ -24,7 +24,7 @@ from ..case.model import Case
 from ..fem.elements import series_stiffness
 from .band_kernels import band_factor, band_solve, csr
 from .bit_rock import depth_of_cut, rgd_parameters
-from .coupled_kernel import FRICTION_LIMIT, NON_FINITE, run_steps, unbalance_load
+from .coupled_kernel import NON_FINITE, run_steps, unbalance_load
 from .coupled_results import assemble_result
 from .coupled_setup import (
     AUTO_FRACTION,
@@ -39,9 +39,8 @@ from .coupled_wall import wall_and_system
 from .integrators import StabilityLimitError
 from .scalar_laws import NONE, RGD_AXIAL
 
-__all__ = ["coupled_run", "REFERENCE_FORCE_N"]
+__all__ = ["coupled_run"]
 
-REFERENCE_FORCE_N = 2.0e4  # normal force at which dt: auto resolves the friction slope
 CHUNK = 4096  # steps per compiled call (progress and Ctrl-C between them)
 FINE_LIMIT = 4_000_000  # per-step probe records kept (probes × steps), else a stride
 
@@ -89,8 +88,8 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     blocks = build_blocks(system, wall, rgd)
     rgd_params = rgd_parameters(case) if rgd else None
     # the time step
-    limits = time_step_limits(blocks, wall, REFERENCE_FORCE_N)
-    limit = min(limits["contact_s"], limits["friction_s"])
+    limits = time_step_limits(blocks, wall)
+    limit = limits["contact_s"]
     if sim.dt == "auto":
         dt = AUTO_FRACTION * limit if math.isfinite(limit) else 1e-3
         dt = min(dt, sim.output_interval)
@@ -218,7 +217,15 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
         if wall is not None:
             wall_arrays = wall_arrays[:13] + (True, wall.pin_nodes, wall.pin_force,
                                               wall.pin_friction, wall.pin_radius)  # fmt: skip
-    guard = (np.ascontiguousarray(minv_l, float), np.ascontiguousarray(minv_t, float))
+    pin_minv = np.zeros(0)
+    if wall is not None and wall.pin_nodes.size:
+        jt = blocks.pos_t[wall.pin_nodes]
+        pin_minv = np.where(jt >= 0, 1.0 / np.maximum(Mt.diagonal()[np.maximum(jt, 0)], 1e-300), 0.0)
+    guard = (
+        np.ascontiguousarray(minv_l, float),
+        np.ascontiguousarray(minv_t, float),
+        np.ascontiguousarray(pin_minv, float),
+    )
     mesh = system.mesh
     bending = system.fe.bending
     kax = np.asarray(series_stiffness(mesh.E * mesh.area / mesh.length, mesh.series_axial), float)
@@ -255,7 +262,7 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     m = wall.size if wall is not None else 0
     stats = (
         np.zeros(m, np.int64), np.zeros(m, np.int64), np.zeros(m), np.zeros(m, np.int64),
-        np.full(m, -np.inf), np.array([np.inf, -np.inf, 0.0, 0.0, 0.0]),
+        np.full(m, -np.inf), np.array([np.inf, -np.inf, 0.0, 0.0, 0.0]), np.zeros(2),
     )  # fmt: skip
     status = np.zeros(3, np.int64)
     ref = np.array([omega_f, sim.spin_up, hook_speed, hook_ramp, summary_step, 0.0])
@@ -290,12 +297,6 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
 
 def _stop_message(code, step, index, dt, mesh, wall, blocks) -> str:
     t = step * dt
-    if code == FRICTION_LIMIT:
-        return (
-            f"stopped at t = {t:.6g} s: the wall friction at md {mesh.x[index]:.1f} m needs a "
-            f"smaller step than dt = {dt:.4g} s (its slope μF_n/v_ε outgrew 2m/Δt); use a "
-            "smaller simulation.dt or a larger wellbore.contact.friction_regularisation"
-        )
     if code == NON_FINITE:
         where = "at the bit law" if index < 0 else "in the lateral state"
         if index >= 0:

@@ -11,8 +11,11 @@ contact and friction with its torque and axial drag, the dynamic axial force's g
 stiffness, the gyroscopic term at each element's actual speed minus the factorised one). The
 explicit part is the central-difference treatment of those forces inside an implicit linear step,
 so its stability limit is that of central difference on them (ω Δt ≤ 2 for the contact
-stiffness; Δt ≤ 2m/c for a friction slope c) and the model's ``auto`` step respects it; the run
-stops where a friction slope outgrows the step. The bit laws are implicit (:mod:`.scalar_laws`).
+stiffness) and the model's ``auto`` step respects it. A regularised Coulomb friction is stiff in
+the slip velocity (μF_n/v_ε), far more than a step on a node's torsional inertia can take; so the
+explicit friction is held to the stick limit, the force that stops the slip within one step
+(|F_t| ≤ |v_s| / (Δt (M⁻¹_yy + r² M⁻¹_θθ))), which is what an implicit friction would give at
+stick, and never reverses it. The bit laws are implicit (:mod:`.scalar_laws`).
 """
 
 from __future__ import annotations
@@ -27,7 +30,7 @@ from .bit_rock import depth_of_cut, profile_advance, rgd_axial
 from .contact_law import wall_force
 from .scalar_laws import RGD_AXIAL, RGD_TORQUE, law_value, solve_law
 
-OK, NON_FINITE, FRICTION_LIMIT = 0, 1, 2
+OK, NON_FINITE = 0, 1
 G0 = 9.80665
 
 
@@ -227,6 +230,7 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
         wall[13],
     )
     pin_nodes, pin_force, pin_mu, pin_radius = wall[14], wall[15], wall[16], wall[17]
+    pin_minv = guard[2]
     minv_l, minv_t = guard[0], guard[1]
     kax, kg, pm, parametric, gyro, omega_f = elem[0], elem[1], elem[2], elem[3], elem[4], elem[5]
     every, out_t, out_lat, out_rpm, out_tacc, out_ax, out_bit, probe_nodes = (
@@ -248,6 +252,7 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
         stats[4],
     )
     bit_stats = stats[5]  # [W min, W max, steps W ≤ 0, steps, d sum]
+    friction_stats = stats[6]  # [contact evaluations with friction, those at the stick limit]
 
     spin_up, hook_speed, hook_ramp, summary_step = ref[1], ref[2], ref[3], int(ref[4])
     n_t, n_a, n_l = x_t.shape[0], x_a.shape[0], x_l.shape[0]
@@ -270,6 +275,8 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
     theta_v = np.zeros(n_nodes)
     theta_a = np.zeros(n_nodes)
     theta0 = np.zeros(n_nodes)
+    ve_l = np.zeros(n_l)
+    ve_a = np.zeros(n_a)
     theta_v0 = np.zeros(n_nodes)
     theta_a0 = np.zeros(n_nodes)
     aux = np.zeros(4)
@@ -289,10 +296,19 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
         g_t[:] = 0.0
         g_a[:] = 0.0
         g_l[:] = 0.0
+        # velocities of the explicit forces: backward differences (x_n − x_{n−1})/Δt, as in
+        # central difference; the Newmark velocities carry a free (−1)^n component that a
+        # velocity-dependent force (friction) would pump
+        for i in range(n_l):
+            ve_l[i] = v_l[i] if first else (x_l[i] - xp_l[i]) / dt
+        for i in range(n_a):
+            ve_a[i] = v_a[i] if first else (x_a[i] - xp_a[i]) / dt
         for i in range(n_nodes):
             jt = pos_t[i]
-            theta_v[i] = v_t[jt] if jt >= 0 else 0.0
-            theta_v0[i] = theta_v[i]
+            theta_v[i] = 0.0
+            if jt >= 0:
+                theta_v[i] = v_t[jt] if first else (x_t[jt] - xp_t[jt]) / dt
+            theta_v0[i] = v_t[jt] if jt >= 0 else 0.0
             theta_a0[i] = a_t[jt] if jt >= 0 else 0.0
             theta0[i] = x_t[jt] if jt >= 0 else 0.0
         if contact_on:
@@ -302,10 +318,10 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
                 jz = pos_l[4 * node + 2]
                 uy = x_l[jy] if jy >= 0 else 0.0
                 uz = x_l[jz] if jz >= 0 else 0.0
-                vy = v_l[jy] if jy >= 0 else 0.0
-                vz = v_l[jz] if jz >= 0 else 0.0
+                vy = ve_l[jy] if jy >= 0 else 0.0
+                vz = ve_l[jz] if jz >= 0 else 0.0
                 ja = pos_a[node]
-                vx = hook_speed * ramp + (v_a[ja] if ja >= 0 else 0.0)
+                vx = hook_speed * ramp + (ve_a[ja] if ja >= 0 else 0.0)
                 w_node = w_ref + theta_v[node]
                 fy, fz, fx, mx, fnorm, pen = wall_force(
                     p0y[c] + uy,
@@ -326,10 +342,24 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
                 if not math.isfinite(fy + fz + fx + mx):
                     status[0], status[1], status[2] = NON_FINITE, n, node
                     return
-                slope = mu[c] * fnorm / v_eps
-                if slope * dt * minv_l[c] > 2.0 or slope * radius[c] ** 2 * dt * minv_t[c] > 2.0:
-                    status[0], status[1], status[2] = FRICTION_LIMIT, n, node
-                    return
+                if fnorm > 0.0 and mu[c] > 0.0:
+                    # the stick limit: friction may stop the slip within a step, not reverse it
+                    ft = mx / radius[c] if radius[c] > 0.0 else 0.0
+                    r_now = math.sqrt((p0y[c] + uy) ** 2 + (p0z[c] + uz) ** 2)
+                    ny = (p0y[c] + uy) / r_now if r_now > 0.0 else 1.0
+                    nz = (p0z[c] + uz) / r_now if r_now > 0.0 else 0.0
+                    slip = -vy * nz + vz * ny + radius[c] * w_node
+                    bound = abs(slip) / (dt * (minv_l[c] + radius[c] ** 2 * minv_t[c]))
+                    friction_stats[0] += 1
+                    if abs(ft) > bound:
+                        scale = bound / abs(ft)
+                        fy += (scale - 1.0) * ft * (-nz)
+                        fz += (scale - 1.0) * ft * ny
+                        mx *= scale
+                        friction_stats[1] += 1
+                    bound_x = abs(vx) * cmass[c] / dt
+                    if abs(fx) > bound_x:
+                        fx = math.copysign(bound_x, fx)
                 if jy >= 0:
                     g_l[jy] += fy - f0y[c]
                 if jz >= 0:
@@ -389,7 +419,7 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
                             if jo >= 0 and spin != 0.0:
                                 # v rows: −δΩ g u̇_w; w rows: +δΩ gᵀ u̇_v
                                 coef = pm[e, r, col] if plane == 0 else pm[e, col, r]
-                                s += sign * spin * coef * v_l[jo]
+                                s += sign * spin * coef * ve_l[jo]
                         g_l[row] += s
         # ---- torsion
         for i in range(n_t):

@@ -104,7 +104,8 @@ def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_
     bit = out[6][:n_samples]
     fine = out[8]
     stride = out[9]
-    window_steps = max(done - summary_step, 0)
+    # steps counted in the summary window (the run takes one step past its end)
+    window_steps = max(done - summary_step + (1 if stopped is None else 0), 0)
     n_fine = min(fine.shape[0], window_steps // stride + (1 if window_steps else 0))
     fine = fine[:n_fine]
     u_static = wall.displacement if wall is not None else np.zeros(4 * mesh.n_nodes)
@@ -160,7 +161,9 @@ def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_
             )
         )
     run: dict = {"wall_time_s": float(wall_time), "simulated_s": float(done * dt)}
-    run["time_step_limits_s"] = {"contact": limits["contact_s"], "friction": limits["friction_s"]}
+    run["time_step_limits_s"] = {"contact": limits["contact_s"]}
+    evaluations, clamped = stats[6]
+    run["friction_at_stick_limit_share"] = float(clamped / evaluations) if evaluations else 0.0
     if wall is not None and wall.size:
         worst = int(np.argmax(in_steps))
         contact_run = _contact_summary(in_steps[worst], float(max_force.max()),
@@ -206,6 +209,14 @@ def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_
         "max": float(np.max(surface_torque[mask])) if mask.any() else 0.0,
     }
     bit_probe = probes[-1].summary(mask, case.operation.rpm) if mask.any() else {}
+    moving = [
+        p for p in probes if "whirl" in p.details and p.details["whirl"]["direction"] != "none"
+    ]
+    if moving:  # the whirl of the run: the deepest probe that whirls (the bit itself is centred)
+        deepest = max(moving, key=lambda p: p.depth_m)
+        run["whirl"] = dict(deepest.details["whirl"], depth_m=deepest.depth_m)
+    else:
+        run["whirl"] = {"direction": "none", "ratio": None, "forward_share": None}
     peak = max((p.details.get("lateral_peak_g", 0.0) for p in probes), default=0.0)
     rms = max((p.details.get("lateral_rms_g", 0.0) for p in probes), default=0.0)
     run["severity"] = {

@@ -265,26 +265,10 @@ def contact_limit(blocks: Blocks, wall: Wall) -> tuple[float, np.ndarray, np.nda
     return limit, diag_l, diag_t
 
 
-def time_step_limits(blocks: Blocks, wall: Wall | None, reference_force: float) -> dict:
-    """Stability limits (s) of the explicit part: the contact stiffness and the friction slope
-    μ F_ref / v_ε at the reference normal force (N); Δt ≤ 2 m/c for the friction."""
-    if wall is None:
-        return {"contact_s": math.inf, "friction_s": math.inf, "minv": None}
-    if wall.size:
-        limit, diag_l, diag_t = contact_limit(blocks, wall)
-    else:
-        limit, diag_l, diag_t = math.inf, np.zeros(0), np.zeros(0)
-    slope = wall.friction * reference_force / wall.regularisation
-    with np.errstate(divide="ignore"):
-        lat = np.where(slope > 0, 2.0 / (slope * diag_l), np.inf)
-        tors = np.where(slope * diag_t > 0, 2.0 / (slope * wall.radius**2 * diag_t), np.inf)
-    friction = float(min(lat.min(), tors.min())) if lat.size else math.inf
-    if wall.pin_nodes.size:  # the full-gauge stabilizers' torque at their static reaction
-        jt = blocks.pos_t[wall.pin_nodes]
-        Mt = blocks.torsion[1]
-        inv = 1.0 / np.maximum(Mt.diagonal()[np.maximum(jt, 0)], 1e-300)
-        pin_slope = wall.pin_friction * wall.pin_force * wall.pin_radius**2 / wall.regularisation
-        with np.errstate(divide="ignore"):
-            pin_limit = np.where((jt >= 0) & (pin_slope > 0), 2.0 / (pin_slope * inv), np.inf)
-        friction = min(friction, float(pin_limit.min()))
-    return {"contact_s": limit, "friction_s": friction, "minv": (diag_l, diag_t)}
+def time_step_limits(blocks: Blocks, wall: Wall | None) -> dict:
+    """Stability limit (s) of the explicit part: the contact stiffness on the consistent mass
+    (the friction is held to its stick limit instead, :mod:`.coupled_kernel`)."""
+    if wall is None or wall.size == 0:
+        return {"contact_s": math.inf, "minv": (np.zeros(0), np.zeros(0))}
+    limit, diag_l, diag_t = contact_limit(blocks, wall)
+    return {"contact_s": limit, "minv": (diag_l, diag_t)}

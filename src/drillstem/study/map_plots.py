@@ -66,14 +66,18 @@ def map_cells(study) -> tuple[list[float], list[float], list[MapCell]]:
     cells = []
     for r in study.rows:
         ss = r.get("stick_slip")
-        whirl = r.get("whirl_direction")
+        # a coupled run's whole-string severity and the whirl above the bit, where it has them
+        whirl = r.get("run_whirl_direction", r.get("whirl_direction"))
+        shock_key = "severity_lateral_peak_class"
+        if r.get(shock_key) is None:
+            shock_key = "lateral_peak_class"
         cells.append(
             MapCell(
                 column=xs.index(float(r[fields[0]])),
                 row=ys.index(float(r[fields[1]])) if len(fields) == 2 else 0,
                 stick_slip=None if ss is None else float(ss),
                 stick_slip_class=_class(r, "stick_slip_class", "stick_slip", STICK_SLIP_CLASSES),
-                shock_class=_class(r, "lateral_peak_class", "lateral_peak_g", LATERAL_PEAK_CLASSES),
+                shock_class=_class(r, shock_key, "lateral_peak_g", LATERAL_PEAK_CLASSES),
                 whirl=None if whirl is None else WHIRL_LETTERS.get(str(whirl), "?"),
                 error=r.get("error"),
             )
