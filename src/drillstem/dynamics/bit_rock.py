@@ -81,11 +81,15 @@ def steady_depth_of_cut(params: np.ndarray, wob: float) -> float:
 
 
 def initial_profile(params: np.ndarray, depth_of_cut: float, bins: int = PROFILE_BINS):
-    """Profile of steady drilling at ``depth_of_cut`` with the bit at x = 0, angle 0: the bin at
-    angle ψ of the sector was cut (S − ψ)/S of a sector ago."""
+    """(profile, state) of steady drilling at ``depth_of_cut`` with the bit at x = 0, angle 0:
+    the bin at angle ψ of the sector was cut (S − ψ)/S of a sector ago, and the blade now at
+    angle 0 has just cut bin 0 (its old value kept in the state for the depth of cut)."""
     sector_fraction = np.arange(bins) / bins
     per_blade = depth_of_cut / params[BLADES]
-    return -per_blade * (1.0 - sector_fraction)
+    profile = -per_blade * (1.0 - sector_fraction)
+    state = np.array([0.0, profile[0]])
+    profile[0] = 0.0
+    return profile, state
 
 
 @njit(cache=True)

@@ -131,11 +131,11 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     kind_t, lp_t, st, sv = torque_law(case, blocks.bit_t, rgd_params)
     z_t = unit_response(tors_f, n_t, blocks.bit_t)
     kind_a, lp_a = NONE, np.zeros(11)
-    profile = np.zeros(8)
+    profile, profile_state = np.zeros(8), np.array([-1.0, 0.0])
     dw = np.zeros(5)
     hook_speed = 0.0
     if rgd:
-        lp_a, profile, d0, w_f0, hook_speed = rock_start(case, blocks)
+        lp_a, (profile, profile_state), d0, w_f0, hook_speed = rock_start(case, blocks)
         kind_a = RGD_AXIAL
         dw[:] = [d0, w_f0, case.operation.wob, 0.0, 0.0]
     z_a = unit_response(axial_f, n_a, blocks.bit_a)
@@ -148,7 +148,9 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     dw[3] = -F_t[1]
     F_a = np.zeros(3)
     if rgd:
-        _, surface = depth_of_cut(profile, lp_a[1], 0.0, 0.0, -1, 0.0)
+        _, surface = depth_of_cut(
+            profile, lp_a[1], 0.0, 0.0, int(profile_state[0]), profile_state[1]
+        )
         ramp0 = 1.0 if sim.spin_up <= 0 else 0.0
         F_a[:] = initial_law(kind_a, lp_a, st, sv, np.array([0.0, hook_speed * ramp0, surface, 0]))
     # loads at t = 0
@@ -200,7 +202,7 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
         np.zeros(n_l), np.zeros(n_l), v0_l, fc_l.copy(), fc_l, csr(Ml), csr(Kl), kick, energy,
     )  # fmt: skip
     laws = (kind_t, lp_t, st, sv, kind_a, lp_a, F_t, F_a)
-    rock = (profile, np.array([-1.0, 0.0]), dw)
+    rock = (profile, profile_state, dw)
     if wall is not None and wall.size:
         minv_l, minv_t = limits["minv"]
         wall_arrays = (
@@ -220,7 +222,9 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     pin_minv = np.zeros(0)
     if wall is not None and wall.pin_nodes.size:
         jt = blocks.pos_t[wall.pin_nodes]
-        pin_minv = np.where(jt >= 0, 1.0 / np.maximum(Mt.diagonal()[np.maximum(jt, 0)], 1e-300), 0.0)
+        pin_minv = np.where(
+            jt >= 0, 1.0 / np.maximum(Mt.diagonal()[np.maximum(jt, 0)], 1e-300), 0.0
+        )
     guard = (
         np.ascontiguousarray(minv_l, float),
         np.ascontiguousarray(minv_t, float),

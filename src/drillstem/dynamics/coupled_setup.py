@@ -209,7 +209,8 @@ def torque_law(case: Case, bit_t: int, rgd_params: np.ndarray | None):
 
 
 def rock_start(case: Case, blocks: Blocks):
-    """(axial law parameters, profile, d₀, W_f0, hook speed) of a free bit under the RGD law."""
+    """(axial law parameters, (profile, its state), d₀, W_f0, hook speed) of a free bit under
+    the RGD law."""
     params = rgd_parameters(case)
     wob = case.operation.wob
     d0 = steady_depth_of_cut(params, wob)
