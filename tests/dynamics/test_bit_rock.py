@@ -9,13 +9,13 @@ import pytest
 from numba import njit
 
 from drillstem.dynamics.bit_rock import (
-    A,
     ELL,
     EPS,
     GAMMA,
     MU,
     SIGMA,
     ZETA,
+    A,
     depth_of_cut,
     initial_profile,
     profile_advance,

@@ -27,7 +27,7 @@ from numba import njit
 
 from .band_kernels import band_solve, csr_add_product
 from .bit_rock import depth_of_cut, profile_advance, rgd_axial
-from .contact_law import wall_force
+from .coupled_forces import axial_lateral_terms, pin_torques, wall_forces
 from .scalar_laws import RGD_AXIAL, RGD_TORQUE, law_value, solve_law
 
 OK, NON_FINITE = 0, 1
@@ -211,28 +211,8 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
         laws[7],
     )
     profile, pstate, dw = rock[0], rock[1], rock[2]
-    nodes, clear, kc, damp, cmass, mu, radius = (
-        wall[0],
-        wall[1],
-        wall[2],
-        wall[3],
-        wall[4],
-        wall[5],
-        wall[6],
-    )
-    p0y, p0z, f0y, f0z, claw, v_eps, contact_on = (
-        wall[7],
-        wall[8],
-        wall[9],
-        wall[10],
-        wall[11],
-        wall[12],
-        wall[13],
-    )
-    pin_nodes, pin_force, pin_mu, pin_radius = wall[14], wall[15], wall[16], wall[17]
-    pin_minv = guard[2]
-    minv_l, minv_t = guard[0], guard[1]
-    kax, kg, pm, parametric, gyro, omega_f = elem[0], elem[1], elem[2], elem[3], elem[4], elem[5]
+    contact_on = wall[13]
+    parametric, gyro, omega_f = elem[3], elem[4], elem[5]
     every, out_t, out_lat, out_rpm, out_tacc, out_ax, out_bit, probe_nodes = (
         out[0],
         out[1],
@@ -244,20 +224,11 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
         out[7],
     )
     fine, fine_stride = out[8], out[9]
-    in_contact, contact_steps, contact_max, impacts, max_pen = (
-        stats[0],
-        stats[1],
-        stats[2],
-        stats[3],
-        stats[4],
-    )
     bit_stats = stats[5]  # [W min, W max, steps W ≤ 0, steps, d sum]
-    friction_stats = stats[6]  # [contact evaluations with friction, those at the stick limit]
 
     spin_up, hook_speed, hook_ramp, summary_step = ref[1], ref[2], ref[3], int(ref[4])
     n_t, n_a, n_l = x_t.shape[0], x_a.shape[0], x_l.shape[0]
     n_nodes = pos_t.shape[0]
-    ne = n_nodes - 1
     g_t = np.zeros(n_t)
     g_a = np.zeros(n_a)
     g_l = np.zeros(n_l)
@@ -280,7 +251,6 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
     theta_v0 = np.zeros(n_nodes)
     theta_a0 = np.zeros(n_nodes)
     aux = np.zeros(4)
-    n_contacts = nodes.shape[0]
     n_probes = probe_nodes.shape[0]
 
     for n in range(n0, n1):
@@ -312,115 +282,16 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
             theta_a0[i] = a_t[jt] if jt >= 0 else 0.0
             theta0[i] = x_t[jt] if jt >= 0 else 0.0
         if contact_on:
-            for c in range(n_contacts):
-                node = nodes[c]
-                jy = pos_l[4 * node]
-                jz = pos_l[4 * node + 2]
-                uy = x_l[jy] if jy >= 0 else 0.0
-                uz = x_l[jz] if jz >= 0 else 0.0
-                vy = ve_l[jy] if jy >= 0 else 0.0
-                vz = ve_l[jz] if jz >= 0 else 0.0
-                ja = pos_a[node]
-                vx = hook_speed * ramp + (ve_a[ja] if ja >= 0 else 0.0)
-                w_node = w_ref + theta_v[node]
-                fy, fz, fx, mx, fnorm, pen = wall_force(
-                    p0y[c] + uy,
-                    p0z[c] + uz,
-                    vy,
-                    vz,
-                    vx,
-                    w_node,
-                    clear[c],
-                    kc[c],
-                    damp[c],
-                    cmass[c],
-                    mu[c],
-                    radius[c],
-                    v_eps,
-                    claw,
-                )
-                if not math.isfinite(fy + fz + fx + mx):
-                    status[0], status[1], status[2] = NON_FINITE, n, node
-                    return
-                if fnorm > 0.0 and mu[c] > 0.0:
-                    # the stick limit: friction may stop the slip within a step, not reverse it
-                    ft = mx / radius[c] if radius[c] > 0.0 else 0.0
-                    r_now = math.sqrt((p0y[c] + uy) ** 2 + (p0z[c] + uz) ** 2)
-                    ny = (p0y[c] + uy) / r_now if r_now > 0.0 else 1.0
-                    nz = (p0z[c] + uz) / r_now if r_now > 0.0 else 0.0
-                    slip = -vy * nz + vz * ny + radius[c] * w_node
-                    bound = abs(slip) / (dt * (minv_l[c] + radius[c] ** 2 * minv_t[c]))
-                    friction_stats[0] += 1
-                    if abs(ft) > bound:
-                        scale = bound / abs(ft)
-                        fy += (scale - 1.0) * ft * (-nz)
-                        fz += (scale - 1.0) * ft * ny
-                        mx *= scale
-                        friction_stats[1] += 1
-                    bound_x = abs(vx) * cmass[c] / dt
-                    if abs(fx) > bound_x:
-                        fx = math.copysign(bound_x, fx)
-                if jy >= 0:
-                    g_l[jy] += fy - f0y[c]
-                if jz >= 0:
-                    g_l[jz] += fz - f0z[c]
-                jt = pos_t[node]
-                if jt >= 0:
-                    g_t[jt] += mx
-                if ja >= 0:
-                    g_a[ja] += fx
-                if pen > max_pen[c]:
-                    max_pen[c] = pen
-                if n >= summary_step and fnorm > 0.0:
-                    contact_steps[c] += 1
-                    if fnorm > contact_max[c]:
-                        contact_max[c] = fnorm
-                    if in_contact[c] == 0:
-                        impacts[c] += 1
-                in_contact[c] = 1 if fnorm > 0.0 else 0
-        if contact_on:
-            for c in range(pin_nodes.shape[0]):
-                jt = pos_t[pin_nodes[c]]
-                if jt < 0 or pin_force[c] == 0.0:
-                    continue
-                slip = pin_radius[c] * (w_ref + theta_v[pin_nodes[c]])
-                g_t[jt] -= (
-                    pin_radius[c]
-                    * pin_mu[c]
-                    * pin_force[c]
-                    * slip
-                    / math.sqrt(slip * slip + v_eps * v_eps)
-                )
+            code = wall_forces(
+                n, dt, w_ref, hook_speed * ramp, summary_step, x_l, ve_l, ve_a, theta_v, pos_l,
+                pos_a, pos_t, wall, guard, stats, g_l, g_t, g_a,
+            )  # fmt: skip
+            if code >= 0:
+                status[0], status[1], status[2] = NON_FINITE, n, code
+                return
+            pin_torques(w_ref, theta_v, pos_t, wall, guard[2], dt, g_t)
         if parametric or gyro:
-            for e in range(ne):
-                dn = 0.0
-                if parametric:
-                    ja0, ja1 = pos_a[e], pos_a[e + 1]
-                    u0 = x_a[ja0] if ja0 >= 0 else 0.0
-                    u1 = x_a[ja1] if ja1 >= 0 else 0.0
-                    dn = kax[e] * (u1 - u0)
-                spin = w_ref - omega_f
-                if gyro:
-                    spin += 0.5 * (theta_v[e] + theta_v[e + 1])
-                for plane in range(2):
-                    other = 2 - 2 * plane
-                    sign = -1.0 if plane == 0 else 1.0
-                    for r in range(4):
-                        row = pos_l[4 * (e + r // 2) + 2 * plane + r % 2]
-                        if row < 0:
-                            continue
-                        s = 0.0
-                        for col in range(4):
-                            dof = 4 * (e + col // 2) + col % 2
-                            jc = pos_l[dof + 2 * plane]
-                            if jc >= 0 and dn != 0.0:
-                                s -= dn * kg[e, r, col] * x_l[jc]
-                            jo = pos_l[dof + other]
-                            if jo >= 0 and spin != 0.0:
-                                # v rows: −δΩ g u̇_w; w rows: +δΩ gᵀ u̇_v
-                                coef = pm[e, r, col] if plane == 0 else pm[e, col, r]
-                                s += sign * spin * coef * ve_l[jo]
-                        g_l[row] += s
+            axial_lateral_terms(x_a, x_l, ve_l, theta_v, pos_a, pos_l, elem, w_ref, g_l)
         # ---- torsion
         for i in range(n_t):
             fn_t[i] = inertia[i] * wdot_ref1

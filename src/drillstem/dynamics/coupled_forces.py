@@ -1,0 +1,151 @@
+"""The explicit forces of a coupled step (compiled): the wall, the full-gauge stabilizers'
+friction torque, and the axial–lateral and gyroscopic terms (see :mod:`.coupled_kernel`).
+
+Each adds to the explicit loads ``g`` of the lateral, torsional and axial blocks from the state
+at step n: positions x_n and backward-difference velocities (x_n − x_{n−1})/Δt.
+"""
+
+from __future__ import annotations
+
+import math
+
+from numba import njit
+
+from .contact_law import wall_force
+
+
+@njit(cache=True)
+def wall_forces(n, dt, w_ref, hook_speed, summary_step, x_l, ve_l, ve_a, theta_v, pos_l, pos_a,
+                pos_t, wall, guard, stats, g_l, g_t, g_a):  # fmt: skip  # pragma: no cover
+    """Wall contact at every contact node: normal force less the static one, friction held to
+    its stick limit, its torque and axial drag; the contact statistics. Returns the node of a
+    non-finite force, or −1."""
+    nodes, clear, kc, damp, cmass, mu, radius = (
+        wall[0], wall[1], wall[2], wall[3], wall[4], wall[5], wall[6],
+    )  # fmt: skip
+    p0y, p0z, f0y, f0z, claw, v_eps = wall[7], wall[8], wall[9], wall[10], wall[11], wall[12]
+    minv_l, minv_t = guard[0], guard[1]
+    in_contact, contact_steps, contact_max, impacts, max_pen = (
+        stats[0], stats[1], stats[2], stats[3], stats[4],
+    )  # fmt: skip
+    friction_stats = stats[6]  # [contact evaluations with friction, those at the stick limit]
+    for c in range(nodes.shape[0]):
+        node = nodes[c]
+        jy = pos_l[4 * node]
+        jz = pos_l[4 * node + 2]
+        uy = x_l[jy] if jy >= 0 else 0.0
+        uz = x_l[jz] if jz >= 0 else 0.0
+        vy = ve_l[jy] if jy >= 0 else 0.0
+        vz = ve_l[jz] if jz >= 0 else 0.0
+        ja = pos_a[node]
+        vx = hook_speed + (ve_a[ja] if ja >= 0 else 0.0)
+        w_node = w_ref + theta_v[node]
+        fy, fz, fx, mx, fnorm, pen = wall_force(
+            p0y[c] + uy, p0z[c] + uz, vy, vz, vx, w_node, clear[c], kc[c], damp[c], cmass[c],
+            mu[c], radius[c], v_eps, claw,
+        )  # fmt: skip
+        if not math.isfinite(fy + fz + fx + mx):
+            return node
+        if fnorm > 0.0 and mu[c] > 0.0:
+            # the stick limit: friction may stop the slip within a step, not reverse it
+            ft = mx / radius[c] if radius[c] > 0.0 else 0.0
+            r_now = math.sqrt((p0y[c] + uy) ** 2 + (p0z[c] + uz) ** 2)
+            ny = (p0y[c] + uy) / r_now if r_now > 0.0 else 1.0
+            nz = (p0z[c] + uz) / r_now if r_now > 0.0 else 0.0
+            slip = -vy * nz + vz * ny + radius[c] * w_node
+            bound = abs(slip) / (dt * (minv_l[c] + radius[c] ** 2 * minv_t[c]))
+            friction_stats[0] += 1
+            if abs(ft) > bound:
+                scale = bound / abs(ft)
+                fy += (scale - 1.0) * ft * (-nz)
+                fz += (scale - 1.0) * ft * ny
+                mx *= scale
+                friction_stats[1] += 1
+            bound_x = abs(vx) * cmass[c] / dt
+            if abs(fx) > bound_x:
+                fx = math.copysign(bound_x, fx)
+        if jy >= 0:
+            g_l[jy] += fy - f0y[c]
+        if jz >= 0:
+            g_l[jz] += fz - f0z[c]
+        jt = pos_t[node]
+        if jt >= 0:
+            g_t[jt] += mx
+        if ja >= 0:
+            g_a[ja] += fx
+        if pen > max_pen[c]:
+            max_pen[c] = pen
+        if n >= summary_step and fnorm > 0.0:
+            contact_steps[c] += 1
+            if fnorm > contact_max[c]:
+                contact_max[c] = fnorm
+            if in_contact[c] == 0:
+                impacts[c] += 1
+        in_contact[c] = 1 if fnorm > 0.0 else 0
+    return -1
+
+
+@njit(cache=True)
+def pin_torques(w_ref, theta_v, pos_t, wall, pin_minv, dt, g_t):  # pragma: no cover - compiled
+    """Friction torque of the full-gauge stabilizers at their static reaction (N·m), held to the
+    stick limit like the wall's."""
+    pin_nodes, pin_force, pin_mu, pin_radius, v_eps = (
+        wall[14],
+        wall[15],
+        wall[16],
+        wall[17],
+        wall[12],
+    )
+    for c in range(pin_nodes.shape[0]):
+        jt = pos_t[pin_nodes[c]]
+        if jt < 0 or pin_force[c] == 0.0:
+            continue
+        spin = w_ref + theta_v[pin_nodes[c]]
+        slip = pin_radius[c] * spin
+        torque = (
+            pin_radius[c] * pin_mu[c] * pin_force[c] * slip / math.sqrt(slip * slip + v_eps * v_eps)
+        )
+        bound = abs(spin) / (dt * pin_minv[c])
+        if abs(torque) > bound:
+            torque = math.copysign(bound, torque)
+        g_t[jt] -= torque
+
+
+@njit(cache=True)
+def axial_lateral_terms(
+    x_a, x_l, ve_l, theta_v, pos_a, pos_l, elem, w_ref, g_l
+):  # pragma: no cover
+    """The dynamic axial force's geometric stiffness −ΔN_e K_G,e(1 N) u_e (ΔN_e from the axial
+    strain of the step) and the gyroscopic term at each element's actual speed less the
+    factorised one, −(Ω_e − Ω_f) G₁,e u̇_e, on the lateral loads (N)."""
+    kax, kg, pm, parametric, gyro, omega_f = elem[0], elem[1], elem[2], elem[3], elem[4], elem[5]
+    ne = kax.shape[0]
+    for e in range(ne):
+        dn = 0.0
+        if parametric:
+            ja0, ja1 = pos_a[e], pos_a[e + 1]
+            u0 = x_a[ja0] if ja0 >= 0 else 0.0
+            u1 = x_a[ja1] if ja1 >= 0 else 0.0
+            dn = kax[e] * (u1 - u0)
+        spin = w_ref - omega_f
+        if gyro:
+            spin += 0.5 * (theta_v[e] + theta_v[e + 1])
+        for plane in range(2):
+            other = 2 - 2 * plane
+            sign = -1.0 if plane == 0 else 1.0
+            for r in range(4):
+                row = pos_l[4 * (e + r // 2) + 2 * plane + r % 2]
+                if row < 0:
+                    continue
+                s = 0.0
+                for col in range(4):
+                    dof = 4 * (e + col // 2) + col % 2
+                    jc = pos_l[dof + 2 * plane]
+                    if jc >= 0 and dn != 0.0:
+                        s -= dn * kg[e, r, col] * x_l[jc]
+                    jo = pos_l[dof + other]
+                    if jo >= 0 and spin != 0.0:
+                        # v rows: −δΩ g u̇_w; w rows: +δΩ gᵀ u̇_v
+                        coef = pm[e, r, col] if plane == 0 else pm[e, col, r]
+                        s += sign * spin * coef * ve_l[jo]
+                g_l[row] += s
