@@ -334,11 +334,14 @@ def simulate_command(
         _run(lambda: result.write(out_file))
     if plot is not None:
         result.plot(plot)
+    stopped = getattr(result, "stopped", None)  # a coupled run that blew up: what was done
     if json_out:
         _emit_json(result.to_dict())
-        return
-    out.print(simulation_table(result))
-    out.print(f"time series written to {out_file}")
+    else:
+        out.print(simulation_table(result))
+        out.print(f"time series written to {out_file}")
+    if stopped:
+        fail(stopped, code=1)
 
 
 @app.command("critical-speeds")

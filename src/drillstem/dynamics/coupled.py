@@ -58,12 +58,6 @@ def _check(case: Case) -> None:
                 f"simulation.{name}: the coupled run gets its bit excitation from the bit–rock "
                 "law (simulation.bit_rock); remove it"
             )
-    for i, depth in enumerate(sim.probes):
-        if depth > case.total_length + 1e-9:
-            raise CaseError(
-                f"simulation.probes[{i}]: {depth:g} m is below the bit "
-                f"({case.total_length:g} m); expected a depth along the string"
-            )
 
 
 def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool = True,

@@ -54,11 +54,13 @@ class CoupledResult(SimulationResult):
     stopped: str | None = None
 
     def to_dict(self) -> dict:
+        """The JSON of ``simulate --json``: the linear run's keys, then the coupled run's
+        (non-finite numbers, e.g. no contact limit without a wall, as null)."""
         out = super().to_dict()
         out["model"] = self.model
         out.update(self.run)
         out["stopped"] = self.stopped
-        return out
+        return _finite(out)
 
     def to_frame(self):
         frame = super().to_frame()
@@ -71,9 +73,17 @@ class CoupledResult(SimulationResult):
         return frame
 
     def plot(self, path=None):
+        """The time series at ``path`` and, where a probe has a wall, the orbit plots beside it
+        (``<name>_orbits<suffix>``)."""
+        from pathlib import Path
+
         from ..analysis.plots import plot_simulation
 
-        return plot_simulation(self, path=path)
+        figure = plot_simulation(self, path=path)
+        if path is not None and any(math.isfinite(p.clearance_m) for p in self.probes):
+            target = Path(path)
+            self.plot_orbits(target.with_name(f"{target.stem}_orbits{target.suffix}"))
+        return figure
 
     def plot_orbits(self, path=None):
         from .orbit_plots import plot_orbits
@@ -81,6 +91,17 @@ class CoupledResult(SimulationResult):
         return plot_orbits(
             [p for p in self.probes if math.isfinite(p.clearance_m) and p.clearance_m > 0], path
         )
+
+
+def _finite(value):
+    """``value`` with every non-finite float replaced by None (JSON has no inf or NaN)."""
+    if isinstance(value, dict):
+        return {k: _finite(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_finite(v) for v in value]
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
 
 
 def _contact_summary(steps, max_force, impacts, window) -> dict:
@@ -200,6 +221,8 @@ def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_
             "depth_of_cut_mean_m": float(bs[4] / counted),
             "torque_mean_nm": float(np.mean(bit[mask, 1])) if mask.any() else 0.0,
             "rate_of_penetration_m_h": float(hook_speed * 3600.0),
+            "wob_mean_n": float(np.mean(bit[mask, 0])) if mask.any() else 0.0,
+            "static_hook_load_n": blocks.static_hook_load,
         }
     elif case.simulation.torque_on_bit is not None:
         run["bit"] = {"torque_mean_nm": float(np.mean(bit[mask, 1])) if mask.any() else 0.0}

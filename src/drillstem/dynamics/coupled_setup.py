@@ -61,6 +61,7 @@ class Blocks:
     damp1: np.ndarray  # (C 1), N·s/m
     stiff1: np.ndarray  # (K 1), N/m
     top_element_stiffness: float  # torsional stiffness of the top element, N·m/rad
+    static_hook_load: float  # N, the top element's tension in the static state
 
 
 def _positions(size: int, cons: Constraints) -> np.ndarray:
@@ -107,8 +108,7 @@ def build_blocks(system, wall: Wall | None, rgd: bool) -> Blocks:
         fixed_a = [top]
         if hook is not None and hook.load is not None:
             fixed_a = []
-            static_hook_load = float(force.top[0])
-            top_load[top] = -(hook.load - static_hook_load)
+            top_load[top] = -(hook.load - float(force.top[0]))
         cons_a = nodal_constraints(n, fixed_a)
     else:
         cons_a = system.axial_constraints()
@@ -156,6 +156,7 @@ def build_blocks(system, wall: Wall | None, rgd: bool) -> Blocks:
         damp1=(ca @ ones)[free_a],
         stiff1=(ka @ ones)[free_a],
         top_element_stiffness=float(stiffness_top[0]),
+        static_hook_load=float(force.top[0]),
     )
 
 
