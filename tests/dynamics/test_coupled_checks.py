@@ -44,19 +44,35 @@ def kick(case: dict, speed: float) -> np.ndarray:
     return v
 
 
-def test_energy_is_conserved_over_ten_seconds_of_impacts():
-    """No damping, no friction, an elastic wall: the lateral energy (kinetic + strain + contact)
-    stays within 0.1 % over 10 s of impacts at ω_c Δt ≤ 0.05 (ω_c from the contact stiffness on
-    the consistent mass: the explicit part's own frequency)."""
+@pytest.mark.parametrize("law, stiffness", [("linear", 1e8), ("hertz", 1e10)])
+def test_energy_is_conserved_over_ten_seconds_of_impacts(law, stiffness):
+    """No damping, no friction, an elastic wall (k δ, or k δ^1.5 with energy 0.4 k δ^2.5): the
+    lateral energy (kinetic + strain + contact) stays within 0.1 % over 10 s of impacts at
+    ω_c Δt ≤ 0.05 (ω_c from the contact stiffness on the consistent mass: the explicit part's
+    own frequency; for Hertz at 1 % of the clearance)."""
     case = collar_span(duration=10.0)
+    case["wellbore"]["contact"].update(law=law, stiffness=stiffness)
     result = coupled_run(case, lateral_velocity=kick(case, 1.0), record_energy=True)
     assert result.stopped is None
-    omega_c = 2.0 / result.run["time_step_limits_s"]["contact"]
+    omega_c = result.run["contact_frequency_rad_s"]
     assert omega_c * result.dt_s <= 0.05
     energy = np.asarray(result.run["lateral_energy_j"])
     assert result.run["contact"]["impacts"] >= 20  # it does hit the wall, again and again
     drift = np.max(np.abs(energy - energy[0])) / energy[0]
     assert drift < 1e-3, drift
+
+
+def test_energy_at_the_auto_resolution():
+    """At the auto step's contact resolution (ω_c Δt = 0.1, about 30 steps a contact) the same
+    run keeps its energy within 0.5 % (0.28 % measured; docs/model.md)."""
+    probe = coupled_run(collar_span(duration=0.01))
+    omega_c = probe.run["contact_frequency_rad_s"]
+    case = collar_span(duration=10.0, dt=0.1 / omega_c)
+    result = coupled_run(case, lateral_velocity=kick(case, 1.0), record_energy=True)
+    energy = np.asarray(result.run["lateral_energy_j"])
+    assert np.max(np.abs(energy - energy[0])) / energy[0] < 5e-3
+    auto = coupled_run(collar_span(duration=0.01, dt="auto"))
+    assert auto.dt_s == pytest.approx(0.1 / omega_c, rel=1e-12)
 
 
 def _impact(zeta: float, clamped: bool, steps_per_period: int = 2000) -> float:

@@ -27,7 +27,7 @@ from .bit_rock import depth_of_cut, rgd_parameters
 from .coupled_kernel import NON_FINITE, run_steps, unbalance_load
 from .coupled_results import assemble_result
 from .coupled_setup import (
-    AUTO_FRACTION,
+    auto_time_step,
     build_blocks,
     initial_law,
     newmark_step,
@@ -83,10 +83,8 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     rgd_params = rgd_parameters(case) if rgd else None
     # the time step
     limits = time_step_limits(blocks, wall)
-    limit = limits["contact_s"]
     if sim.dt == "auto":
-        dt = AUTO_FRACTION * limit if math.isfinite(limit) else 1e-3
-        dt = min(dt, sim.output_interval)
+        dt = auto_time_step(limits, sim.output_interval)
     else:
         dt = float(sim.dt)
         if dt > limits["contact_s"]:

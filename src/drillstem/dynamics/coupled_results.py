@@ -183,6 +183,7 @@ def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_
         )
     run: dict = {"wall_time_s": float(wall_time), "simulated_s": float(done * dt)}
     run["time_step_limits_s"] = {"contact": limits["contact_s"]}
+    run["contact_frequency_rad_s"] = limits["omega_c"]
     evaluations, clamped = stats[6]
     run["friction_at_stick_limit_share"] = float(clamped / evaluations) if evaluations else 0.0
     if wall is not None and wall.size:

@@ -37,7 +37,10 @@ from .stepping import _coefficients
 
 __all__ = ["Blocks", "build_blocks", "torque_law", "time_step_limits"]
 
-AUTO_FRACTION = 0.5  # dt: auto is this fraction of the explicit part's limit
+AUTO_FRACTION = 0.5  # dt: auto is at most this fraction of the explicit part's limit
+#: and at most this over the contact frequency ω_c: 30 steps a contact, 0.3 % energy error over
+#: 10 s of impacts of a collar span (0.07 % at 0.05, 4 % at 0.4; tests/dynamics)
+AUTO_CONTACT_RESOLUTION = 0.1
 DENSE_INVERSE_LIMIT = 4000  # DOFs: up to this size M⁻¹ is formed to find the contact limit
 
 
@@ -231,8 +234,9 @@ def initial_law(kind, lp, st, sv, aux) -> float:
     return float(law_value(kind, lp, st, sv, 0.0, 0.0, 0.0, aux)[0])
 
 
-def contact_limit(blocks: Blocks, wall: Wall) -> tuple[float, np.ndarray, np.ndarray]:
-    """(Δt limit of the contact stiffness, (M⁻¹)_jj lateral and torsional per contact node)."""
+def contact_limit(blocks: Blocks, wall: Wall) -> tuple[float, float, np.ndarray, np.ndarray]:
+    """(Δt limit of the contact stiffness, its frequency ω_c (rad/s), (M⁻¹)_jj lateral and
+    torsional per contact node)."""
     Ml = blocks.lateral[1]
     Mt = blocks.torsion[1]
     nl = Ml.shape[0]
@@ -264,13 +268,22 @@ def contact_limit(blocks: Blocks, wall: Wall) -> tuple[float, np.ndarray, np.nda
         zeta = float(np.max(wall.damping))
     omega = math.sqrt(max(lam, 0.0))
     limit = 2.0 / omega * (math.sqrt(1 + zeta * zeta) - zeta) if omega > 0 else math.inf
-    return limit, diag_l, diag_t
+    return limit, omega, diag_l, diag_t
 
 
 def time_step_limits(blocks: Blocks, wall: Wall | None) -> dict:
     """Stability limit (s) of the explicit part: the contact stiffness on the consistent mass
     (the friction is held to its stick limit instead, :mod:`.coupled_kernel`)."""
     if wall is None or wall.size == 0:
-        return {"contact_s": math.inf, "minv": (np.zeros(0), np.zeros(0))}
-    limit, diag_l, diag_t = contact_limit(blocks, wall)
-    return {"contact_s": limit, "minv": (diag_l, diag_t)}
+        return {"contact_s": math.inf, "omega_c": 0.0, "minv": (np.zeros(0), np.zeros(0))}
+    limit, omega, diag_l, diag_t = contact_limit(blocks, wall)
+    return {"contact_s": limit, "omega_c": omega, "minv": (diag_l, diag_t)}
+
+
+def auto_time_step(limits: dict, output_interval: float) -> float:
+    """dt: auto (s): resolve the contact (ω_c Δt = 0.1), within half the stability limit and
+    the output interval; 1 ms without a wall."""
+    dt = min(output_interval, 1e-3 if limits["omega_c"] == 0 else math.inf)
+    if limits["omega_c"] > 0:
+        dt = min(dt, AUTO_CONTACT_RESOLUTION / limits["omega_c"])
+    return min(dt, AUTO_FRACTION * limits["contact_s"])
