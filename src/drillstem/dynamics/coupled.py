@@ -33,11 +33,10 @@ from .coupled_setup import (
     newmark_step,
     rock_start,
     time_step_limits,
-    torque_law,
 )
 from .coupled_wall import wall_and_system
 from .integrators import StabilityLimitError
-from .scalar_laws import NONE, RGD_AXIAL
+from .scalar_laws import NONE, RGD_AXIAL, torque_law
 
 __all__ = ["coupled_run"]
 

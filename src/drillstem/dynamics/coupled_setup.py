@@ -25,17 +25,10 @@ from ..fem.elements import series_stiffness
 from .band_kernels import band_factor, csr
 from .bit_rock import initial_profile, rgd_parameters, steady_depth_of_cut
 from .coupled_wall import Wall
-from .scalar_laws import (
-    CONSTANT,
-    NONE,
-    RGD_TORQUE,
-    SERIES,
-    VELOCITY_WEAKENING,
-    law_value,
-)
+from .scalar_laws import law_value
 from .stepping import _coefficients
 
-__all__ = ["Blocks", "build_blocks", "torque_law", "time_step_limits"]
+__all__ = ["Blocks", "build_blocks", "time_step_limits"]
 
 AUTO_FRACTION = 0.5  # dt: auto is at most this fraction of the explicit part's limit
 #: and at most this over the contact frequency ω_c: 30 steps a contact, 0.3 % energy error over
@@ -167,49 +160,6 @@ def newmark_step(K, M, D, dt: float, name: str):
     """(factor of A₂, CSR A₁, CSR A₀) of the Newmark two-step form."""
     A2, A1, A0, _ = _coefficients(M, D, K, dt, "newmark")
     return band_factor(A2, name), csr(A1), csr(A0)
-
-
-def torque_law(case: Case, bit_t: int, rgd_params: np.ndarray | None):
-    """(kind, parameters, series times, series values) of the torque law on the bit twist."""
-    sim = case.simulation
-    empty = np.zeros(1)
-    if rgd_params is not None:
-        if bit_t < 0:
-            raise CaseError(
-                "boundary.bit.torsion: the RGD law turns the bit; its twist must be free"
-            )
-        return RGD_TORQUE, rgd_params, empty, empty
-    tob = sim.torque_on_bit
-    if tob is None:
-        return NONE, empty, empty, empty
-    if bit_t < 0:
-        raise CaseError(
-            "simulation.torque_on_bit: the bit twist is fixed (boundary.bit.torsion); "
-            "a torque on a fixed DOF does nothing"
-        )
-    if tob.model == "constant":
-        if tob.value is None:
-            raise CaseError("simulation.torque_on_bit.value: a constant torque needs a value (N·m)")
-        return CONSTANT, np.array([tob.value]), empty, empty
-    if tob.model == "series":
-        from .simulation import _torque_series
-
-        times, torques = _torque_series(case)
-        return SERIES, empty, times, torques
-    radius = tob.bit_radius or (case.bit.diameter / 2 if case.bit.diameter else None)
-    if radius is None:
-        raise CaseError("simulation.torque_on_bit.bit_radius: give it or bit.diameter")
-    params = np.array(
-        [
-            case.operation.wob,
-            2 * radius / 3,
-            tob.static_friction,
-            tob.dynamic_friction,
-            tob.decay_rpm * RPM_TO_RAD_S,
-            tob.regularization_rpm * RPM_TO_RAD_S,
-        ]
-    )
-    return VELOCITY_WEAKENING, params, empty, empty
 
 
 def rock_start(case: Case, blocks: Blocks):

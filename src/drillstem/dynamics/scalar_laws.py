@@ -14,11 +14,16 @@ Kinds: 0 none, 1 constant torque, 2 velocity-weakening torque, 3 torque time ser
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 from numba import njit
 
+from ..case.errors import CaseError
+from ..case.model import Case
 from .bit_rock import rgd_axial, rgd_torque
+
+RPM_TO_RAD_S = math.pi / 30.0
 
 NONE, CONSTANT, VELOCITY_WEAKENING, SERIES, RGD_TORQUE, RGD_AXIAL = range(6)
 WOB_INDEX = 10  # in an RGD parameter vector: the static WOB (N) follows the law's ten numbers
@@ -94,3 +99,68 @@ def solve_law(kind, lp, st, sv, t, xa, cx, va, cv, guess, aux):  # pragma: no co
         step_old = dn - d
         d = dn
     return d
+
+
+def torque_law(case: Case, bit_t: int, rgd_params: np.ndarray | None):
+    """(kind, parameters, series times, series values) of the torque law on the bit twist."""
+    sim = case.simulation
+    empty = np.zeros(1)
+    if rgd_params is not None:
+        if bit_t < 0:
+            raise CaseError(
+                "boundary.bit.torsion: the RGD law turns the bit; its twist must be free"
+            )
+        return RGD_TORQUE, rgd_params, empty, empty
+    tob = sim.torque_on_bit
+    if tob is None:
+        return NONE, empty, empty, empty
+    if bit_t < 0:
+        raise CaseError(
+            "simulation.torque_on_bit: the bit twist is fixed (boundary.bit.torsion); "
+            "a torque on a fixed DOF does nothing"
+        )
+    if tob.model == "constant":
+        if tob.value is None:
+            raise CaseError("simulation.torque_on_bit.value: a constant torque needs a value (N·m)")
+        return CONSTANT, np.array([tob.value]), empty, empty
+    if tob.model == "series":
+        times, torques = _torque_series(case)
+        return SERIES, empty, times, torques
+    radius = tob.bit_radius or (case.bit.diameter / 2 if case.bit.diameter else None)
+    if radius is None:
+        raise CaseError("simulation.torque_on_bit.bit_radius: give it or bit.diameter")
+    params = np.array(
+        [
+            case.operation.wob,
+            2 * radius / 3,
+            tob.static_friction,
+            tob.dynamic_friction,
+            tob.decay_rpm * RPM_TO_RAD_S,
+            tob.regularization_rpm * RPM_TO_RAD_S,
+        ]
+    )
+    return VELOCITY_WEAKENING, params, empty, empty
+
+
+def _torque_series(case: Case) -> tuple[np.ndarray, np.ndarray]:
+    """(times s, torques N·m) of ``simulation.torque_on_bit.file``."""
+    tob = case.simulation.torque_on_bit
+    if tob.file is None:
+        raise CaseError(
+            "simulation.torque_on_bit.file: a series needs a CSV file (time_s, torque_nm)"
+        )
+    path = Path(tob.file)
+    if not path.is_absolute() and case.source_dir is not None:
+        path = case.source_dir / path
+    try:
+        data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    except (OSError, ValueError) as exc:
+        raise CaseError(
+            f"simulation.torque_on_bit.file: cannot read {str(path)!r} ({exc})"
+        ) from None
+    if data.shape[1] < 2 or np.any(np.diff(data[:, 0]) <= 0):
+        raise CaseError(
+            "simulation.torque_on_bit.file: expected two columns time_s, "
+            "torque_nm with increasing times"
+        )
+    return data[:, 0].copy(), data[:, 1].copy()

@@ -25,6 +25,7 @@ from ..case.loader import load_case
 from ..case.model import Case
 from .clearance import FULL_CHECK_LIMIT, clearance_warning, first_exceedance, node_clearance
 from .integrators import AUTO_FRACTION, KnownLoads, central_difference_limit, integrate
+from .scalar_laws import NONE, law_value, torque_law
 
 G0 = 9.80665  # m/s² per g
 #: severity thresholds of MODEL.md §12 (a value equal to a threshold is in the higher class)
@@ -171,63 +172,18 @@ def _speed_profile(rpm: float, spin_up: float):
 
 
 def _torque_law(case: Case, omega):
-    """The torque-on-bit law F(t, θ_bit, θ̇_bit) → (N·m, dF/dθ̇) and a description."""
-    sim = case.simulation
-    tob = sim.torque_on_bit
-    if tob is None:
+    """The torque-on-bit law F(t, θ_bit, θ̇_bit) → (N·m, dF/dθ̇), or None (:mod:`.scalar_laws`)."""
+    kind, params, times, torques = torque_law(case, 0, None)  # the bit twist is checked below
+    if kind == NONE:
         return None
-    if tob.model == "constant":
-        if tob.value is None:
-            raise CaseError("simulation.torque_on_bit.value: a constant torque needs a value (N·m)")
-        value = tob.value
-        return lambda t, x, v: (-value, 0.0)
-    if tob.model == "series":
-        times, torques = _torque_series(case)
-        return lambda t, x, v: (-float(np.interp(t, times, torques)), 0.0)
-    radius = tob.bit_radius or (case.bit.diameter / 2 if case.bit.diameter else None)
-    if radius is None:
-        raise CaseError("simulation.torque_on_bit.bit_radius: give it or bit.diameter")
-    wob = case.operation.wob
-    r_eff = 2 * radius / 3
-    mu_s, mu_d = tob.static_friction, tob.dynamic_friction
-    w_s = tob.decay_rpm * RPM_TO_RAD_S
-    w_e = tob.regularization_rpm * RPM_TO_RAD_S
+    aux = np.zeros(4)
 
     def law(t, x, v):
-        w = float(omega(t)) + v
-        decay = math.exp(-abs(w) / w_s)
-        mu = mu_d + (mu_s - mu_d) * decay
-        dmu = -(mu_s - mu_d) / w_s * math.copysign(1.0, w) * decay
-        th = math.tanh(w / w_e)
-        value = -wob * r_eff * mu * th
-        slope = -wob * r_eff * (dmu * th + mu * (1 - th * th) / w_e)
+        aux[0] = float(omega(t))
+        value, slope, _ = law_value(kind, params, times, torques, t, x, v, aux)
         return value, slope
 
     return law
-
-
-def _torque_series(case: Case) -> tuple[np.ndarray, np.ndarray]:
-    """(times s, torques N·m) of ``simulation.torque_on_bit.file``."""
-    tob = case.simulation.torque_on_bit
-    if tob.file is None:
-        raise CaseError(
-            "simulation.torque_on_bit.file: a series needs a CSV file (time_s, torque_nm)"
-        )
-    path = Path(tob.file)
-    if not path.is_absolute() and case.source_dir is not None:
-        path = case.source_dir / path
-    try:
-        data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-    except (OSError, ValueError) as exc:
-        raise CaseError(
-            f"simulation.torque_on_bit.file: cannot read {str(path)!r} ({exc})"
-        ) from None
-    if data.shape[1] < 2 or np.any(np.diff(data[:, 0]) <= 0):
-        raise CaseError(
-            "simulation.torque_on_bit.file: expected two columns time_s, "
-            "torque_nm with increasing times"
-        )
-    return data[:, 0].copy(), data[:, 1].copy()
 
 
 def _probe_nodes(system: StringSystem, depths: list[float]) -> list[int]:
