@@ -355,8 +355,13 @@ def simulation_table(result, units: OutputUnits | None = None) -> Table:
         "class",
     ):
         table.add_column(col, justify="right")
+    coupled = summary.get("model") == "coupled"
+    if coupled:  # the wall's columns
+        for col in ("whirl", "contact share", "shocks > 15 g"):
+            table.add_column(col, justify="right")
+        table.caption += "; whirl: direction (whirl / rotary frequency); coupled run"
     for p in summary["probes"]:
-        table.add_row(
+        cells = [
             _num(u, p["depth_m"], "length"),
             f"{p['lateral_rms_g']:.3f}",
             p["lateral_rms_class"],
@@ -366,7 +371,16 @@ def simulation_table(result, units: OutputUnits | None = None) -> Table:
             f"{p['rpm_max']:.1f}",
             f"{p['stick_slip']:.2f}",
             p["stick_slip_class"],
-        )
+        ]
+        if coupled:
+            whirl = p.get("whirl") or {}
+            ratio = whirl.get("ratio")
+            cells.append(
+                f"{whirl.get('direction', '—')}" + (f" ({ratio:+.2f})" if ratio is not None else "")
+            )
+            cells.append(f"{(p.get('contact') or {}).get('time_share', 0.0):.2f}")
+            cells.append(str((p.get("lateral_shocks") or {}).get("shocks_over_15g", 0)))
+        table.add_row(*cells)
     return table
 
 
