@@ -1,13 +1,20 @@
-"""Speed of the time integrators on C4 (MODEL.md §10), as ratios in one process.
+"""Speed of the time integrators on C4 and C5 Well A (MODEL.md §10), as ratios in one process.
 
 Simulated seconds per wall second for the C4 TVS run with Newmark (Δt = 1 ms), central
 difference (Δt = 0.9 of its limit) and Runge–Kutta (RK45 through solve_ivp) on the same blocks;
 target: at least 10 simulated seconds per wall second with Newmark at Δt = 1 ms.
 
+The coupled run (issue 12) of C5 Well A: the example file with ``simulation.model: coupled``, the
+RGD bit of ``COUPLED_BIT`` instead of the torque on bit, ``dt: auto``; its rate is simulated s per
+s of ``to_dict()["wall_time_s"]`` (the integration alone, compilation and set-up out); target: at
+least 2. Beside it the whole ``simulate`` call of the same run, and the linear run of the same
+file (Newmark, Δt = 1 ms, its velocity-weakening torque on bit), timed around ``simulate``.
+
 Each rate is the median of three runs of ``simulate`` on an already loaded case, after one short
 warm-up run; the first case load of a process (the unit registry) is timed and printed apart.
+One thread (``OPENBLAS_NUM_THREADS=1``; the compiled kernel is serial).
 
-Run: ``python benchmarks/dynamics.py``; exits 1 if the target is missed.
+Run: ``python benchmarks/dynamics.py``; exits 1 if a target is missed.
 """
 
 from __future__ import annotations
@@ -26,6 +33,17 @@ from drillstem.dynamics.simulation import simulate  # noqa: E402
 from drillstem.examples import example_path  # noqa: E402
 
 REPEATS = 3  # each rate is the median of this many runs
+#: the RGD bit of the coupled benchmark run (issue 12's example values)
+COUPLED_BIT = {
+    "model": "rgd",
+    "blades": 4,
+    "epsilon": 60e6,
+    "zeta": 0.6,
+    "sigma": 60e6,
+    "gamma": 1.0,
+    "mu": 0.6,
+    "contact_length": 1.2e-3,
+}
 
 
 def rate(data: dict, repeats: int = REPEATS) -> tuple[float, float, int]:
@@ -40,7 +58,63 @@ def rate(data: dict, repeats: int = REPEATS) -> tuple[float, float, int]:
     return data["simulation"]["duration"] / statistics.median(walls), result.dt_s, result.steps
 
 
+def coupled_rate(data: dict, repeats: int = REPEATS) -> tuple[float, float, float, int]:
+    """Simulated s per s of ``wall_time_s`` and per s of the whole ``simulate`` call (medians of
+    ``repeats`` runs of the loaded case), the step and the step count of a coupled run."""
+    case = load_case(data)
+    walls, totals = [], []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        result = simulate(case)
+        totals.append(time.perf_counter() - t0)
+        walls.append(result.to_dict()["wall_time_s"])
+    simulated = result.to_dict()["simulated_s"]
+    return (
+        simulated / statistics.median(walls),
+        simulated / statistics.median(totals),
+        result.dt_s,
+        result.steps,
+    )
+
+
+def well_a_coupled(duration: float) -> dict:
+    """C5 Well A as a coupled run with the RGD bit (the module docstring)."""
+    data = read_mapping(example_path("C5-A"))
+    sim = data["simulation"]
+    sim.pop("torque_on_bit")
+    sim.update(model="coupled", dt="auto", bit_rock=dict(COUPLED_BIT), duration=duration)
+    sim.update(spin_up=min(2.0, duration / 4), summary_start=duration / 2)
+    return data
+
+
 def main() -> int:
+    ok = c4_linear()
+    return 0 if c5_coupled() and ok else 1
+
+
+def c5_coupled() -> bool:
+    """The coupled run of C5 Well A beside the linear run of the same file; True if on target."""
+    warm = well_a_coupled(1.0)  # long enough that every probe turns forward in its window
+    simulate(load_case(warm))  # the kernel's compilation (or its cache load) out of the way
+    coupled, whole, dt, steps = coupled_rate(well_a_coupled(10.0))
+    linear = read_mapping(example_path("C5-A"))
+    linear["simulation"].update(duration=10.0, spin_up=2.0, summary_start=5.0)
+    linear_speed, linear_dt, linear_steps = rate(linear)
+    print("C5 Well A, 10 s (simulated s per wall s):")
+    print(f"  {'run':44s} {'rate':>7s}  {'dt, s':>9s} {'steps':>6s}  vs linear")
+    for label, speed, step, count in (
+        ("coupled, RGD bit, dt auto (wall_time_s)", coupled, dt, steps),
+        ("coupled, whole simulate() call", whole, dt, steps),
+        ("linear, Newmark dt 1 ms (simulate() call)", linear_speed, linear_dt, linear_steps),
+    ):
+        print(f"  {label:44s} {speed:7.2f}  {step:9.3g} {count:6d}  {speed / linear_speed:6.2f}x")
+    ok = coupled >= 2.0
+    print("target met" if ok else "TARGET MISSED (coupled Well A below 2 simulated s per s)")
+    return ok
+
+
+def c4_linear() -> bool:
+    """The linear C4 TVS run with the three integrators; True if Newmark is on target."""
     base = read_mapping(example_path("C4"))
     base["simulation"].update(duration=6.0, spin_up=1.0, summary_start=3.0)
     t0 = time.perf_counter()
@@ -62,15 +136,22 @@ def main() -> int:
             rows[label] = rate(data, repeats=1)
         else:
             rows[label] = rate(data)
+    for name in ("C4-no-tool", "C4-IVS", "C4-compliant-TVS"):  # the other C4 tools, Newmark
+        data = read_mapping(example_path(name))
+        data["simulation"].update(duration=6.0, spin_up=1.0, summary_start=3.0, dt=0.001)
+        rows[f"{name}: newmark, dt 1 ms"] = rate(data)
     newmark = rows["newmark, dt 1 ms"][0]
+    print("C4 linear runs, 6 s (simulated s per wall s; C4 = the TVS file):")
     for label, (speed, dt, steps) in rows.items():
         print(
-            f"{label:30s} {speed:7.2f} simulated s per wall s (dt {dt:.3g} s, {steps} steps); "
+            f"  {label:34s} {speed:7.2f} simulated s per wall s (dt {dt:.3g} s, {steps} steps); "
             f"{speed / newmark:.2f}x Newmark"
         )
-    ok = newmark >= 10.0
-    print("target met" if ok else "TARGET MISSED (Newmark at 1 ms below 10 simulated s per s)")
-    return 0 if ok else 1
+    ok = min(speed for label, (speed, _, _) in rows.items() if "newmark" in label) >= 10.0
+    print(
+        "target met" if ok else "TARGET MISSED (a Newmark run at 1 ms below 10 simulated s per s)"
+    )
+    return ok
 
 
 if __name__ == "__main__":
