@@ -1,0 +1,244 @@
+"""Tables of docs/validation.md, "Coupled runs (issue 12)": the C4 tools and the C5 wells as
+coupled time runs (``simulation.model: coupled``). Run from the repository root with
+``OPENBLAS_NUM_THREADS=1 python docs/scripts/coupled.py [orbit.png]``; prints Markdown (about a
+minute on two cores); with a path, also writes the orbit plot of Well B (RGD bit) there.
+
+Every run is the example file with ``model: coupled``, ``dt: auto``, 20 s, a 2 s spin-up, the
+summary over 10–20 s, a sensor at 0.08 m from the axis (inside the collar wall of every BHA here)
+and extra probes (the files' own, mid span and 5 m above the bit; the bit is added by the run).
+Two bit laws: the file's velocity-weakening torque on bit (the bit fixed axially, as in the linear
+runs) and the RGD law of ``RGD`` (a free bit, the hook at the steady rate of penetration of the
+static WOB). Nothing is tuned to the dissertation.
+"""
+
+from __future__ import annotations
+
+import copy
+import sys
+import time
+
+from drillstem.case import read_mapping
+from drillstem.dynamics.simulation import simulate
+from drillstem.examples import example_path
+
+#: the RGD bit of benchmarks/dynamics.py (issue 12's example values)
+RGD = {
+    "model": "rgd",
+    "blades": 4,
+    "epsilon": 60e6,
+    "zeta": 0.6,
+    "sigma": 60e6,
+    "gamma": 1.0,
+    "mu": 0.6,
+    "contact_length": 1.2e-3,
+}
+SENSOR_RADIUS = 0.08  # m
+DURATION, SPIN_UP, SUMMARY_START = 20.0, 2.0, 10.0  # s
+C4_RUNS = {
+    "no tool": "C4-no-tool",
+    "TVS 7200 kN·m/rad": "C4",
+    "TVS 5 kN·m/rad": "C4-compliant-TVS",
+    "IVS 1500 kg": "C4-IVS",
+}
+# 540 mid drill pipe, 1130 mid collar above the stabilizer, 1180 the stabilizer, 1230 mid span
+# stabilizer–bit, 1275 m 5 m above the bit
+C4_PROBES = [540.0, 1130.0, 1180.0, 1230.0, 1275.0]
+# mid drill pipe, the file's collar probe, 5 m above the bit
+C5_RUNS = {
+    "A (TVS)": ("C5-A", [540.0, 1200.0, 1290.0]),
+    "B (IVS)": ("C5-B", [675.0, 1490.0, 1625.0]),
+    "C 20 kN (none)": ("C5-C-20kN", [945.0, 1962.0, 2030.0]),
+}
+C5_INCLINED = {
+    "A 15°": ("C5-A-15deg", C5_RUNS["A (TVS)"][1]),
+    "B 15°": ("C5-B-15deg", C5_RUNS["B (IVS)"][1]),
+}
+LAWS = ("file", "rgd")
+
+
+def coupled_case(name: str, probes: list[float] | None, law: str, duration: float = DURATION):
+    data = copy.deepcopy(read_mapping(example_path(name)))
+    sim = data["simulation"]
+    sim.update(model="coupled", dt="auto", duration=duration, spin_up=SPIN_UP)
+    sim.update(summary_start=duration / 2, sensor={"radius": SENSOR_RADIUS})
+    if probes is not None:
+        sim["probes"] = list(probes)
+    if law == "rgd":
+        sim.pop("torque_on_bit", None)
+        sim["bit_rock"] = dict(RGD)
+    return data
+
+
+def run(data: dict):
+    start = time.perf_counter()
+    result = simulate(data)
+    return result, result.to_dict(), time.perf_counter() - start
+
+
+def line(cells) -> str:
+    return "| " + " | ".join(str(c) for c in cells) + " |"
+
+
+def whirl_cell(p: dict) -> str:
+    w = p.get("whirl") or {}
+    if w.get("ratio") is None:
+        return w.get("direction", "—")
+    return f"{w['direction']} {w['ratio']:+.2f} ({w['forward_share']:.3f})"
+
+
+def probe_cells(p: dict) -> list[str]:
+    s = p["lateral_shocks"]
+    sensor = p["sensor"]["radial"]
+    return [
+        f"{p['lateral_rms_g']:.4f} / {p['lateral_peak_g']:.4f}",
+        f"{s['shocks_over_15g']} / {s['shocks_over_35g']}",
+        f"{sensor['rms_g']:.3f} / {sensor['peak_g']:.3f}",
+        whirl_cell(p),
+        f"{p['contact']['time_share']:.3f}",
+        f"{p['rpm_min']:.1f} / {p['rpm_max']:.1f}",
+    ]
+
+
+PROBE_HEAD = [
+    "lateral RMS / peak, g",
+    "shocks > 15 g / > 35 g",
+    "sensor radial RMS / peak, g",
+    "whirl (ratio, forward share)",
+    "contact share",
+    "rpm min / max",
+]
+
+
+def orbit_cell(result) -> str:
+    """The largest distance from the hole axis over the probes in the window, and the smallest
+    clearance of those probes, mm."""
+    mask = result.summary_mask
+    lateral = [p for p in result.probes if p.clearance_m > 0]
+    reach = max(float(p.lateral_m[mask].max()) for p in lateral)
+    return f"{1e3 * reach:.1f} / {1e3 * min(p.clearance_m for p in lateral):.1f}"
+
+
+def run_cells(result, o: dict) -> list[str]:
+    c, sev, bit = o["contact"], o["severity"], o.get("bit") or {}
+    wob = "—"
+    if "wob_min_n" in bit:
+        wob = f"{bit['wob_min_n'] / 1e3:.1f} / {bit['wob_max_n'] / 1e3:.1f}"
+    return [
+        orbit_cell(result),
+        f"{c['nodes_touching_share']:.3f}",
+        f"{c['max_force_n'] / 1e3:.2f}",
+        f"{sev['stick_slip']:.2f} {sev['stick_slip_class']}",
+        f"{sev['lateral_peak_class']} / {sev['lateral_rms_class']}",
+        wob,
+        f"{o['wall_time_s']:.2f}",
+    ]
+
+
+RUN_HEAD = [
+    "max orbit / clearance, mm",
+    "nodes touching",
+    "max wall force, kN",
+    "stick-slip (bit)",
+    "lateral class peak / RMS",
+    "WOB min / max, kN",
+    "wall_time_s",
+]
+
+
+def c4_tables() -> dict:
+    print("\n### C4 tools, coupled (WOB 90 kN, 100 rpm)\n")
+    results = {}
+    print(line(["bit law", "tool", "probe, m", *PROBE_HEAD]))
+    print(line(["---"] * (3 + len(PROBE_HEAD))))
+    for law in LAWS:
+        for label, name in C4_RUNS.items():
+            result, o, _ = run(coupled_case(name, C4_PROBES, law))
+            results[law, label] = (result, o)
+            for p in o["probes"]:
+                print(line([law, label, f"{p['depth_m']:g}", *probe_cells(p)]))
+    print()
+    print(line(["bit law", "tool", *RUN_HEAD]))
+    print(line(["---"] * (2 + len(RUN_HEAD))))
+    for (law, label), (result, o) in results.items():
+        print(line([law, label, *run_cells(result, o)]))
+    print("\nIVS against no tool, 5 m above the bit (1275 m) and mid span (1230 m):\n")
+    print(line(["bit law", "probe, m", "RMS ratio", "peak ratio", "sensor radial peak ratio"]))
+    print(line(["---"] * 5))
+    for law in LAWS:
+        ivs = {p["depth_m"]: p for p in results[law, "IVS 1500 kg"][1]["probes"]}
+        none = {p["depth_m"]: p for p in results[law, "no tool"][1]["probes"]}
+        for depth in (1230.0, 1275.0):
+            a, b = ivs[depth], none[depth]
+            print(
+                line(
+                    [
+                        law,
+                        f"{depth:g}",
+                        f"{a['lateral_rms_g'] / b['lateral_rms_g']:.2f}",
+                        f"{a['lateral_peak_g'] / b['lateral_peak_g']:.2f}",
+                        f"{a['sensor']['radial']['peak_g'] / b['sensor']['radial']['peak_g']:.2f}",
+                    ]
+                )
+            )
+    return results
+
+
+def c5_tables() -> dict:
+    print("\n### C5 wells, coupled\n")
+    results = {}
+    print(line(["bit law", "well", "probe, m", *PROBE_HEAD]))
+    print(line(["---"] * (3 + len(PROBE_HEAD))))
+    for law in LAWS:
+        for label, (name, probes) in C5_RUNS.items():
+            result, o, _ = run(coupled_case(name, probes, law))
+            results[law, label] = (result, o)
+            for p in o["probes"]:
+                print(line([law, label, f"{p['depth_m']:g}", *probe_cells(p)]))
+    print()
+    print(line(["bit law", "well", *RUN_HEAD]))
+    print(line(["---"] * (2 + len(RUN_HEAD))))
+    for (law, label), (result, o) in results.items():
+        print(line([law, label, *run_cells(result, o)]))
+    print("\n15° variants (the BHA on the low side):\n")
+    print(line(["bit law", "well", "dt, s", "simulated, s", "stopped"]))
+    print(line(["---"] * 5))
+    for law in LAWS:
+        for label, (name, probes) in C5_INCLINED.items():
+            _, o, _ = run(coupled_case(name, probes, law))
+            print(line([law, label, f"{o['dt_s']:.4g}", f"{o['simulated_s']:.3f}", o["stopped"]]))
+    for dt in (2e-4, 1e-4, 5e-5):  # smaller fixed steps, the file's bit law
+        data = coupled_case(C5_INCLINED["A 15°"][0], C5_INCLINED["A 15°"][1], "file")
+        data["simulation"]["dt"] = dt
+        _, o, _ = run(data)
+        print(line(["file", "A 15°", f"{o['dt_s']:.4g}", f"{o['simulated_s']:.3f}", o["stopped"]]))
+    return results
+
+
+def settling() -> None:
+    """The 10–20 s window against 30–40 s of a 40 s run (C4 no tool and IVS, RGD)."""
+    print("\n### Settling: 20 s against 40 s (RGD bit, 5 m above the bit)\n")
+    print(line(["tool", "window, s", "lateral RMS / peak, g", "whirl", "stick-slip (bit)"]))
+    print(line(["---"] * 5))
+    for label in ("no tool", "IVS 1500 kg"):
+        for duration in (DURATION, 2 * DURATION):
+            _, o, _ = run(coupled_case(C4_RUNS[label], C4_PROBES, "rgd", duration))
+            p = {q["depth_m"]: q for q in o["probes"]}[1275.0]
+            window = f"{duration / 2:g}–{duration:g}"
+            cells = [f"{p['lateral_rms_g']:.4f} / {p['lateral_peak_g']:.4f}", whirl_cell(p)]
+            print(line([label, window, *cells, f"{o['severity']['stick_slip']:.2f}"]))
+
+
+def main() -> None:
+    start = time.perf_counter()
+    c4_tables()
+    c5 = c5_tables()
+    settling()
+    if len(sys.argv) > 1:
+        result, _ = c5["rgd", "B (IVS)"]
+        result.plot_orbits(sys.argv[1])
+        print(f"\norbit plot of Well B (RGD bit) written to {sys.argv[1]}")
+    print(f"\n(all runs: {time.perf_counter() - start:.0f} s)")
+
+
+if __name__ == "__main__":
+    main()
