@@ -24,7 +24,7 @@ from ..case.model import Case
 from ..fem.elements import series_stiffness
 from .band_kernels import band_factor, band_solve, csr
 from .bit_rock import depth_of_cut, rgd_parameters
-from .coupled_kernel import NON_FINITE, run_steps, unbalance_load
+from .coupled_kernel import AT_THE_WALL, NON_FINITE, run_steps, unbalance_load
 from .coupled_results import assemble_result
 from .coupled_setup import (
     auto_time_step,
@@ -292,6 +292,13 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
 
 def _stop_message(code, step, index, dt, mesh, wall, blocks) -> str:
     t = step * dt
+    if code == AT_THE_WALL:
+        return (
+            f"stopped at t = {t:.6g} s: the string went through the wall at md "
+            f"{mesh.x[index]:.1f} m (deeper than the clearance, or a force no longer finite); "
+            "the run blew up or the wall is too soft (use a smaller simulation.dt or a stiffer "
+            "wellbore.contact)"
+        )
     if code == NON_FINITE:
         where = "at the bit law" if index < 0 else "in the lateral state"
         if index >= 0:

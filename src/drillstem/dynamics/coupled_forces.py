@@ -44,8 +44,8 @@ def wall_forces(n, dt, w_ref, hook_speed, summary_step, x_l, ve_l, ve_a, theta_v
             p0y[c] + uy, p0z[c] + uz, vy, vz, vx, w_node, clear[c], kc[c], damp[c], cmass[c],
             mu[c], radius[c], v_eps, claw,
         )  # fmt: skip
-        if not math.isfinite(fy + fz + fx + mx):
-            return node
+        if not math.isfinite(fy + fz + fx + mx) or (clear[c] > 0.0 and pen > clear[c]):
+            return node  # blown up, or through the wall by more than the clearance itself
         if fnorm > 0.0 and mu[c] > 0.0:
             # the stick limit: friction may stop the slip within a step, not reverse it
             ft = mx / radius[c] if radius[c] > 0.0 else 0.0

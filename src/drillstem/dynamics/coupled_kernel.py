@@ -30,7 +30,7 @@ from .bit_rock import depth_of_cut, profile_advance, rgd_axial
 from .coupled_forces import axial_lateral_terms, pin_torques, wall_forces
 from .scalar_laws import RGD_AXIAL, RGD_TORQUE, law_value, solve_law
 
-OK, NON_FINITE = 0, 1
+OK, NON_FINITE, AT_THE_WALL = 0, 1, 2
 G0 = 9.80665
 
 
@@ -287,7 +287,7 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
                 pos_a, pos_t, wall, guard, stats, g_l, g_t, g_a,
             )  # fmt: skip
             if code >= 0:
-                status[0], status[1], status[2] = NON_FINITE, n, code
+                status[0], status[1], status[2] = AT_THE_WALL, n, code
                 return
             pin_torques(w_ref, theta_v, pos_t, wall, guard[2], dt, g_t)
         if parametric or gyro:

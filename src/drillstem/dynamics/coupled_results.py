@@ -158,8 +158,8 @@ def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_
                     "radial": lateral_shocks(sensed.radial_g),
                     "tangential": lateral_shocks(sensed.tangential_g),
                 }
-        if mask.sum() >= 8:
-            details["whirl"] = whirl(t[mask], y[mask], z[mask], rpm[mask, i] * math.pi / 30.0)
+        if mask.sum() >= 8:  # against the set speed (a node in stick-slip may turn backward)
+            details["whirl"] = whirl(t[mask], y[mask], z[mask], blocks.omega_f)
         c = contact_index.get(int(node))
         if c is not None:
             details["contact"] = _contact_summary(in_steps[c], max_force[c], impacts[c],
@@ -188,9 +188,11 @@ def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_
     run["friction_at_stick_limit_share"] = float(clamped / evaluations) if evaluations else 0.0
     if wall is not None and wall.size:
         worst = int(np.argmax(in_steps))
-        contact_run = _contact_summary(in_steps[worst], float(max_force.max()),
-                                       int(impacts.sum()), window_steps)  # fmt: skip
-        contact_run["time_share_depth_m"] = float(mesh.x[wall.nodes[worst]])
+        contact_run = _contact_summary(
+            in_steps[worst], float(max_force.max()), int(impacts.sum()), window_steps
+        )
+        touching = bool(in_steps[worst] > 0)
+        contact_run["time_share_depth_m"] = float(mesh.x[wall.nodes[worst]]) if touching else None
         contact_run["nodes_touching_share"] = float(np.mean(in_steps > 0))
         over = max_pen / np.maximum(wall.clearance, 1e-300)
         deepest = int(np.argmax(max_pen))

@@ -108,13 +108,18 @@ def flat_row(values: dict, summary: dict) -> dict:
     probes = summary.pop("probes", None) or []
     run = summary.pop("run", None)
     row = dict(values)
+    bit = {}
     if probes:
         bit = max(probes, key=lambda p: p.get("depth_m", -math.inf))
         row.update((k, v) for k, v in flatten(bit).items() if k not in values)
-    own = flatten(summary)
+    bit_keys = set(bit) if probes else set()
+    own_mapping = dict(summary)
     if isinstance(run, dict):
-        own.update(flatten(run))
-    for key, value in own.items():
+        own_mapping.update(run)
+    # a run block the bit probe also has (whirl, contact) is named run_… as a whole, so that
+    # its keys do not mix with the probe's
+    renamed = {(f"run_{k}" if k in bit_keys else k): v for k, v in own_mapping.items()}
+    for key, value in flatten(renamed).items():
         row[key if key not in row else f"run_{key}"] = value
     row["error"] = None
     return row
