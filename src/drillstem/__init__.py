@@ -15,6 +15,8 @@ if TYPE_CHECKING:  # imported on first use (``drillstem --help`` stays fast)
     from .case import Case, load_case
     from .study.sweep import critical_speeds
     from .study.vary import parameter_study
+    from .dynamics.coupled import coupled_run
+    from .dynamics.simulation import simulate
     from .well.api import broomstick, survey, torque_drag
 
 __version__ = "0.1.0"
@@ -31,6 +33,8 @@ _LAZY = {
     "broomstick": ".well.api",
     "survey": ".well.api",
     "torque_drag": ".well.api",
+    "simulate": ".dynamics.simulation",
+    "coupled_run": ".dynamics.coupled",
 }
 
 
@@ -50,10 +54,12 @@ __all__ = [
     "assemble",
     "broomstick",
     "campbell",
+    "coupled_run",
     "critical_speeds",
     "load_case",
     "modal",
     "parameter_study",
+    "simulate",
     "statics",
     "study",
     "survey",

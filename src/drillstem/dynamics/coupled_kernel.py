@@ -48,15 +48,7 @@ def _reference(t, omega_f, spin_up):  # pragma: no cover - compiled
 def unbalance_load(out, pos_l, unb, ang, w, wdot, theta, theta_v, theta_a):  # pragma: no cover
     """out = the unbalance loads (N) at reference angle ``ang``, speed ``w`` and acceleration
     ``wdot`` (rad, rad/s, rad/s²) with each node's twist, its rate and acceleration added."""
-    ub_e, ub_me, ub_ph, pattern, ub_n, ub_amp, ub_nph = (
-        unb[0],
-        unb[1],
-        unb[2],
-        unb[3],
-        unb[4],
-        unb[5],
-        unb[6],
-    )
+    ub_e, ub_me, ub_ph, pattern, ub_n, ub_amp, ub_nph = unb
     out[:] = 0.0
     for k in range(ub_e.shape[0]):
         e = ub_e[k]
@@ -147,83 +139,17 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
     stats,  # contact stats
     status,  # [code, step, index]
 ):  # pragma: no cover - compiled
-    B_t, p_t, q_t, A1_t, A0_t, x_t, xp_t, v_t, a_t, fp_t, fc_t, inertia, Mlu, Mp, Mq, C_t, K_t = (
-        tors[0],
-        tors[1],
-        tors[2],
-        tors[3],
-        tors[4],
-        tors[5],
-        tors[6],
-        tors[7],
-        tors[8],
-        tors[9],
-        tors[10],
-        tors[11],
-        tors[12],
-        tors[13],
-        tors[14],
-        tors[15],
-        tors[16],
-    )
-    z_t, j_t = tors[17], tors[18]
-    B_a, p_a, q_a, A1_a, A0_a, x_a, xp_a, v_a, fp_a, fc_a = (
-        axial[0],
-        axial[1],
-        axial[2],
-        axial[3],
-        axial[4],
-        axial[5],
-        axial[6],
-        axial[7],
-        axial[8],
-        axial[9],
-    )
-    mass1, damp1, stiff1, top_load, z_a, j_a = (
-        axial[10],
-        axial[11],
-        axial[12],
-        axial[13],
-        axial[14],
-        axial[15],
-    )
-    B_l, p_l, q_l, A1_l, A0_l, x_l, xp_l, v_l, fp_l, fc_l = (
-        lat[0],
-        lat[1],
-        lat[2],
-        lat[3],
-        lat[4],
-        lat[5],
-        lat[6],
-        lat[7],
-        lat[8],
-        lat[9],
-    )
-    M_l, K_l, kick, energy = lat[10], lat[11], lat[12], lat[13]
-    kind_t, lp_t, st, sv, kind_a, lp_a, F_t, F_a = (
-        laws[0],
-        laws[1],
-        laws[2],
-        laws[3],
-        laws[4],
-        laws[5],
-        laws[6],
-        laws[7],
-    )
+    (B_t, p_t, q_t, A1_t, A0_t, x_t, xp_t, v_t, a_t, fp_t, fc_t, inertia, Mlu, Mp, Mq, C_t, K_t,
+     z_t, j_t) = tors  # fmt: skip
+    (B_a, p_a, q_a, A1_a, A0_a, x_a, xp_a, v_a, fp_a, fc_a, mass1, damp1, stiff1, top_load, z_a,
+     j_a) = axial  # fmt: skip
+    (B_l, p_l, q_l, A1_l, A0_l, x_l, xp_l, v_l, fp_l, fc_l, M_l, K_l, kick, energy) = lat
+    kind_t, lp_t, st, sv, kind_a, lp_a, F_t, F_a = laws
     profile, pstate, dw = rock[0], rock[1], rock[2]
     contact_on = wall[13]
     parametric, gyro, omega_f = elem[3], elem[4], elem[5]
-    every, out_t, out_lat, out_rpm, out_tacc, out_ax, out_bit, probe_nodes = (
-        out[0],
-        out[1],
-        out[2],
-        out[3],
-        out[4],
-        out[5],
-        out[6],
-        out[7],
-    )
-    fine, fine_stride = out[8], out[9]
+    (every, out_t, out_lat, out_rpm, out_tacc, out_ax, out_bit, probe_nodes, fine,
+     fine_stride) = out  # fmt: skip
     bit_stats = stats[5]  # [W min, W max, steps W ≤ 0, steps, d sum]
 
     spin_up, hook_speed, hook_ramp, summary_step = ref[1], ref[2], ref[3], int(ref[4])
