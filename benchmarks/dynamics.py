@@ -77,9 +77,9 @@ def coupled_rate(data: dict, repeats: int = REPEATS) -> tuple[float, float, floa
     )
 
 
-def well_a_coupled(duration: float) -> dict:
+def well_a_coupled(duration: float, name: str = "C5-A") -> dict:
     """C5 Well A as a coupled run with the RGD bit (the module docstring)."""
-    data = read_mapping(example_path("C5-A"))
+    data = read_mapping(example_path(name))
     sim = data["simulation"]
     sim.pop("torque_on_bit")
     sim.update(model="coupled", dt="auto", bit_rock=dict(COUPLED_BIT), duration=duration)
@@ -97,18 +97,24 @@ def c5_coupled() -> bool:
     warm = well_a_coupled(1.0)  # long enough that every probe turns forward in its window
     simulate(load_case(warm))  # the kernel's compilation (or its cache load) out of the way
     coupled, whole, dt, steps = coupled_rate(well_a_coupled(10.0))
+    # the same well in a 15° hole: the string lies on the wall (contact every step)
+    inclined, inclined_whole, inclined_dt, inclined_steps = coupled_rate(
+        well_a_coupled(10.0, "C5-A-15deg")
+    )
     linear = read_mapping(example_path("C5-A"))
     linear["simulation"].update(duration=10.0, spin_up=2.0, summary_start=5.0)
     linear_speed, linear_dt, linear_steps = rate(linear)
     print("C5 Well A, 10 s (simulated s per wall s):")
-    print(f"  {'run':44s} {'rate':>7s}  {'dt, s':>9s} {'steps':>6s}  vs linear")
+    print(f"  {'run':46s} {'rate':>7s}  {'dt, s':>9s} {'steps':>6s}  vs linear")
     for label, speed, step, count in (
         ("coupled, RGD bit, dt auto (wall_time_s)", coupled, dt, steps),
         ("coupled, whole simulate() call", whole, dt, steps),
+        ("coupled, 15° hole, on the wall (wall_time_s)", inclined, inclined_dt, inclined_steps),
+        ("coupled, 15° hole, whole simulate() call", inclined_whole, inclined_dt, inclined_steps),
         ("linear, Newmark dt 1 ms (simulate() call)", linear_speed, linear_dt, linear_steps),
     ):
-        print(f"  {label:44s} {speed:7.2f}  {step:9.3g} {count:6d}  {speed / linear_speed:6.2f}x")
-    ok = coupled >= 2.0
+        print(f"  {label:46s} {speed:7.2f}  {step:9.3g} {count:6d}  {speed / linear_speed:6.2f}x")
+    ok = min(coupled, inclined) >= 2.0
     print("target met" if ok else "TARGET MISSED (coupled Well A below 2 simulated s per s)")
     return ok
 

@@ -76,33 +76,25 @@ def test_energy_at_the_auto_resolution():
 
 
 def _impact(zeta: float, clamped: bool, steps_per_period: int = 2000) -> float:
-    """Rebound/approach speed of one mass hitting the wall, integrated with the coupled run's
-    explicit treatment of the wall force (central difference of the force at x_n)."""
+    """Rebound/approach speed of one mass hitting the wall, integrated the way the coupled step
+    treats the wall: for a mass alone its Newmark two-step form is central difference,
+    m(x_{n+1} − 2x_n + x_{n−1})/Δt² = F(x_n, (x_n − x_{n−1})/Δt)."""
     k, m = 1.0e8, 100.0
     c = 2.0 * zeta * math.sqrt(k * m)
     omega = math.sqrt(k / m)
     dt = 2 * math.pi / omega / steps_per_period
     v_in = 1.0
-    x, v = 0.0, v_in  # at the wall (clearance 0.01 m measured from x = 0.01)
-    y0 = 0.01
+    y0 = 0.01  # the clearance; the mass starts at the wall moving in at v_in
+    x_old, x = -v_in * dt, 0.0
     for _ in range(10 * steps_per_period):
+        v = (x - x_old) / dt
         if clamped:
-            fy = wall_force(y0 + x, 0.0, v, 0.0, 0.0, 0.0, y0, k, c, m, 0.0, 0.1, 1.0, LINEAR)[0]
+            f = wall_force(y0 + x, 0.0, v, 0.0, 0.0, 0.0, y0, k, c, m, 0.0, 0.1, 1.0, LINEAR)[0]
         else:  # a dashpot that may pull: the same law without the clamp
-            delta = x
-            fy = -(k * delta + c * v) if delta > 0 else 0.0
-        a = fy / m
-        v_half = v + 0.5 * dt * a
-        x += dt * v_half
-        if clamped:
-            fy = wall_force(y0 + x, 0.0, v_half, 0.0, 0.0, 0.0, y0, k, c, m, 0.0, 0.1, 1.0, LINEAR)[
-                0
-            ]
-        else:
-            fy = -(k * x + c * v_half) if x > 0 else 0.0
-        v = v_half + 0.5 * dt * fy / m
-        if x < 0 and v < 0:
-            return -v / v_in
+            f = -(k * x + c * v) if x > 0 else 0.0
+        x_old, x = x, 2 * x - x_old + dt * dt * f / m
+        if x < 0 and x_old < 0 and x < x_old:  # out of contact, moving back
+            return (x_old - x) / dt / v_in
     raise AssertionError("no rebound")
 
 
@@ -111,7 +103,7 @@ def _impact(zeta: float, clamped: bool, steps_per_period: int = 2000) -> float:
 def test_rebound_speed_ratio(zeta, clamped):
     """Spring–dashpot impact: the rebound ratio is Schwager and Pöschel's clamped value, and
     exp(−ζπ/√(1−ζ²)) for a dashpot that may pull; 2000 steps per contact period leave an error of
-    order ζ ω Δt / 2 ≈ 5e-4 from the half-step velocity in the dashpot: tolerance 2e-3."""
+    order ζ ω Δt ≈ 1e-3 from the backward-difference velocity in the dashpot: tolerance 2e-3."""
     assert _impact(zeta, clamped) == pytest.approx(rebound_ratio(zeta, clamped), abs=2e-3)
 
 

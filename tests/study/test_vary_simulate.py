@@ -182,3 +182,27 @@ def test_two_dask_workers_one_killed_give_the_serial_rows(tmp_path, short_case, 
     assert marker.exists(), "no worker was killed"
     assert not again.interrupted
     assert _results(again) == _results(serial)
+
+
+def test_coupled_runs_on_a_dask_cluster_give_the_serial_rows():
+    """A WOB × rpm grid of coupled runs (C5 Well A, RGD bit, 1 s): the run's whole-string blocks
+    appear as columns (severity_…, bit_…, run_whirl_… beside the bit probe's whirl_…), and a real
+    two-worker LocalCluster gives the serial rows bit for bit (timings aside)."""
+    from drillstem.case import read_mapping
+    from drillstem.examples import example_path
+
+    data = read_mapping(example_path("c5_well_a_coupled.yaml"))
+    data["simulation"].update(duration=1.0, spin_up=0.3, summary_start=0.5)
+    varies = ["operation.wob=30000,50000", "operation.rpm=90,150"]
+    serial_rows = simulation_study(data, varies).rows
+    row = serial_rows[0]
+    keys = ("severity_stick_slip_class", "severity_lateral_peak_class", "bit_bounce_share",
+            "bit_wob_max_n", "run_whirl_direction", "whirl_direction", "wall_time_s")  # fmt: skip
+    for key in keys:
+        assert key in row, key
+    dask_rows = simulation_study(data, varies, workers=2).rows  # a local cluster, 2 processes
+
+    def untimed(rows):
+        return [{k: v for k, v in r.items() if not k.endswith(TIMING_SUFFIX)} for r in rows]
+
+    assert untimed(dask_rows) == untimed(serial_rows)
