@@ -13,10 +13,10 @@ if TYPE_CHECKING:  # imported on first use (``drillstem --help`` stays fast)
     from . import study  # the subpackage; calling it is the deprecated alias of parameter_study
     from .analysis import assemble, campbell, modal, statics
     from .case import Case, load_case
-    from .study.sweep import critical_speeds
-    from .study.vary import parameter_study
     from .dynamics.coupled import coupled_run
     from .dynamics.simulation import simulate
+    from .study.sweep import critical_speeds
+    from .study.vary import parameter_study
     from .well.api import broomstick, survey, torque_drag
 
 __version__ = "0.1.0"

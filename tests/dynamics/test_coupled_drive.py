@@ -96,3 +96,15 @@ def test_rgd_refuses_a_wob_below_the_wear_flat_force(well_a):
     data["operation"]["wob"] = 5000.0
     with pytest.raises(CaseError, match="operation.wob: 5000 N does not exceed"):
         simulate(data)
+
+
+def test_bit_bounce_without_a_prescribed_excitation(well_a):
+    """At 60 rpm and 60 kN the RGD bit sticks, the hook loads it, it breaks loose and leaves the
+    rock: the WOB drops to 0 for part of the time (bounce), with no axial excitation given."""
+    data = copy.deepcopy(well_a)
+    data["operation"].update(rpm=60.0, wob=60e3)
+    result = simulate(data)
+    bit = result.to_dict()["bit"]
+    assert bit["bounce_share"] > 0.1
+    assert bit["wob_min_n"] == 0.0
+    assert any("the WOB reached" in w for w in result.warnings)

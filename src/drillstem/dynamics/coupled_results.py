@@ -227,6 +227,14 @@ def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_
             "wob_mean_n": float(np.mean(bit[mask, 0])) if mask.any() else 0.0,
             "static_hook_load_n": blocks.static_hook_load,
         }
+        wob = case.operation.wob
+        if bs[1] > 2.0 * wob:
+            held = "held at a speed" if hook_speed else "held at a load"
+            warnings.append(
+                f"the WOB reached {bs[1] / 1e3:.4g} kN against the static {wob / 1e3:.4g} kN (the "
+                f"hook {held} while the bit stuck): the run left the static state it is "
+                "linearised about; check the buckling WOB, or drive the hook by a load"
+            )
     elif case.simulation.torque_on_bit is not None:
         run["bit"] = {"torque_mean_nm": float(np.mean(bit[mask, 1])) if mask.any() else 0.0}
     run["surface_torque_nm"] = {

@@ -126,4 +126,32 @@ def simulation_section(outcome: Outcome, case: Case, u: Units) -> dict | None:
             for p in d["probes"]
         ],
     )
-    return section("simulation", "Time run", tables=[probes], figure=figure("simulate", s, case, u))
+    tables = [probes]
+    if d.get("model") == "coupled":
+        tables.append(_coupled_table(d, u))
+    return section("simulation", "Time run", tables=tables, figure=figure("simulate", s, case, u))
+
+
+def _coupled_table(d: dict, u: Units) -> dict:
+    """The coupled run's whole-string numbers: whirl, the wall, the bit, severity."""
+    rows = []
+    whirl = d.get("whirl") or {}
+    ratio = whirl.get("ratio")
+    rows.append(["whirl", f"{whirl.get('direction', '—')}"
+                 + (f", {ratio:+.2f} × rotary" if ratio is not None else "")])  # fmt: skip
+    contact = d.get("contact")
+    if contact:
+        rows.append(["wall contact", f"time share {contact['time_share']:.2f}, "
+                     f"max force {u.show('force', contact['max_force_n'], 1)}, "
+                     f"{contact['impacts']} impacts"])  # fmt: skip
+    bit = d.get("bit") or {}
+    if "wob_min_n" in bit:
+        rows.append(["bit", f"WOB {u.show('force', bit['wob_min_n'], 1)} – "
+                     f"{u.show('force', bit['wob_max_n'], 1)}, bounce share "
+                     f"{bit['bounce_share']:.2f}"])  # fmt: skip
+    severity = d.get("severity") or {}
+    rows.append(["severity", f"stick-slip {severity.get('stick_slip_class', '—')}, lateral peak "
+                 f"{severity.get('lateral_peak_class', '—')}, RMS "
+                 f"{severity.get('lateral_rms_class', '—')}"])  # fmt: skip
+    rows.append(["integration", f"{d['wall_time_s']:.3g} s for {d['simulated_s']:.3g} s"])
+    return table("Coupled run (the whole string)", ["quantity", "value"], rows)
