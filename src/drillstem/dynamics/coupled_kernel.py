@@ -105,6 +105,39 @@ def _lateral_energy(x, v, M, K, wall, pos_l, work):  # pragma: no cover - compil
 
 
 @njit(cache=True)
+def _law_history(rhs, j, F, first):  # pragma: no cover - compiled
+    """The bit law's known values on the right-hand side: ½F_n + ¼F_{n−1} (first step: ¼F_0)."""
+    if j >= 0:
+        rhs[j] += 0.25 * F[1] if first else 0.5 * F[1] + 0.25 * F[0]
+
+
+@njit(cache=True)
+def _solve_bit_law(kind, lp, st, sv, t1, dt, new, x, v, z, j, F, aux):  # pragma: no cover
+    """The law's newest value F_{n+1} (weight ¼ through z = A₂⁻¹e_j) added to ``new``; False if
+    it diverged."""
+    xj = new[j]
+    va = 2.0 * (xj - x[j]) / dt - v[j]
+    guess = 2.0 * F[1] - F[0]
+    value = solve_law(kind, lp, st, sv, t1, xj, 0.25 * z[j], va, 0.5 * z[j] / dt, guess, aux)
+    if not math.isfinite(value):
+        return False
+    for i in range(new.shape[0]):
+        new[i] += 0.25 * value * z[i]
+    F[0], F[1] = F[1], value
+    return True
+
+
+@njit(cache=True)
+def _advance(new, x, xp, v, dt):  # pragma: no cover - compiled
+    """x_{n+1} in, x_n to the history, Newmark's v_{n+1} = 2(x_{n+1} − x_n)/Δt − v_n."""
+    for i in range(new.shape[0]):
+        vn = 2.0 * (new[i] - x[i]) / dt - v[i]
+        xp[i] = x[i]
+        x[i] = new[i]
+        v[i] = vn
+
+
+@njit(cache=True)
 def _step_rhs(rhs, a1, a0, x, xp, f_next, f_cur, f_prev, g, first):  # pragma: no cover
     n = rhs.shape[0]
     if first:
@@ -222,33 +255,18 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
         for i in range(n_t):
             fn_t[i] = inertia[i] * wdot_ref1
         _step_rhs(rhs_t, A1_t, A0_t, x_t, xp_t, fn_t, fc_t, fp_t, g_t, first)
-        if j_t >= 0 and not first:
-            rhs_t[j_t] += 0.5 * F_t[1] + 0.25 * F_t[0]
-        if j_t >= 0 and first:
-            rhs_t[j_t] += 0.25 * F_t[1]
+        _law_history(rhs_t, j_t, F_t, first)
         band_solve(B_t, p_t, q_t, rhs_t, new_t)
         if j_t >= 0 and kind_t > 0:
-            xj = new_t[j_t]
-            va = 2.0 * (xj - x_t[j_t]) / dt - v_t[j_t]
             aux[0] = w_ref1
             aux[2] = dw[0]
             aux[3] = dw[1]
-            guess = 2.0 * F_t[1] - F_t[0]
-            value = solve_law(
-                kind_t, lp_t, st, sv, t1, xj, 0.25 * z_t[j_t], va, 0.5 * z_t[j_t] / dt, guess, aux
-            )
-            if not math.isfinite(value):
+            if not _solve_bit_law(
+                kind_t, lp_t, st, sv, t1, dt, new_t, x_t, v_t, z_t, j_t, F_t, aux
+            ):
                 status[0], status[1], status[2] = NON_FINITE, n, -1
                 return
-            for i in range(n_t):
-                new_t[i] += 0.25 * value * z_t[i]
-            F_t[0], F_t[1] = F_t[1], value
-            F_t[2] = value
-        for i in range(n_t):
-            vn = 2.0 * (new_t[i] - x_t[i]) / dt - v_t[i]
-            xp_t[i] = x_t[i]
-            x_t[i] = new_t[i]
-            v_t[i] = vn
+        _advance(new_t, x_t, xp_t, v_t, dt)
         # torsional accelerations from the equilibrium at n+1 (they drive the unbalance)
         for i in range(n_t):
             tmp_t[i] = fn_t[i] + g_t[i]
@@ -279,10 +297,7 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
             fn_a[i] = top_load[i] - hook_speed * (mass1[i] * wdot1 + damp1[i] * ramp1)
             fn_a[i] -= stiff1[i] * s_hook
         _step_rhs(rhs_a, A1_a, A0_a, x_a, xp_a, fn_a, fc_a, fp_a, g_a, first)
-        if j_a >= 0 and not first:
-            rhs_a[j_a] += 0.5 * F_a[1] + 0.25 * F_a[0]
-        if j_a >= 0 and first:
-            rhs_a[j_a] += 0.25 * F_a[1]
+        _law_history(rhs_a, j_a, F_a, first)
         band_solve(B_a, p_a, q_a, rhs_a, new_a)
         bit = n_nodes - 1
         phi0 = 0.0
@@ -295,26 +310,16 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
             phi1 = ang_ref1 + theta[bit]
             x_bit0 = dw[4]
             _, surface = depth_of_cut(profile, lp_a[1], phi1, 0.0, int(pstate[0]), pstate[1])
-            xj = new_a[j_a]
-            va = 2.0 * (xj - x_a[j_a]) / dt - v_a[j_a]
             aux[0] = s_hook
             aux[1] = hook_speed * ramp1
             aux[2] = surface
-            guess = 2.0 * F_a[1] - F_a[0]
-            value = solve_law(
-                kind_a, lp_a, st, sv, t1, xj, 0.25 * z_a[j_a], va, 0.5 * z_a[j_a] / dt, guess, aux
-            )
-            if not math.isfinite(value):
+            if not _solve_bit_law(
+                kind_a, lp_a, st, sv, t1, dt, new_a, x_a, v_a, z_a, j_a, F_a, aux
+            ):
                 status[0], status[1], status[2] = NON_FINITE, n, -2
                 return
-            for i in range(n_a):
-                new_a[i] += 0.25 * value * z_a[i]
-            F_a[0], F_a[1] = F_a[1], value
+        _advance(new_a, x_a, xp_a, v_a, dt)
         for i in range(n_a):
-            vn = 2.0 * (new_a[i] - x_a[i]) / dt - v_a[i]
-            xp_a[i] = x_a[i]
-            x_a[i] = new_a[i]
-            v_a[i] = vn
             fp_a[i] = fc_a[i]
             fc_a[i] = fn_a[i]
         if kind_a == RGD_AXIAL:
@@ -387,11 +392,8 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
                 if energy.shape[0] > 0:
                     energy[k] = _lateral_energy(x_l, v_l, M_l, K_l, wall, pos_l, rhs_l)
         # the lateral state moves on
+        _advance(new_l, x_l, xp_l, v_l, dt)
         for i in range(n_l):
-            vn = 2.0 * (new_l[i] - x_l[i]) / dt - v_l[i]
-            xp_l[i] = x_l[i]
-            x_l[i] = new_l[i]
-            v_l[i] = vn
             fp_l[i] = fc_l[i]
             fc_l[i] = fn_l[i]
         # torsion and axial samples at n+1 (their state is already there)
