@@ -4,11 +4,12 @@ Simulated seconds per wall second for the C4 TVS run with Newmark (Δt = 1 ms), 
 difference (Δt = 0.9 of its limit) and Runge–Kutta (RK45 through solve_ivp) on the same blocks;
 target: at least 10 simulated seconds per wall second with Newmark at Δt = 1 ms.
 
-The coupled run (issue 12) of C5 Well A: the example file with ``simulation.model: coupled``, the
-RGD bit of ``COUPLED_BIT`` instead of the torque on bit, ``dt: auto``; its rate is simulated s per
-s of ``to_dict()["wall_time_s"]`` (the integration alone, compilation and set-up out); target: at
-least 2. Beside it the whole ``simulate`` call of the same run, and the linear run of the same
-file (Newmark, Δt = 1 ms, its velocity-weakening torque on bit), timed around ``simulate``.
+The coupled run (issue 12) of C5 Well A: the example file with ``simulation.model: coupled``,
+the RGD bit of ``C5-A-coupled`` instead of the torque on bit, ``dt: auto``, in the vertical hole
+and in the 15° one (on the wall); its rate is simulated s per s of ``to_dict()["wall_time_s"]``
+(the integration alone, compilation and set-up out); target: at least 2. Beside it the whole
+``simulate`` call of the same run, and the linear run of the same file (Newmark, Δt = 1 ms, its
+velocity-weakening torque on bit), timed around ``simulate``.
 
 Each rate is the median of three runs of ``simulate`` on an already loaded case, after one short
 warm-up run; the first case load of a process (the unit registry) is timed and printed apart.
@@ -33,17 +34,8 @@ from drillstem.dynamics.simulation import simulate  # noqa: E402
 from drillstem.examples import example_path  # noqa: E402
 
 REPEATS = 3  # each rate is the median of this many runs
-#: the RGD bit of the coupled benchmark run (issue 12's example values)
-COUPLED_BIT = {
-    "model": "rgd",
-    "blades": 4,
-    "epsilon": 60e6,
-    "zeta": 0.6,
-    "sigma": 60e6,
-    "gamma": 1.0,
-    "mu": 0.6,
-    "contact_length": 1.2e-3,
-}
+#: the RGD bit of the coupled benchmark run: the bundled coupled example's
+COUPLED_BIT = read_mapping(example_path("C5-A-coupled"))["simulation"]["bit_rock"]
 
 
 def rate(data: dict, repeats: int = REPEATS) -> tuple[float, float, int]:
