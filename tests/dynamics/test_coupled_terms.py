@@ -1,0 +1,69 @@
+"""The coupled step's axial–lateral and gyroscopic terms against the assembled matrices."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from drillstem.analysis.system import full_system
+from drillstem.case import read_mapping
+from drillstem.case.loader import load_case
+from drillstem.dynamics.coupled_forces import axial_lateral_terms
+from drillstem.examples import example_path
+from drillstem.fem.elements import series_stiffness
+
+
+def _setup():
+    case = load_case(read_mapping(example_path("c5_well_a.yaml")))
+    system = full_system(case)
+    mesh, fe = system.mesh, system.fe
+    n = mesh.n_nodes
+    b = fe.bending
+    kax = np.asarray(series_stiffness(mesh.E * mesh.area / mesh.length, mesh.series_axial), float)
+    kg = np.ascontiguousarray(b.geometric_top + b.geometric_bottom)
+    pm = np.ascontiguousarray(b.polar_mass)
+    pos_all = np.arange(4 * n, dtype=np.int64)  # no DOF fixed: the matrices as assembled
+    pos_nodes = np.arange(n, dtype=np.int64)
+    return system, kax, kg, pm, pos_all, pos_nodes
+
+
+def test_parametric_term_is_minus_delta_n_times_the_geometric_stiffness():
+    """−ΔN_e K_G,e(1 N) u with ΔN_e = k_e (u_{e+1} − u_e): the same as fe.plane_geometric of the
+    element forces on both planes (to rounding)."""
+    system, kax, kg, pm, pos_l, pos_a = _setup()
+    n = system.mesh.n_nodes
+    rng = np.random.default_rng(1)
+    x_a = rng.standard_normal(n) * 1e-4
+    x_l = rng.standard_normal(4 * n) * 1e-3
+    g = np.zeros(4 * n)
+    elem = (kax, kg, pm, True, False, 0.0)
+    axial_lateral_terms(x_a, x_l, np.zeros(4 * n), np.zeros(n), pos_a, pos_l, elem, 0.0, g)
+    dn = kax * np.diff(x_a)
+    expected = -(system.fe.lateral(system.fe.plane_geometric(dn, dn)) @ x_l)
+    assert np.max(np.abs(g - expected)) <= 1e-12 * np.max(np.abs(expected))
+
+
+def test_gyroscopic_term_follows_each_element_speed():
+    """−(Ω_e − Ω_f) G₁,e u̇: with every node turning δΩ faster than the factorised speed it is
+    −δΩ G₁ u̇ of the assembled gyroscopic matrix; with speeds varying along the string, the sum of
+    the elements' own."""
+    system, kax, kg, pm, pos_l, pos_a = _setup()
+    n = system.mesh.n_nodes
+    rng = np.random.default_rng(2)
+    v_l = rng.standard_normal(4 * n)
+    G1 = system.fe.lateral_gyroscopic()
+    elem = (kax, kg, pm, False, True, 15.0)
+    g = np.zeros(4 * n)
+    theta_v = np.full(n, 3.0)  # every node 3 rad/s above the reference speed 15 rad/s
+    axial_lateral_terms(np.zeros(n), np.zeros(4 * n), v_l, theta_v, pos_a, pos_l, elem, 15.0, g)
+    expected = -3.0 * (G1 @ v_l)
+    assert np.max(np.abs(g - expected)) <= 1e-12 * np.max(np.abs(expected))
+    # varying speeds: element by element
+    theta_v = rng.standard_normal(n)
+    g = np.zeros(4 * n)
+    axial_lateral_terms(np.zeros(n), np.zeros(4 * n), v_l, theta_v, pos_a, pos_l, elem, 15.0, g)
+    spin = 0.5 * (theta_v[:-1] + theta_v[1:])
+    pv, pw = system.fe._plane_to_lateral
+    per_element = system.fe.plane(system.fe.bending.polar_mass * spin[:, None, None])
+    G_varying = pv @ per_element @ pw.T - pw @ per_element.T @ pv.T
+    expected = -(G_varying @ v_l)
+    assert np.max(np.abs(g - expected)) <= 1e-12 * np.max(np.abs(expected))
