@@ -53,11 +53,15 @@ def test_coupled_json_csv_and_plots(tmp_path):
     assert probe["whirl"]["direction"] in {"forward", "backward", "mixed", "none"}
     frame = pd.read_csv(out)
     for column in ("y_m_1200m", "z_m_1200m", "lateral_m_1200m", "bit_wob_n", "bit_torque_nm",
-                   "surface_torque_nm", "depth_of_cut_m"):  # fmt: skip
+                   "surface_torque_nm", "depth_of_cut_m", "sensor_radial_g_1200m",
+                   "sensor_tangential_g_1200m"):  # fmt: skip
         assert column in frame.columns
     # lateral_m is the distance from the hole axis: √(y² + z²)
     assert np.allclose(frame["lateral_m_1200m"], np.hypot(frame["y_m_1200m"], frame["z_m_1200m"]))
     assert plot.exists() and (tmp_path / "run_orbits.png").exists()
+    # the sensor's radial channel carries the centripetal −r ψ̇² (lateral motion here ≈ 0.1 g)
+    centripetal = -0.05 * (frame["rpm_1200m"] * np.pi / 30) ** 2 / 9.80665
+    assert np.mean(np.abs(frame["sensor_radial_g_1200m"] - centripetal)) < 0.1
 
 
 @pytest.mark.parametrize(

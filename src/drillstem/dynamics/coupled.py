@@ -244,7 +244,7 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     out = (
         every,
         np.zeros(samples),
-        np.zeros((samples, n_p, 4)),
+        np.zeros((samples, n_p, 5)),  # y, z, ÿ, z̈, the node's angle ψ
         np.full((samples, n_p), w0 * 30.0 / math.pi),
         np.zeros((samples, n_p)),
         np.zeros((samples, n_p)),

@@ -379,6 +379,7 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
                     out_lat[k, pi, 1] = x_l[jz] if jz >= 0 else 0.0
                     out_lat[k, pi, 2] = ay
                     out_lat[k, pi, 3] = az
+                    out_lat[k, pi, 4] = ang_n + theta0[node]
                     ja = pos_a[node]
                     out_ax[k, pi] = xp_a[ja] if ja >= 0 else 0.0
                 if stride_hit and kf < fine.shape[0]:

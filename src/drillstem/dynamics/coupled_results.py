@@ -37,6 +37,7 @@ class CoupledProbe(ProbeSeries):
     z_m: np.ndarray = field(default_factory=lambda: np.zeros(0))
     clearance_m: float = math.nan
     details: dict = field(default_factory=dict)
+    sensor: dict = field(default_factory=dict)  # radial_g, tangential_g series (samples)
 
     def summary(self, mask: np.ndarray, surface_rpm: float) -> dict:
         out = super().summary(mask, surface_rpm)
@@ -68,6 +69,8 @@ class CoupledResult(SimulationResult):
             tag = f"{p.depth_m:g}m"
             frame[f"y_m_{tag}"] = p.y_m
             frame[f"z_m_{tag}"] = p.z_m
+            for name, values in p.sensor.items():
+                frame[f"sensor_{name}_{tag}"] = values
         for name, values in self.bit_series.items():
             frame[name] = values
         return frame
@@ -166,6 +169,13 @@ def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_
                                                   window_steps)  # fmt: skip
         else:
             details["contact"] = _contact_summary(0, 0.0, 0, window_steps)
+        sensor_series = {}
+        if sim.sensor is not None:  # the samples as the rotating sensor records them
+            sensed = sensor_acceleration(
+                lat[:, i, 2], lat[:, i, 3], lat[:, i, 4], rpm[:, i] * math.pi / 30.0,
+                tacc[:, i], sim.sensor.radius,
+            )  # fmt: skip
+            sensor_series = {"radial_g": sensed.radial_g, "tangential_g": sensed.tangential_g}
         probes.append(
             CoupledProbe(
                 float(depth),
@@ -179,6 +189,7 @@ def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_
                 z_m=z,
                 clearance_m=float(clearance_all[node]),
                 details=details,
+                sensor=sensor_series,
             )
         )
     run: dict = {"wall_time_s": float(wall_time), "simulated_s": float(done * dt)}
