@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -165,3 +166,34 @@ def test_rolling_backward_whirl():
     assert np.max(probe.lateral_m) <= hole - radius + contact["max_penetration_m"] + 1e-12
     assert 0 < contact["max_penetration_m"] <= 0.1 * (hole - radius)
     assert not any("entered the wall" in w for w in result.warnings)
+
+
+def test_a_second_process_loads_the_compiled_kernel_from_the_cache():
+    """numba's cache is on: a new process runs the step loop without compiling it again (the
+    dispatcher reports cache hits and no misses), and two runs are bit-identical."""
+    import subprocess
+    import sys
+    import textwrap
+
+    here = str(Path(__file__).parent)
+    script = textwrap.dedent(
+        f"""
+        import numpy as np, sys
+        sys.path.insert(0, {here!r})
+        from test_coupled_checks import collar_span, kick
+        from drillstem.dynamics.coupled import coupled_run
+        from drillstem.dynamics.coupled_kernel import run_steps
+        case = collar_span(duration=0.02)
+        a = coupled_run(case, lateral_velocity=kick(case, 1.0))
+        b = coupled_run(case, lateral_velocity=kick(case, 1.0))
+        assert np.array_equal(a.probes[0].y_m, b.probes[0].y_m)
+        print(len(run_steps.stats.cache_hits), len(run_steps.stats.cache_misses))
+        """
+    )
+    outputs = []
+    for _ in range(2):  # the first may compile (a fresh install); the second must not
+        done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
+        assert done.returncode == 0, done.stderr
+        outputs.append(done.stdout.split()[-2:])
+    hits, misses = (int(v) for v in outputs[1])
+    assert hits >= 1 and misses == 0
