@@ -49,11 +49,26 @@ C5_RUNS = {
     "B (IVS)": ("C5-B", [675.0, 1490.0, 1625.0]),
     "C 20 kN (none)": ("C5-C-20kN", [945.0, 1962.0, 2030.0]),
 }
+# the 15° variants (no inclined Well C exists); Well B's also just below the IVS (1520 m) and
+# mid span IVS–upper stabilizer (1565 m)
 C5_INCLINED = {
     "A 15°": ("C5-A-15deg", C5_RUNS["A (TVS)"][1]),
-    "B 15°": ("C5-B-15deg", C5_RUNS["B (IVS)"][1]),
+    "B 15°": ("C5-B-15deg", [675.0, 1490.0, 1520.0, 1565.0, 1625.0]),
+    "B 15° no IVS": ("C5-B-15deg", [675.0, 1490.0, 1520.0, 1565.0, 1625.0]),
 }
 LAWS = ("file", "rgd")
+
+
+def without_ivs(data: dict) -> dict:
+    """The same file with each imbalance vibration sub replaced by a plain collar of its length
+    (the neighbouring collars' OD, ID and 1 mm eccentricity)."""
+    string = data["string"]
+    for index, component in enumerate(string):
+        if component["kind"] == "imbalance_vibration_sub":
+            collar = next(c for c in string if c["kind"] == "drill_collar")
+            string[index] = {**collar, "length": component["length"]}
+            string[index].pop("element_length", None)
+    return data
 
 
 def coupled_case(name: str, probes: list[float] | None, law: str, duration: float = DURATION):
@@ -199,18 +214,101 @@ def c5_tables() -> dict:
     print(line(["---"] * (2 + len(RUN_HEAD))))
     for (law, label), (result, o) in results.items():
         print(line([law, label, *run_cells(result, o)]))
-    print("\n15° variants (the BHA on the low side):\n")
-    print(line(["bit law", "well", "dt, s", "simulated, s", "stopped"]))
-    print(line(["---"] * 5))
+    return results
+
+
+INCLINED_PROBE_HEAD = [
+    "lateral RMS / peak, g",
+    "shocks > 15 g / > 35 g",
+    "sensor radial peak, g",
+    "whirl (ratio, forward share)",
+    "contact share",
+    "max force, kN",
+    "impacts",
+]
+
+
+def inclined_probe_cells(p: dict) -> list[str]:
+    s, c = p["lateral_shocks"], p["contact"]
+    return [
+        f"{p['lateral_rms_g']:.4f} / {p['lateral_peak_g']:.4f}",
+        f"{s['shocks_over_15g']} / {s['shocks_over_35g']}",
+        f"{p['sensor']['radial']['peak_g']:.3f}",
+        whirl_cell(p),
+        f"{c['time_share']:.3f}",
+        f"{c['max_force_n'] / 1e3:.2f}",
+        f"{c['impacts']}",
+    ]
+
+
+INCLINED_RUN_HEAD = [
+    "contact share (depth, m)",
+    "max wall force, kN (max penetration, mm)",
+    "impacts",
+    "nodes touching",
+    "stick-slip (bit)",
+    "lateral class peak / RMS (g)",
+    "WOB min / max, kN; bounce share",
+    "stopped",
+]
+
+
+def inclined_run_cells(o: dict) -> list[str]:
+    c, sev, bit = o["contact"], o["severity"], o.get("bit") or {}
+    depth = c.get("time_share_depth_m")
+    wob = "—"
+    if "wob_min_n" in bit:
+        wob = f"{bit['wob_min_n'] / 1e3:.1f} / {bit['wob_max_n'] / 1e3:.1f}; "
+        wob += f"{bit.get('bounce_share', 0.0):.3f}"
+    return [
+        f"{c['time_share']:.3f} ({depth:g})" if depth is not None else f"{c['time_share']:.3f}",
+        f"{c['max_force_n'] / 1e3:.2f} ({1e3 * c['max_penetration_m']:.3f})",
+        f"{c['impacts']}",
+        f"{c['nodes_touching_share']:.3f}",
+        f"{sev['stick_slip']:.2f} {sev['stick_slip_class']}",
+        f"{sev['lateral_peak_class']} / {sev['lateral_rms_class']} "
+        f"({sev['lateral_peak_g']:.3f} / {sev['lateral_rms_g']:.3f})",
+        wob,
+        str(o["stopped"]),
+    ]
+
+
+def inclined_tables() -> dict:
+    """The 15° variants of Wells A and B, and Well B at 15° with its IVS replaced by a collar."""
+    print("\n### C5 wells at 15°, coupled\n")
+    results = {}
+    print(line(["bit law", "well", "probe, m", *INCLINED_PROBE_HEAD]))
+    print(line(["---"] * (3 + len(INCLINED_PROBE_HEAD))))
     for law in LAWS:
         for label, (name, probes) in C5_INCLINED.items():
-            _, o, _ = run(coupled_case(name, probes, law))
-            print(line([law, label, f"{o['dt_s']:.4g}", f"{o['simulated_s']:.3f}", o["stopped"]]))
-    for dt in (2e-4, 1e-4, 5e-5):  # smaller fixed steps, the file's bit law
-        data = coupled_case(C5_INCLINED["A 15°"][0], C5_INCLINED["A 15°"][1], "file")
-        data["simulation"]["dt"] = dt
-        _, o, _ = run(data)
-        print(line(["file", "A 15°", f"{o['dt_s']:.4g}", f"{o['simulated_s']:.3f}", o["stopped"]]))
+            data = coupled_case(name, probes, law)
+            if label.endswith("no IVS"):
+                data = without_ivs(data)
+            result, o, _ = run(data)
+            results[law, label] = (result, o)
+            for p in o["probes"]:
+                print(line([law, label, f"{p['depth_m']:g}", *inclined_probe_cells(p)]))
+    print()
+    print(line(["bit law", "well", "dt, s", *INCLINED_RUN_HEAD]))
+    print(line(["---"] * (3 + len(INCLINED_RUN_HEAD))))
+    for (law, label), (_, o) in results.items():
+        print(line([law, label, f"{o['dt_s']:.4g}", *inclined_run_cells(o)]))
+    print("\nWell B at 15°, IVS against a plain collar in its place:\n")
+    head = ["bit law", "probe, m", "RMS ratio", "peak ratio", "sensor radial peak ratio"]
+    print(line([*head, "whirl with IVS", "whirl without"]))
+    print(line(["---"] * (len(head) + 2)))
+    for law in LAWS:
+        ivs = {p["depth_m"]: p for p in results[law, "B 15°"][1]["probes"]}
+        none = {p["depth_m"]: p for p in results[law, "B 15° no IVS"][1]["probes"]}
+        for depth in C5_INCLINED["B 15°"][1][1:]:
+            a, b = ivs[depth], none[depth]
+            radial = a["sensor"]["radial"]["peak_g"] / b["sensor"]["radial"]["peak_g"]
+            cells = [
+                f"{a['lateral_rms_g'] / b['lateral_rms_g']:.2f}",
+                f"{a['lateral_peak_g'] / b['lateral_peak_g']:.2f}",
+                f"{radial:.2f}",
+            ]
+            print(line([law, f"{depth:g}", *cells, whirl_cell(a), whirl_cell(b)]))
     return results
 
 
@@ -232,6 +330,7 @@ def main() -> None:
     start = time.perf_counter()
     c4_tables()
     c5 = c5_tables()
+    inclined_tables()
     settling()
     if len(sys.argv) > 1:
         result, _ = c5["rgd", "B (IVS)"]
