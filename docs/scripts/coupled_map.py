@@ -1,0 +1,95 @@
+"""The WOB × rpm maps of docs/validation.md, "Coupled runs (issue 12)": `drillstem study --simulate`
+over operation.wob and operation.rpm for C5 Well A as a coupled run (RGD bit), vertical
+(``c5_well_a_coupled.yaml`` as it is) and in the 15° hole of ``c5_well_a_15deg.yaml`` (the same
+file with that survey, written to a temporary file: not an example). Each point is a coupled run
+on a local Dask cluster of two workers. Run from the repository root with
+``OPENBLAS_NUM_THREADS=1 python docs/scripts/coupled_map.py`` (about 2 minutes on two cores);
+writes docs/figures/c5_well_a_coupled_map.png and c5_well_a_15deg_coupled_map.png and prints the
+Markdown tables.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+from drillstem.case import read_mapping
+from drillstem.examples import example_path
+
+VARY = ["--vary", "operation.wob=20:100:20 kN", "--vary", "operation.rpm=60:180:30"]
+FIGURES = Path("docs/figures")
+
+
+def inclined_case(directory: Path) -> Path:
+    """c5_well_a_coupled.yaml with the hole (survey) of c5_well_a_15deg.yaml."""
+    data = read_mapping(example_path("c5_well_a_coupled.yaml"))
+    data["wellbore"] = read_mapping(example_path("c5_well_a_15deg.yaml"))["wellbore"]
+    data["name"] = "C5 Well A, coupled run, 15° tangent"
+    path = directory / "c5_well_a_15deg_coupled.json"
+    path.write_text(json.dumps(data))
+    return path
+
+
+def study(case: Path, table: Path, figure: Path) -> list[dict]:
+    drillstem = Path(sys.executable).with_name("drillstem")  # the console script of this venv
+    command = [str(drillstem), "study", str(case), *VARY, "--simulate"]
+    command += ["--out", str(table), "--plot", str(figure), "--workers", "2"]
+    subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
+    with table.open() as handle:
+        return list(csv.DictReader(handle))
+
+
+def cell(row: dict) -> str:
+    if row.get("error"):
+        return f"error: {row['error']}"
+    ss = float(row["severity_stick_slip"])
+    impacts = int(row["run_contact_impacts"] or 0)
+    text = f"{ss:.2f} {row['severity_stick_slip_class']}; {row['severity_lateral_peak_class']}"
+    text += f"; {row['run_whirl_direction']}"
+    if row["run_whirl_ratio"]:
+        text += f" {float(row['run_whirl_ratio']):+.2f}"
+    if float(row["run_contact_time_share"] or 0) > 0:
+        text += f"; contact {float(row['run_contact_max_force_n']) / 1e3:.0f} kN, {impacts} imp."
+    if float(row["bit_bounce_share"] or 0) > 0:
+        text += f"; bounce {float(row['bit_bounce_share']):.3f}"
+    return text
+
+
+def markdown(title: str, rows: list[dict]) -> None:
+    wobs = sorted({float(r["operation.wob_n"]) for r in rows})
+    rpms = sorted({float(r["operation.rpm"]) for r in rows})
+    grid = {(float(r["operation.wob_n"]), float(r["operation.rpm"])): r for r in rows}
+    depth = rows[0]["run_whirl_depth_m"]
+    print(f"\n{title} (SS and class; lateral peak class; whirl and ratio at {depth} m)\n")
+    print("| WOB, kN | " + " | ".join(f"{rpm:g} rpm" for rpm in rpms) + " |")
+    print("|---" * (len(rpms) + 1) + "|")
+    for wob in wobs:
+        print(f"| {wob / 1e3:g} | " + " | ".join(cell(grid[wob, rpm]) for rpm in rpms) + " |")
+    peaks = [float(r["severity_lateral_peak_g"]) for r in rows if not r.get("error")]
+    print(f"\nlargest lateral peak over the probes and cells: {max(peaks):.3f} g")
+
+
+def main() -> None:
+    FIGURES.mkdir(exist_ok=True)
+    with tempfile.TemporaryDirectory() as temporary:
+        directory = Path(temporary)
+        vertical = study(
+            example_path("c5_well_a_coupled.yaml"),
+            directory / "map.csv",
+            FIGURES / "c5_well_a_coupled_map.png",
+        )
+        inclined = study(
+            inclined_case(directory),
+            directory / "map_15deg.csv",
+            FIGURES / "c5_well_a_15deg_coupled_map.png",
+        )
+    markdown("C5 Well A, coupled, vertical", vertical)
+    markdown("C5 Well A, coupled, 15°", inclined)
+
+
+if __name__ == "__main__":
+    main()
