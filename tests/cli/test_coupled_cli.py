@@ -49,7 +49,11 @@ def test_coupled_json_csv_and_plots(tmp_path):
     probe = summary["probes"][1]  # 1200 m, in the collars
     assert set(probe["lateral_shocks"]) >= {"peak_g", "rms_g", "shocks_over_15g",
                                             "shocks_over_35g"}  # fmt: skip
-    assert set(probe["sensor"]) == {"radius_m", "radial", "tangential"}
+    assert set(probe["sensor"]) == {"radius_m", "radial", "tangential", "lateral"}
+    # the run's classes are the sensor's (as the field classes were measured)
+    assert summary["severity"]["lateral_source"] == "sensor at 0.05 m"
+    sensed = max(p["sensor"]["lateral"]["peak_g"] for p in summary["probes"] if "sensor" in p)
+    assert summary["severity"]["lateral_peak_g"] == sensed
     assert probe["whirl"]["direction"] in {"forward", "backward", "mixed", "none"}
     frame = pd.read_csv(out)
     for column in ("y_m_1200m", "z_m_1200m", "lateral_m_1200m", "bit_wob_n", "bit_torque_nm",

@@ -28,7 +28,9 @@ ConnectTimeoutOpt = Annotated[
     float, typer.Option(help="Seconds to wait for the --scheduler (or a local cluster).")
 ]
 
-#: the columns of the printed table (those present; CSV and JSON have every column)
+#: the columns of the printed table (those present; CSV and JSON have every column); a coupled
+#: run's whole-string columns (severity_…, run_whirl_…) stand in for the bit probe's, since the
+#: bit itself is centred
 TABLE_COLUMNS = (
     "stick_slip",
     "stick_slip_class",
@@ -42,6 +44,28 @@ TABLE_COLUMNS = (
     "bit_bounce_share",
     "error",
 )
+COUPLED_COLUMNS = {
+    "lateral_rms_g": "severity_lateral_rms_g",
+    "lateral_peak_g": "severity_lateral_peak_g",
+    "lateral_peak_class": "severity_lateral_peak_class",
+    "whirl_direction": "run_whirl_direction",
+    "whirl_ratio": "run_whirl_ratio",
+}
+
+
+def table_columns(frame_columns) -> list[str]:
+    """The printed table's columns present in a study's frame."""
+    present = set(frame_columns)
+    out = []
+    for column in TABLE_COLUMNS:
+        column = (
+            COUPLED_COLUMNS.get(column, column)
+            if COUPLED_COLUMNS.get(column) in present
+            else column
+        )
+        if column in present:
+            out.append(column)
+    return out
 
 
 def table_path(csv: Path | None, out_file: Path | None) -> tuple[str, Path] | None:
@@ -135,7 +159,7 @@ def simulation_study_command(
     if json_out:
         _emit_json(study.to_dict())
     else:
-        shown = [*study.fields, *(c for c in TABLE_COLUMNS if c in frame.columns)]
+        shown = [*study.fields, *table_columns(frame.columns)]
         shown_frame = active_units().convert_frame(frame[shown])
         shown_frame["error"] = [_short(e) for e in shown_frame["error"]]  # in full above
         text = shown_frame.astype(object).where(shown_frame.notna(), "—").to_string(index=False)

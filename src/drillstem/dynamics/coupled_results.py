@@ -160,6 +160,7 @@ def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_
                     "radius_m": sim.sensor.radius,
                     "radial": lateral_shocks(sensed.radial_g),
                     "tangential": lateral_shocks(sensed.tangential_g),
+                    "lateral": lateral_shocks(np.hypot(sensed.radial_g, sensed.tangential_g)),
                 }
         if mask.sum() >= 8:  # against the set speed (a node in stick-slip may turn backward)
             details["whirl"] = whirl(t[mask], y[mask], z[mask], blocks.omega_f)
@@ -262,9 +263,23 @@ def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_
         run["whirl"] = dict(deepest.details["whirl"], depth_m=deepest.depth_m)
     else:
         run["whirl"] = {"direction": "none", "ratio": None, "forward_share": None}
-    peak = max((p.details.get("lateral_peak_g", 0.0) for p in probes), default=0.0)
-    rms = max((p.details.get("lateral_rms_g", 0.0) for p in probes), default=0.0)
+    # the field classes were measured by sensors turning with the string: with a sensor, its
+    # lateral magnitude (centripetal term included) is what is classed; else the hole frame's
+    if sim.sensor is not None:
+        source = f"sensor at {sim.sensor.radius:g} m"
+        sensed = [p.details["sensor"]["lateral"] for p in probes if "sensor" in p.details]
+        peak = max((x["peak_g"] for x in sensed), default=0.0)
+        rms = max((x["rms_g"] for x in sensed), default=0.0)
+    else:
+        source = "lateral acceleration of the string's axis"
+        peak = max((p.details.get("lateral_peak_g", 0.0) for p in probes), default=0.0)
+        rms = max((p.details.get("lateral_rms_g", 0.0) for p in probes), default=0.0)
+    axis_peak = max((p.details.get("lateral_peak_g", 0.0) for p in probes), default=0.0)
+    axis_rms = max((p.details.get("lateral_rms_g", 0.0) for p in probes), default=0.0)
     run["severity"] = {
+        "lateral_source": source,
+        "axis_lateral_peak_g": axis_peak,
+        "axis_lateral_rms_g": axis_rms,
         "stick_slip": bit_probe.get("stick_slip", 0.0),
         "stick_slip_class": classify(bit_probe.get("stick_slip", 0.0), STICK_SLIP_CLASSES),
         "lateral_peak_g": peak,
