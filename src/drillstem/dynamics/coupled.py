@@ -160,19 +160,21 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     wdot0 = omega_f / sim.spin_up if sim.spin_up > 0 else 0.0
     inertia = -(Mt @ np.ones(n_t))
     fc_t = inertia * wdot0
-    zeros_nodes = np.zeros(system.mesh.n_nodes)
-    fc_l = np.zeros(n_l)
-    unbalance_load(fc_l, blocks.pos_l, unb, 0.0, w0, wdot0, zeros_nodes, zeros_nodes, zeros_nodes)
-    hook_ramp = 1.0 if sim.spin_up > 0 else 0.0
-    ramp0 = 0.0 if sim.spin_up > 0 else 1.0
-    wdot_ramp0 = 1.0 / sim.spin_up if sim.spin_up > 0 else 0.0
-    fc_a = blocks.top_load - hook_speed * (blocks.mass1 * wdot_ramp0 + blocks.damp1 * ramp0)
-    # initial torsional acceleration (equilibrium at rest)
+    # initial torsional acceleration (equilibrium at rest, the bit law acting from t = 0)
     a_t = np.zeros(n_t)
     rhs0 = fc_t.copy()
     if blocks.bit_t >= 0:
         rhs0[blocks.bit_t] += F_t[1]
     band_solve(mass_t.band, mass_t.lower, mass_t.upper, rhs0, a_t)
+    zeros_nodes = np.zeros(system.mesh.n_nodes)
+    theta_a0 = zeros_nodes.copy()
+    theta_a0[blocks.pos_t >= 0] = a_t[blocks.pos_t[blocks.pos_t >= 0]]
+    fc_l = np.zeros(n_l)  # the unbalance at t = 0, with the twist's acceleration there
+    unbalance_load(fc_l, blocks.pos_l, unb, 0.0, w0, wdot0, zeros_nodes, zeros_nodes, theta_a0)
+    hook_ramp = 1.0 if sim.spin_up > 0 else 0.0
+    ramp0 = 0.0 if sim.spin_up > 0 else 1.0
+    wdot_ramp0 = 1.0 / sim.spin_up if sim.spin_up > 0 else 0.0
+    fc_a = blocks.top_load - hook_speed * (blocks.mass1 * wdot_ramp0 + blocks.damp1 * ramp0)
     tors = (
         tors_f[0].band, tors_f[0].lower, tors_f[0].upper, tors_f[1], tors_f[2],
         np.zeros(n_t), np.zeros(n_t), np.zeros(n_t), a_t, fc_t.copy(), fc_t,
