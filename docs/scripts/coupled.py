@@ -8,7 +8,9 @@ summary over 10–20 s, a sensor at 0.08 m from the axis (inside the collar wall
 and extra probes (the files' own, mid span and 5 m above the bit; the bit is added by the run).
 Two bit laws: the file's velocity-weakening torque on bit (the bit fixed axially, as in the linear
 runs) and the RGD law of ``RGD`` (a free bit, the hook at the steady rate of penetration of the
-static WOB). Nothing is tuned to the dissertation.
+static WOB). The runs' lateral classes (``severity``) are those of the sensor's lateral
+magnitude, centripetal term included (``severity.lateral_source``); the string axis's values are
+printed beside them. Nothing is tuned to the dissertation.
 """
 
 from __future__ import annotations
@@ -108,6 +110,7 @@ def probe_cells(p: dict) -> list[str]:
         f"{p['lateral_rms_g']:.4f} / {p['lateral_peak_g']:.4f}",
         f"{s['shocks_over_15g']} / {s['shocks_over_35g']}",
         f"{sensor['rms_g']:.3f} / {sensor['peak_g']:.3f}",
+        f"{p['sensor']['lateral']['rms_g']:.3f} / {p['sensor']['lateral']['peak_g']:.3f}",
         whirl_cell(p),
         f"{p['contact']['time_share']:.3f}",
         f"{p['rpm_min']:.1f} / {p['rpm_max']:.1f}",
@@ -118,6 +121,7 @@ PROBE_HEAD = [
     "lateral RMS / peak, g",
     "shocks > 15 g / > 35 g",
     "sensor radial RMS / peak, g",
+    "sensor lateral RMS / peak, g",
     "whirl (ratio, forward share)",
     "contact share",
     "rpm min / max",
@@ -133,6 +137,20 @@ def orbit_cell(result) -> str:
     return f"{1e3 * reach:.1f} / {1e3 * min(p.clearance_m for p in lateral):.1f}"
 
 
+def lateral_class_cell(sev: dict) -> str:
+    """The run's lateral classes, peak / RMS, and their values in g (the sensor's with one)."""
+    return (
+        f"{sev['lateral_peak_class']} / {sev['lateral_rms_class']} "
+        f"({sev['lateral_peak_g']:.3f} / {sev['lateral_rms_g']:.3f})"
+    )
+
+
+def print_sources(outputs) -> None:
+    """What the runs' lateral classes are of (``severity.lateral_source``)."""
+    sources = sorted({o["severity"]["lateral_source"] for o in outputs})
+    print(f"\nlateral classes of the runs (severity.lateral_source): {'; '.join(sources)}")
+
+
 def run_cells(result, o: dict) -> list[str]:
     c, sev, bit = o["contact"], o["severity"], o.get("bit") or {}
     wob = "—"
@@ -143,7 +161,8 @@ def run_cells(result, o: dict) -> list[str]:
         f"{c['nodes_touching_share']:.3f}",
         f"{c['max_force_n'] / 1e3:.2f}",
         f"{sev['stick_slip']:.2f} {sev['stick_slip_class']}",
-        f"{sev['lateral_peak_class']} / {sev['lateral_rms_class']}",
+        lateral_class_cell(sev),
+        f"{sev['axis_lateral_peak_g']:.3f} / {sev['axis_lateral_rms_g']:.3f}",
         wob,
         f"{o['wall_time_s']:.2f}",
     ]
@@ -154,7 +173,8 @@ RUN_HEAD = [
     "nodes touching",
     "max wall force, kN",
     "stick-slip (bit)",
-    "lateral class peak / RMS",
+    "lateral class peak / RMS (g)",
+    "axis lateral peak / RMS, g",
     "WOB min / max, kN",
     "wall_time_s",
 ]
@@ -176,6 +196,7 @@ def c4_tables() -> dict:
     print(line(["---"] * (2 + len(RUN_HEAD))))
     for (law, label), (result, o) in results.items():
         print(line([law, label, *run_cells(result, o)]))
+    print_sources(o for _, o in results.values())
     print("\nIVS against no tool, 5 m above the bit (1275 m) and mid span (1230 m):\n")
     print(line(["bit law", "probe, m", "RMS ratio", "peak ratio", "sensor radial peak ratio"]))
     print(line(["---"] * 5))
@@ -214,6 +235,7 @@ def c5_tables() -> dict:
     print(line(["---"] * (2 + len(RUN_HEAD))))
     for (law, label), (result, o) in results.items():
         print(line([law, label, *run_cells(result, o)]))
+    print_sources(o for _, o in results.values())
     return results
 
 
@@ -221,6 +243,7 @@ INCLINED_PROBE_HEAD = [
     "lateral RMS / peak, g",
     "shocks > 15 g / > 35 g",
     "sensor radial peak, g",
+    "sensor lateral RMS / peak, g",
     "whirl (ratio, forward share)",
     "contact share",
     "max force, kN",
@@ -234,6 +257,7 @@ def inclined_probe_cells(p: dict) -> list[str]:
         f"{p['lateral_rms_g']:.4f} / {p['lateral_peak_g']:.4f}",
         f"{s['shocks_over_15g']} / {s['shocks_over_35g']}",
         f"{p['sensor']['radial']['peak_g']:.3f}",
+        f"{p['sensor']['lateral']['rms_g']:.3f} / {p['sensor']['lateral']['peak_g']:.3f}",
         whirl_cell(p),
         f"{c['time_share']:.3f}",
         f"{c['max_force_n'] / 1e3:.2f}",
@@ -248,6 +272,7 @@ INCLINED_RUN_HEAD = [
     "nodes touching",
     "stick-slip (bit)",
     "lateral class peak / RMS (g)",
+    "axis lateral peak / RMS, g",
     "WOB min / max, kN; bounce share",
     "stopped",
 ]
@@ -266,8 +291,8 @@ def inclined_run_cells(o: dict) -> list[str]:
         f"{c['impacts']}",
         f"{c['nodes_touching_share']:.3f}",
         f"{sev['stick_slip']:.2f} {sev['stick_slip_class']}",
-        f"{sev['lateral_peak_class']} / {sev['lateral_rms_class']} "
-        f"({sev['lateral_peak_g']:.3f} / {sev['lateral_rms_g']:.3f})",
+        lateral_class_cell(sev),
+        f"{sev['axis_lateral_peak_g']:.3f} / {sev['axis_lateral_rms_g']:.3f}",
         wob,
         str(o["stopped"]),
     ]
@@ -293,6 +318,7 @@ def inclined_tables() -> dict:
     print(line(["---"] * (3 + len(INCLINED_RUN_HEAD))))
     for (law, label), (_, o) in results.items():
         print(line([law, label, f"{o['dt_s']:.4g}", *inclined_run_cells(o)]))
+    print_sources(o for _, o in results.values())
     print("\nWell B at 15°, IVS against a plain collar in its place:\n")
     head = ["bit law", "probe, m", "RMS ratio", "peak ratio", "sensor radial peak ratio"]
     print(line([*head, "whirl with IVS", "whirl without"]))

@@ -5,7 +5,9 @@ file with that survey, written to a temporary file: not an example). Each point 
 on a local Dask cluster of two workers. Run from the repository root with
 ``OPENBLAS_NUM_THREADS=1 python docs/scripts/coupled_map.py`` (about 2 minutes on two cores);
 writes docs/figures/c5_well_a_coupled_map.png and c5_well_a_15deg_coupled_map.png and prints the
-Markdown tables.
+Markdown tables. The file has a sensor (0.05 m), so the runs' lateral classes are the sensor's
+lateral magnitude, centripetal term included (``severity_lateral_source``); the string axis's
+values are printed beside.
 """
 
 from __future__ import annotations
@@ -49,6 +51,7 @@ def cell(row: dict) -> str:
     ss = float(row["severity_stick_slip"])
     impacts = int(row["run_contact_impacts"] or 0)
     text = f"{ss:.2f} {row['severity_stick_slip_class']}; {row['severity_lateral_peak_class']}"
+    text += f" / {row['severity_lateral_rms_class']}"
     text += f"; {row['run_whirl_direction']}"
     if row["run_whirl_ratio"]:
         text += f" {float(row['run_whirl_ratio']):+.2f}"
@@ -59,18 +62,40 @@ def cell(row: dict) -> str:
     return text
 
 
-def markdown(title: str, rows: list[dict]) -> None:
+def rms_cell(row: dict) -> str:
+    if row.get("error"):
+        return "error"
+    sensor, axis = float(row["severity_lateral_rms_g"]), float(row["severity_axis_lateral_rms_g"])
+    return f"{sensor:.2f} ({axis:.3f})"
+
+
+def grid_table(rows: list[dict], show) -> None:
     wobs = sorted({float(r["operation.wob_n"]) for r in rows})
     rpms = sorted({float(r["operation.rpm"]) for r in rows})
     grid = {(float(r["operation.wob_n"]), float(r["operation.rpm"])): r for r in rows}
-    depth = rows[0]["run_whirl_depth_m"]
-    print(f"\n{title} (SS and class; lateral peak class; whirl and ratio at {depth} m)\n")
     print("| WOB, kN | " + " | ".join(f"{rpm:g} rpm" for rpm in rpms) + " |")
     print("|---" * (len(rpms) + 1) + "|")
     for wob in wobs:
-        print(f"| {wob / 1e3:g} | " + " | ".join(cell(grid[wob, rpm]) for rpm in rpms) + " |")
-    peaks = [float(r["severity_lateral_peak_g"]) for r in rows if not r.get("error")]
-    print(f"\nlargest lateral peak over the probes and cells: {max(peaks):.3f} g")
+        print(f"| {wob / 1e3:g} | " + " | ".join(show(grid[wob, rpm]) for rpm in rpms) + " |")
+
+
+def markdown(title: str, rows: list[dict]) -> None:
+    depth = rows[0]["run_whirl_depth_m"]
+    print(f"\n{title} (SS and class; lateral peak / RMS class; whirl and ratio at {depth} m)\n")
+    grid_table(rows, cell)
+    good = [r for r in rows if not r.get("error")]
+    sources = sorted({r.get("severity_lateral_source", "?") for r in good})
+    print(f"\nlateral classes of (severity_lateral_source): {'; '.join(sources)}")
+    print(f"\n{title}: lateral RMS of the classes, g (the string axis's in brackets)\n")
+    grid_table(rows, rms_cell)
+    for key, what in (
+        ("severity_lateral_peak_g", "lateral peak of the classes"),
+        ("severity_lateral_rms_g", "lateral RMS of the classes"),
+        ("severity_axis_lateral_peak_g", "lateral peak of the string axis"),
+        ("severity_axis_lateral_rms_g", "lateral RMS of the string axis"),
+    ):
+        values = [float(r[key]) for r in good]
+        print(f"\n{what}, over the probes: {min(values):.3f}–{max(values):.3f} g over the cells")
 
 
 def main() -> None:
