@@ -12,6 +12,7 @@ values are printed beside.
 
 from __future__ import annotations
 
+import copy
 import csv
 import json
 import subprocess
@@ -24,6 +25,7 @@ from drillstem.examples import example_path
 
 VARY = ["--vary", "operation.wob=20:100:20 kN", "--vary", "operation.rpm=60:180:30"]
 FIGURES = Path("docs/figures")
+SENSOR_CHANNELS = ("radial", "tangential", "lateral")
 
 
 def inclined_case(directory: Path) -> Path:
@@ -86,6 +88,14 @@ def markdown(title: str, rows: list[dict]) -> None:
     good = [r for r in rows if not r.get("error")]
     sources = sorted({r.get("severity_lateral_source", "?") for r in good})
     print(f"\nlateral classes of (severity_lateral_source): {'; '.join(sources)}")
+    point = next(
+        r
+        for r in good
+        if float(r["operation.wob_n"]) == 40e3 and float(r["operation.rpm"]) == 150.0
+    )
+    whirl = f"{point['run_whirl_direction']} {float(point['run_whirl_ratio']):+.2f}"
+    share = float(point["run_whirl_forward_share"])
+    print(f"at 40 kN, 150 rpm: whirl {whirl}, forward share {share:.2f}")
     print(f"\n{title}: lateral RMS of the classes, g (the string axis's in brackets)\n")
     grid_table(rows, rms_cell)
     for key, what in (
@@ -96,6 +106,34 @@ def markdown(title: str, rows: list[dict]) -> None:
     ):
         values = [float(r[key]) for r in good]
         print(f"\n{what}, over the probes: {min(values):.3f}–{max(values):.3f} g over the cells")
+
+
+def stalled_cells() -> None:
+    """Where the vertical map's sensor classes come from at 60 rpm and 60–100 kN: every probe's
+    speed range and sensor channels (the study's table has the bit's only)."""
+    from drillstem.dynamics.simulation import simulate
+
+    print("\nC5 Well A, coupled, vertical, 60 rpm: the probes' sensor channels (0.05 m)\n")
+    print(
+        "| WOB, kN | probe, m | rpm min / max | sensor radial RMS / peak, g "
+        "| sensor tangential RMS / peak, g | sensor lateral RMS / peak, g | WOB max, kN |"
+    )
+    print("|---" * 7 + "|")
+    base = read_mapping(example_path("c5_well_a_coupled.yaml"))
+    for wob in (60e3, 80e3, 100e3):
+        data = copy.deepcopy(base)
+        data["operation"].update(wob=wob, rpm=60.0)
+        out = simulate(data).to_dict()
+        for p in out["probes"]:
+            s = p["sensor"]
+            cells = [
+                f"{wob / 1e3:g}",
+                f"{p['depth_m']:g}",
+                f"{p['rpm_min']:.0f} / {p['rpm_max']:.0f}",
+                *(f"{s[k]['rms_g']:.2f} / {s[k]['peak_g']:.2f}" for k in SENSOR_CHANNELS),
+                f"{out['bit']['wob_max_n'] / 1e3:.1f}",
+            ]
+            print("| " + " | ".join(cells) + " |")
 
 
 def main() -> None:
@@ -114,6 +152,7 @@ def main() -> None:
         )
     markdown("C5 Well A, coupled, vertical", vertical)
     markdown("C5 Well A, coupled, 15°", inclined)
+    stalled_cells()
 
 
 if __name__ == "__main__":
