@@ -5,11 +5,14 @@ file with that survey, written to a temporary file: not an example). Each point 
 on a local Dask cluster of two workers. Run from the repository root with
 ``OPENBLAS_NUM_THREADS=1 python docs/scripts/coupled_map.py`` (about 2 minutes on two cores);
 writes docs/figures/c5_well_a_coupled_map.png and c5_well_a_15deg_coupled_map.png and prints the
-Markdown tables.
+Markdown tables. The file has a sensor (0.05 m), so the runs' lateral classes are the sensor's
+lateral magnitude, centripetal term included (``severity_lateral_source``); the string axis's
+values are printed beside.
 """
 
 from __future__ import annotations
 
+import copy
 import csv
 import json
 import subprocess
@@ -22,6 +25,7 @@ from drillstem.examples import example_path
 
 VARY = ["--vary", "operation.wob=20:100:20 kN", "--vary", "operation.rpm=60:180:30"]
 FIGURES = Path("docs/figures")
+SENSOR_CHANNELS = ("radial", "tangential", "lateral")
 
 
 def inclined_case(directory: Path) -> Path:
@@ -49,6 +53,7 @@ def cell(row: dict) -> str:
     ss = float(row["severity_stick_slip"])
     impacts = int(row["run_contact_impacts"] or 0)
     text = f"{ss:.2f} {row['severity_stick_slip_class']}; {row['severity_lateral_peak_class']}"
+    text += f" / {row['severity_lateral_rms_class']}"
     text += f"; {row['run_whirl_direction']}"
     if row["run_whirl_ratio"]:
         text += f" {float(row['run_whirl_ratio']):+.2f}"
@@ -59,18 +64,76 @@ def cell(row: dict) -> str:
     return text
 
 
-def markdown(title: str, rows: list[dict]) -> None:
+def rms_cell(row: dict) -> str:
+    if row.get("error"):
+        return "error"
+    sensor, axis = float(row["severity_lateral_rms_g"]), float(row["severity_axis_lateral_rms_g"])
+    return f"{sensor:.2f} ({axis:.3f})"
+
+
+def grid_table(rows: list[dict], show) -> None:
     wobs = sorted({float(r["operation.wob_n"]) for r in rows})
     rpms = sorted({float(r["operation.rpm"]) for r in rows})
     grid = {(float(r["operation.wob_n"]), float(r["operation.rpm"])): r for r in rows}
-    depth = rows[0]["run_whirl_depth_m"]
-    print(f"\n{title} (SS and class; lateral peak class; whirl and ratio at {depth} m)\n")
     print("| WOB, kN | " + " | ".join(f"{rpm:g} rpm" for rpm in rpms) + " |")
     print("|---" * (len(rpms) + 1) + "|")
     for wob in wobs:
-        print(f"| {wob / 1e3:g} | " + " | ".join(cell(grid[wob, rpm]) for rpm in rpms) + " |")
-    peaks = [float(r["severity_lateral_peak_g"]) for r in rows if not r.get("error")]
-    print(f"\nlargest lateral peak over the probes and cells: {max(peaks):.3f} g")
+        print(f"| {wob / 1e3:g} | " + " | ".join(show(grid[wob, rpm]) for rpm in rpms) + " |")
+
+
+def markdown(title: str, rows: list[dict]) -> None:
+    depth = rows[0]["run_whirl_depth_m"]
+    print(f"\n{title} (SS and class; lateral peak / RMS class; whirl and ratio at {depth} m)\n")
+    grid_table(rows, cell)
+    good = [r for r in rows if not r.get("error")]
+    sources = sorted({r.get("severity_lateral_source", "?") for r in good})
+    print(f"\nlateral classes of (severity_lateral_source): {'; '.join(sources)}")
+    point = next(
+        r
+        for r in good
+        if float(r["operation.wob_n"]) == 40e3 and float(r["operation.rpm"]) == 150.0
+    )
+    whirl = f"{point['run_whirl_direction']} {float(point['run_whirl_ratio']):+.2f}"
+    share = float(point["run_whirl_forward_share"])
+    print(f"at 40 kN, 150 rpm: whirl {whirl}, forward share {share:.2f}")
+    print(f"\n{title}: lateral RMS of the classes, g (the string axis's in brackets)\n")
+    grid_table(rows, rms_cell)
+    for key, what in (
+        ("severity_lateral_peak_g", "lateral peak of the classes"),
+        ("severity_lateral_rms_g", "lateral RMS of the classes"),
+        ("severity_axis_lateral_peak_g", "lateral peak of the string axis"),
+        ("severity_axis_lateral_rms_g", "lateral RMS of the string axis"),
+    ):
+        values = [float(r[key]) for r in good]
+        print(f"\n{what}, over the probes: {min(values):.3f}–{max(values):.3f} g over the cells")
+
+
+def stalled_cells() -> None:
+    """Where the vertical map's sensor classes come from at 60 rpm and 60–100 kN: every probe's
+    speed range and sensor channels (the study's table has the bit's only)."""
+    from drillstem.dynamics.simulation import simulate
+
+    print("\nC5 Well A, coupled, vertical, 60 rpm: the probes' sensor channels (0.05 m)\n")
+    print(
+        "| WOB, kN | probe, m | rpm min / max | sensor radial RMS / peak, g "
+        "| sensor tangential RMS / peak, g | sensor lateral RMS / peak, g | WOB max, kN |"
+    )
+    print("|---" * 7 + "|")
+    base = read_mapping(example_path("c5_well_a_coupled.yaml"))
+    for wob in (60e3, 80e3, 100e3):
+        data = copy.deepcopy(base)
+        data["operation"].update(wob=wob, rpm=60.0)
+        out = simulate(data).to_dict()
+        for p in out["probes"]:
+            s = p["sensor"]
+            cells = [
+                f"{wob / 1e3:g}",
+                f"{p['depth_m']:g}",
+                f"{p['rpm_min']:.0f} / {p['rpm_max']:.0f}",
+                *(f"{s[k]['rms_g']:.2f} / {s[k]['peak_g']:.2f}" for k in SENSOR_CHANNELS),
+                f"{out['bit']['wob_max_n'] / 1e3:.1f}",
+            ]
+            print("| " + " | ".join(cells) + " |")
 
 
 def main() -> None:
@@ -89,6 +152,7 @@ def main() -> None:
         )
     markdown("C5 Well A, coupled, vertical", vertical)
     markdown("C5 Well A, coupled, 15°", inclined)
+    stalled_cells()
 
 
 if __name__ == "__main__":
