@@ -119,7 +119,6 @@ def run_on_dask(
 ) -> None:
     """Fill ``partial`` (string part per point) and ``lateral`` (BHA result per key) in place;
     on an interrupt the finished results stay in them."""
-    from dask.distributed import as_completed
 
     total = len(points)
     n_workers = max(1, len(client.scheduler_info().get("workers", {})) or 1)
@@ -143,16 +142,8 @@ def run_on_dask(
         )
         for chunk in chunks
     ]
-    chunk_of = {task.key: chunk for task, chunk in zip(tasks, chunks, strict=True)}
     try:
-        done = 0
-        for future in as_completed(tasks):
-            chunk = chunk_of[future.key]
-            for i, row in zip(chunk, future.result(), strict=True):
-                partial[i] = row
-            done += len(chunk)
-            if progress is not None:
-                progress(done / total)
+        _collect(tasks, chunks, partial, progress)
         for k, future in bha.items():
             lateral[k] = future.result()
     finally:
@@ -168,7 +159,6 @@ def map_on_dask(
     on ``client`` (``data`` scattered once); filled in place, so on an interrupt the finished
     chunks stay. One point per task by default: for runs of seconds each, the scheduling
     overhead is small and a lost worker costs one point."""
-    from dask.distributed import as_completed
 
     total = len(items)
     chunks = [list(range(i, min(i + chunk_points, total))) for i in range(0, total, chunk_points)]
@@ -183,6 +173,15 @@ def map_on_dask(
         )
         for chunk in chunks
     ]
+    _collect(tasks, chunks, results, progress)
+
+
+def _collect(tasks: list, chunks: list[list[int]], results: list, progress) -> None:
+    """``results[i]`` from each finished task (its chunk's indices), in the order they finish;
+    progress as the share of points done."""
+    from dask.distributed import as_completed
+
+    total = sum(len(chunk) for chunk in chunks)
     chunk_of = {task.key: chunk for task, chunk in zip(tasks, chunks, strict=True)}
     done = 0
     for future in as_completed(tasks):
