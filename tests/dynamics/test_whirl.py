@@ -68,6 +68,7 @@ def test_planar_orbit_is_mixed_with_share_one_half():
             result = whirl(t, y, z, OMEGA)
             assert result["direction"] == "mixed"
             assert result["forward_share"] == pytest.approx(0.5, abs=1e-12)
+            assert result["ellipticity"] == pytest.approx(0.0, abs=1e-6)  # planar: a line
             assert abs(abs(result["ratio"]) - 2 * math.pi * frequency / OMEGA) <= (
                 _half_bin_in_ratio()
             )
@@ -84,6 +85,10 @@ def test_ellipse_share_is_the_exact_split():
     assert result["direction"] == "mixed"  # 144 / 208 = 0.69 < 0.8
     result = whirl(t, a * np.cos(w * t), -b * np.sin(w * t), OMEGA)
     assert result["forward_share"] == pytest.approx(1 - expected, abs=1e-12)
+    # on a whole number of periods the covariance's axes are a/√2, b/√2: the ellipticity b/a
+    assert result["ellipticity"] == pytest.approx(b / a, rel=1e-9)
+    circle = whirl(t, a * np.cos(w * t), a * np.sin(w * t), OMEGA)
+    assert circle["ellipticity"] == pytest.approx(1.0, rel=1e-9)
 
 
 def test_rolling_backward_whirl_recovered():

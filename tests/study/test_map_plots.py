@@ -122,3 +122,32 @@ def test_a_real_study_s_map_shows_its_rows(tmp_path, short_case):
         assert texts[place] == f"{row['stick_slip']:.2f}"
         colour = STICK_SLIP_COLOURS[row["stick_slip_class"]]
         assert patches[place].get_facecolor() == to_rgba(colour)
+
+
+def test_coupled_map_marks_rms_severity_and_runs_outside_their_static_state():
+    """A coupled study's map: a thick edge where the run's lateral RMS class is severe, a "!"
+    where the run left its static state (a stuck bit under a hook at speed); the title says the
+    classes are the run's."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from drillstem.case import read_mapping
+    from drillstem.examples import example_path
+    from drillstem.study.map_plots import plot_vibration_map
+    from drillstem.study.vary_simulate import simulation_study
+
+    data = read_mapping(example_path("c5_well_a_coupled.yaml"))
+    data["simulation"].update(duration=14.0, spin_up=2.0, summary_start=8.0)
+    data["simulation"]["sensor"] = {"radius": 0.2}  # r ω² at 150 rpm: 5 g, RMS severe
+    study = simulation_study(data, ["operation.wob=60000", "operation.rpm=60,150"])
+    rows = {r["operation.rpm"]: r for r in study.rows}
+    assert rows[60.0]["severity_outside_static_state"] is True
+    assert rows[150.0]["severity_outside_static_state"] is False
+    assert rows[150.0]["severity_lateral_rms_class"] == "severe"
+    fig = plot_vibration_map(study)
+    ax = fig.axes[0]
+    edges = {p.get_gid(): p.get_linewidth() for p in ax.patches}
+    assert edges["cell 0 1"] == 2.5  # 150 rpm: the second row
+    marks = [t for t in ax.texts if t.get_gid() == "outside"]
+    assert len(marks) == 1 and marks[0].get_position() == (0 - 0.42, 0 + 0.42)
+    assert "of the run" in ax.get_title()

@@ -225,6 +225,7 @@ def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_
     surface_torque = -blocks.top_element_stiffness * bit[:, 3]  # the drive's torque on the string
     bit_series = {"bit_wob_n": bit[:, 0], "bit_torque_nm": bit[:, 1], "surface_torque_nm":
                   surface_torque, "bit_axial_m": bit[:, 4]}  # fmt: skip
+    outside = False
     if rgd:
         bit_series["depth_of_cut_m"] = bit[:, 2]
         bs = stats[5]
@@ -240,7 +241,8 @@ def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_
             "static_hook_load_n": blocks.static_hook_load,
         }
         wob = case.operation.wob
-        if bs[1] > 2.0 * wob:
+        outside = bool(bs[1] > 2.0 * wob)
+        if outside:
             held = "held at a speed" if hook_speed else "held at a load"
             warnings.append(
                 f"the WOB reached {bs[1] / 1e3:.4g} kN against the static {wob / 1e3:.4g} kN (the "
@@ -277,6 +279,7 @@ def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_
     axis_peak = max((p.details.get("lateral_peak_g", 0.0) for p in probes), default=0.0)
     axis_rms = max((p.details.get("lateral_rms_g", 0.0) for p in probes), default=0.0)
     run["severity"] = {
+        "outside_static_state": bool(rgd and outside),
         "lateral_source": source,
         "axis_lateral_peak_g": axis_peak,
         "axis_lateral_rms_g": axis_rms,

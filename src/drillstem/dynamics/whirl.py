@@ -43,11 +43,13 @@ def whirl(t, y, z, rotary_speed_rad_s) -> dict:
     ``rotary_speed_rad_s`` the rotary speed Ω (rad/s), a number or a series on ``t`` (its mean
     is used; it must not be negative, the frame has Ω ≥ 0).
 
-    Returns ``{"direction", "ratio", "forward_share", "whirl_frequency_hz", "bin_width_hz"}``:
+    Returns ``{"direction", "ratio", "forward_share", "whirl_frequency_hz", "bin_width_hz",
+    "ellipticity"}``:
     direction "forward" | "backward" | "mixed" | "none"; ratio = whirl frequency / rotary
     frequency (negative backward, None when there is no whirl or Ω̄ = 0); forward_share in
     0..1 (None when there is no whirl); the signed dominant whirl frequency (Hz, None when there
-    is no whirl) and the frequency resolution Δf = 1 / (N Δt) (Hz). See the module docstring
+    is no whirl), the frequency resolution Δf = 1 / (N Δt) (Hz) and the orbit's ellipticity
+    (minor / major axis; None when there is no whirl). See the module docstring
     for the definitions and thresholds.
     """
     t = finite_series("t", t, unit="s", min_length=MIN_SAMPLES)
@@ -67,6 +69,7 @@ def whirl(t, y, z, rotary_speed_rad_s) -> dict:
         "forward_share": None,
         "whirl_frequency_hz": None,
         "bin_width_hz": bin_width,
+        "ellipticity": None,
     }
     if rms < NONE_RMS_M:
         return none
@@ -96,7 +99,17 @@ def whirl(t, y, z, rotary_speed_rad_s) -> dict:
         "forward_share": share,
         "whirl_frequency_hz": dominant,
         "bin_width_hz": bin_width,
+        "ellipticity": ellipticity(y, z),
     }
+
+
+def ellipticity(y, z) -> float:
+    """Minor over major axis of the orbit's fluctuation (0: a planar oscillation, where the
+    sign of a "mixed" whirl's ratio means nothing; 1: a circle), from the principal axes of its
+    covariance."""
+    cov = np.cov(np.vstack([np.asarray(y, float), np.asarray(z, float)]), bias=True)
+    low, high = np.linalg.eigvalsh(cov)
+    return float(math.sqrt(max(low, 0.0) / high)) if high > 0.0 else 0.0
 
 
 def _mean_rotary_speed(rotary_speed_rad_s, n: int) -> float:

@@ -32,6 +32,8 @@ class MapCell:
     shock_class: str | None
     whirl: str | None  # F, B, M, "" (no whirl) or None (the run reports none)
     error: str | None
+    outside_static_state: bool = False  # a coupled run that left the state it is linearised about
+    rms_class: str | None = None  # the lateral RMS class (a thick edge when severe)
 
     @property
     def failed(self) -> bool:
@@ -80,6 +82,8 @@ def map_cells(study) -> tuple[list[float], list[float], list[MapCell]]:
                 shock_class=_class(r, shock_key, "lateral_peak_g", LATERAL_PEAK_CLASSES),
                 whirl=None if whirl is None else WHIRL_LETTERS.get(str(whirl), "?"),
                 error=r.get("error"),
+                outside_static_state=bool(r.get("severity_outside_static_state", False)),
+                rms_class=r.get("severity_lateral_rms_class", r.get("lateral_rms_class")),
             )
         )
     return xs, ys, cells
@@ -107,7 +111,7 @@ def plot_vibration_map(study, path=None):
             1.0,
             facecolor=colour,
             edgecolor="black",
-            linewidth=0.5,
+            linewidth=2.5 if cell.rms_class == "severe" and not failed else 0.5,
             hatch=None if failed else SHOCK_HATCHES.get(cell.shock_class or "normal", "") or None,
             gid=f"cell {cell.column} {cell.row}",
         )
@@ -126,6 +130,11 @@ def plot_vibration_map(study, path=None):
             bbox={"boxstyle": "round,pad=0.15", "facecolor": "white", "alpha": 0.8, "lw": 0},
             gid="stick-slip",
         )
+        if cell.outside_static_state:  # its classes are not a result to read
+            ax.text(
+                cell.column - 0.42, cell.row + 0.42, "!", ha="left", va="top", fontsize=9,
+                fontweight="bold", color="darkred", gid="outside",
+            )  # fmt: skip
         if cell.whirl:
             ax.text(
                 cell.column + 0.42,
@@ -156,12 +165,24 @@ def plot_vibration_map(study, path=None):
         Patch(facecolor="white", edgecolor="black", hatch="//", label="lateral peak 15–35 g"),
         Patch(facecolor="white", edgecolor="black", hatch="xx", label="lateral peak ≥ 35 g"),
     ]
+    if any(c.rms_class == "severe" and not c.failed for c in cells):
+        handles.append(
+            Patch(facecolor="white", edgecolor="black", linewidth=2.5, label="lateral RMS ≥ 2.5 g")
+        )
+    if any(c.outside_static_state for c in cells):
+        handles.append(
+            Patch(facecolor="white", edgecolor="darkred", label="! left its static state")
+        )
     if any(c.failed for c in cells):
         handles.append(Patch(facecolor=FAILED_COLOUR, label="no result"))
     ax.legend(handles=handles, fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0))
     whirl = " — whirl F forward, B backward, M mixed" if any(c.whirl for c in cells) else ""
+    coupled = any(c.rms_class is not None for c in cells) and any(
+        r.get("severity_lateral_source") for r in study.rows
+    )
+    where = "of the run" if coupled else "at the bit"
     ax.set_title(
-        f"{study.case_name}: stick-slip (SS) and lateral shocks at the bit{whirl}", fontsize=9
+        f"{study.case_name}: stick-slip (SS) and lateral shocks {where}{whirl}", fontsize=9
     )
     fig.tight_layout()
     return save_figure(fig, path)
