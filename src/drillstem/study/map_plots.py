@@ -134,6 +134,7 @@ def plot_vibration_map(study, path=None):
             ax.text(
                 cell.column - 0.42, cell.row + 0.42, "!", ha="left", va="top", fontsize=9,
                 fontweight="bold", color="darkred", gid="outside",
+                bbox={"boxstyle": "round,pad=0.1", "facecolor": "white", "alpha": 0.9, "lw": 0},
             )  # fmt: skip
         if cell.whirl:
             ax.text(
