@@ -250,12 +250,12 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
         np.full((samples, n_p), w0 * 30.0 / math.pi),
         np.zeros((samples, n_p)),
         np.zeros((samples, n_p)),
-        np.zeros((samples, 5)),
+        np.zeros((samples, 6)),  # W, T, d, top twist, bit axial, the hook's shift s
         probe_nodes,
         np.zeros((fine_steps // stride + 1, n_p, 5)),
         stride,
     )
-    out[6][0] = [dw[2], dw[3], dw[0], 0.0, 0.0]
+    out[6][0] = [dw[2], dw[3], dw[0], 0.0, 0.0, 0.0]
     m = wall.size if wall is not None else 0
     stats = (
         np.zeros(m, np.int64), np.zeros(m, np.int64), np.zeros(m), np.zeros(m, np.int64),
@@ -276,8 +276,7 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
         run_steps(n0, n1, dt, *args)
         wall_time += time.perf_counter() - tic
         if status[0] != 0:
-            stopped = _stop_message(int(status[0]), int(status[1]), int(status[2]), dt, mesh,
-                                    wall, blocks)  # fmt: skip
+            stopped = _stop_message(*(int(v) for v in status), dt, mesh, blocks)
             done = int(status[1])
             break
         done = min(n1, total)
@@ -292,7 +291,7 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     return result
 
 
-def _stop_message(code, step, index, dt, mesh, wall, blocks) -> str:
+def _stop_message(code, step, index, dt, mesh, blocks) -> str:
     t = step * dt
     if code == AT_THE_WALL:
         return (

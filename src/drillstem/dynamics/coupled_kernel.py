@@ -31,7 +31,6 @@ from .coupled_forces import axial_lateral_terms, pin_torques, wall_forces
 from .scalar_laws import RGD_AXIAL, RGD_TORQUE, law_value, solve_law
 
 OK, NON_FINITE, AT_THE_WALL = 0, 1, 2
-G0 = 9.80665
 
 
 @njit(cache=True)
@@ -155,10 +154,10 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
     n0,
     n1,
     dt,
-    ref,  # [Ω_f, spin_up, hook speed, hook ramps (1/0), summary step, α_damping unused]
+    ref,  # [Ω_f, spin_up, hook speed, hook ramps (1/0), summary step, unused]
     tors,  # (B, p, q, A1, A0, x, xp, v, a, f_prev, f_cur, inertia, M_lu, Mp, Mq, C, K, z, j)
     axial,  # (B, p, q, A1, A0, x, xp, v, f_prev, f_cur, mass1, damp1, stiff1, top_load, z, j)
-    lat,  # (B, p, q, A1, A0, x, xp, v, f_prev, f_cur, G1diag unused)
+    lat,  # (B, p, q, A1, A0, x, xp, v, f_prev, f_cur, M, K, kick, energy)
     pos_t,
     pos_a,
     pos_l,
@@ -411,4 +410,5 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
                 out_bit[k, 2] = dw[0]
                 out_bit[k, 3] = theta[1] - theta[0]
                 out_bit[k, 4] = s_hook + (x_a[j_a] if j_a >= 0 else 0.0)
+                out_bit[k, 5] = s_hook
     status[0] = OK

@@ -119,7 +119,6 @@ def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_
     sim = case.simulation
     mesh = system.mesh
     n_samples = done // every + 1
-    t = out[1][:n_samples]
     t = np.arange(n_samples) * every * dt
     lat = out[2][:n_samples]
     rpm = out[3][:n_samples]
@@ -136,7 +135,7 @@ def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_
     contact_index = {int(j): c for c, j in enumerate(wall.nodes)} if wall is not None else {}
     in_steps, max_force, impacts, max_pen = stats[1], stats[2], stats[3], stats[4]
     clearance_all = _node_clearances(system, wall)
-    shift = _hook_shift(t, hook_speed, sim.spin_up)
+    shift = bit[:, 5]  # the hook's rigid-body shift s(t), m
     mask = t >= (sim.summary_start if sim.summary_start is not None else sim.spin_up) - 1e-12
     probes = []
     for i, (depth, node) in enumerate(zip(depths, probe_nodes, strict=True)):
@@ -298,15 +297,6 @@ def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_
         warnings, run=run, bit_series=bit_series, stopped=stopped,
     )  # fmt: skip
     return result
-
-
-def _hook_shift(t: np.ndarray, speed: float, spin_up: float) -> np.ndarray:
-    """s(t) (m): the hook's rigid-body motion, ramped with the set speed."""
-    if speed == 0.0:
-        return np.zeros_like(t)
-    if spin_up > 0:
-        return speed * np.where(t < spin_up, 0.5 * t * t / spin_up, 0.5 * spin_up + t - spin_up)
-    return speed * t
 
 
 def _node_clearances(system, wall) -> np.ndarray:

@@ -19,11 +19,10 @@ from pathlib import Path
 import numpy as np
 from numba import njit
 
+from ..analysis.modal import RPM_TO_RAD_S
 from ..case.errors import CaseError
 from ..case.model import Case
 from .bit_rock import rgd_axial, rgd_torque
-
-RPM_TO_RAD_S = math.pi / 30.0
 
 NONE, CONSTANT, VELOCITY_WEAKENING, SERIES, RGD_TORQUE, RGD_AXIAL = range(6)
 WOB_INDEX = 10  # in an RGD parameter vector: the static WOB (N) follows the law's ten numbers

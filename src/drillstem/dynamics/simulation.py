@@ -23,11 +23,12 @@ from ..analysis.system import StringSystem, full_system
 from ..case.errors import CaseError
 from ..case.loader import load_case
 from ..case.model import Case
+from ..case.units import GRAVITY
 from .clearance import FULL_CHECK_LIMIT, clearance_warning, first_exceedance, node_clearance
 from .integrators import AUTO_FRACTION, KnownLoads, central_difference_limit, integrate
 from .scalar_laws import NONE, law_value, torque_law
 
-G0 = 9.80665  # m/s² per g
+G0 = GRAVITY  # m/s² per g (standard gravity)
 #: severity thresholds of MODEL.md §12 (a value equal to a threshold is in the higher class)
 LATERAL_PEAK_CLASSES = ((15.0, "normal"), (35.0, "moderate"), (math.inf, "severe"))
 LATERAL_RMS_CLASSES = ((2.5, "normal"), (math.inf, "severe"))
