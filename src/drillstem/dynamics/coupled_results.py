@@ -13,9 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .sensor import sensor_acceleration
-from .shocks import lateral_shocks
-from .simulation import (
+from .run_results import (
     G0,
     LATERAL_PEAK_CLASSES,
     LATERAL_RMS_CLASSES,
@@ -24,6 +22,8 @@ from .simulation import (
     SimulationResult,
     classify,
 )
+from .sensor import sensor_acceleration
+from .shocks import lateral_shocks
 from .whirl import whirl
 
 PENETRATION_TOLERANCE = 0.1  # of the clearance: deeper, the contact stiffness is too soft

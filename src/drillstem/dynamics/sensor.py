@@ -23,8 +23,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .run_results import G0  # m/s² per g
 from .series_checks import finite_number, finite_series, same_length
-from .simulation import G0  # m/s² per g
 
 
 class SensorAcceleration(NamedTuple):

@@ -23,8 +23,8 @@ import math
 
 import numpy as np
 
+from .run_results import LATERAL_PEAK_CLASSES, LATERAL_RMS_CLASSES, classify
 from .series_checks import finite_series
-from .simulation import LATERAL_PEAK_CLASSES, LATERAL_RMS_CLASSES, classify
 
 #: shock-count thresholds (g): the finite limits of the lateral-peak severity classes (15, 35)
 SHOCK_THRESHOLDS_G = tuple(limit for limit, _ in LATERAL_PEAK_CLASSES if math.isfinite(limit))

@@ -10,8 +10,6 @@ from the torsional history, on the same time grid.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 import scipy.sparse as sp
@@ -23,130 +21,17 @@ from ..analysis.system import StringSystem, full_system
 from ..case.errors import CaseError
 from ..case.loader import load_case
 from ..case.model import Case
-from ..case.units import GRAVITY
+from .block_runs import _lateral_run, _linear_run, _scaled
 from .clearance import FULL_CHECK_LIMIT, clearance_warning, first_exceedance, node_clearance
 from .integrators import AUTO_FRACTION, KnownLoads, central_difference_limit, integrate
+from .run_results import G0 as G0  # re-exported: the time run's result and classes
+from .run_results import LATERAL_PEAK_CLASSES as LATERAL_PEAK_CLASSES
+from .run_results import LATERAL_RMS_CLASSES as LATERAL_RMS_CLASSES
+from .run_results import STICK_SLIP_CLASSES as STICK_SLIP_CLASSES
+from .run_results import ProbeSeries as ProbeSeries
+from .run_results import SimulationResult
+from .run_results import classify as classify
 from .scalar_laws import NONE, law_value, torque_law
-
-G0 = GRAVITY  # m/s² per g (standard gravity)
-#: severity thresholds of MODEL.md §12 (a value equal to a threshold is in the higher class)
-LATERAL_PEAK_CLASSES = ((15.0, "normal"), (35.0, "moderate"), (math.inf, "severe"))
-LATERAL_RMS_CLASSES = ((2.5, "normal"), (math.inf, "severe"))
-STICK_SLIP_CLASSES = ((0.5, "low"), (1.0, "moderate"), (math.inf, "severe"))
-RAMP_REFACTOR = 0.1  # refactor before Ω is more than this fraction of Ω_f off the factorised Ω
-
-
-def classify(value: float, classes) -> str:
-    """The class of ``value`` (a value on a threshold belongs to the higher class)."""
-    for limit, name in classes:
-        if value < limit:
-            return name
-    return classes[-1][1]
-
-
-@dataclass
-class ProbeSeries:
-    """Time series at one depth: lateral displacement (m) and acceleration (g), rotary speed
-    (rpm), torsional acceleration (rad/s²) and axial displacement (m)."""
-
-    depth_m: float
-    lateral_m: np.ndarray
-    lateral_g: np.ndarray
-    rpm: np.ndarray
-    torsional_acceleration: np.ndarray
-    axial_m: np.ndarray  # axial displacement about the static state, m
-    tvd_m: float | None = None  # None: a vertical well (TVD = MD)
-
-    def summary(self, mask: np.ndarray, surface_rpm: float) -> dict:
-        lat = self.lateral_g[mask]
-        rpm = self.rpm[mask]
-        rms = float(np.sqrt(np.mean(lat**2))) if lat.size else 0.0
-        peak = float(np.max(lat)) if lat.size else 0.0
-        ss = float((rpm.max() - rpm.min()) / surface_rpm) if rpm.size and surface_rpm else 0.0
-        return {
-            "depth_m": self.depth_m,
-            "tvd_m": self.depth_m if self.tvd_m is None else self.tvd_m,
-            "lateral_rms_g": rms,
-            "lateral_peak_g": peak,
-            "rpm_min": float(rpm.min()) if rpm.size else 0.0,
-            "rpm_max": float(rpm.max()) if rpm.size else 0.0,
-            "stick_slip": ss,
-            "stick_slip_class": classify(ss, STICK_SLIP_CLASSES),
-            "lateral_rms_class": classify(rms, LATERAL_RMS_CLASSES),
-            "lateral_peak_class": classify(peak, LATERAL_PEAK_CLASSES),
-        }
-
-
-@dataclass
-class SimulationResult:
-    case_name: str
-    method: str
-    dt_s: float
-    steps: int
-    t: np.ndarray
-    probes: list[ProbeSeries]
-    summary_start_s: float
-    surface_rpm: float
-    warnings: list[str] = field(default_factory=list)
-    #: first time and depth where the lateral displacement exceeds the hole clearance, or None
-    clearance: dict | None = None
-    solver: dict | None = None  # Runge–Kutta: rk_method, rtol, atol
-
-    @property
-    def summary_mask(self) -> np.ndarray:
-        return self.t >= self.summary_start_s - 1e-12
-
-    def to_dict(self) -> dict:
-        """The JSON of ``drillstem simulate --json``."""
-        mask = self.summary_mask
-        out = {
-            "method": self.method,
-            "dt_s": self.dt_s,
-            "steps": self.steps,
-            "exceeds_clearance": self.clearance is not None,
-            "clearance": self.clearance,
-            "probes": [p.summary(mask, self.surface_rpm) for p in self.probes],
-        }
-        if self.solver is not None:
-            out.update(self.solver)
-        return out
-
-    def to_frame(self):
-        """Time series, one column per probe and quantity (units in the names)."""
-        import pandas as pd
-
-        data = {"time_s": self.t}
-        for p in self.probes:
-            tag = f"{p.depth_m:g}m"
-            data[f"lateral_m_{tag}"] = p.lateral_m
-            data[f"lateral_g_{tag}"] = p.lateral_g
-            data[f"rpm_{tag}"] = p.rpm
-            data[f"torsional_acceleration_rad_s2_{tag}"] = p.torsional_acceleration
-            data[f"axial_m_{tag}"] = p.axial_m
-        return pd.DataFrame(data)
-
-    def write(self, path: str | Path) -> Path:
-        """Write the time series to ``.csv`` or ``.parquet`` atomically."""
-        from .._atomic import write_atomically
-
-        target = Path(path)
-        frame = self.to_frame()
-        if target.suffix.lower() == ".csv":
-            return write_atomically(target, lambda p: frame.to_csv(p, index=False))
-        if target.suffix.lower() == ".parquet":
-            try:
-                import pyarrow  # noqa: F401
-            except ImportError:
-                raise CaseError(
-                    "--out: writing .parquet needs pyarrow (pip install pyarrow); use .csv"
-                ) from None
-            return write_atomically(target, lambda p: frame.to_parquet(p, index=False))
-        raise CaseError(f"--out: {target.name!r} — expected a .csv or .parquet file")
-
-    def plot(self, path=None):
-        from ..analysis.plots import plot_simulation
-
-        return plot_simulation(self, path=path)
 
 
 def _speed_profile(rpm: float, spin_up: float):
@@ -465,128 +350,3 @@ def simulate(case: Case | dict | str, *, progress=None) -> SimulationResult:
     if method == "runge-kutta":
         result.solver = {"rk_method": sim.rk_method, "rtol": sim.rtol, "atol": sim.atol}
     return result
-
-
-def _scaled(progress, lo: float, hi: float):
-    if progress is None:
-        return None
-    return lambda f: progress(lo + (hi - lo) * f)
-
-
-def _linear_run(
-    M,
-    D,
-    K,
-    load_map,
-    load_rows,
-    x0,
-    v0,
-    first_step,
-    steps,
-    dt,
-    solver,
-    every,
-    progress,
-    output_dofs=None,
-):
-    """A linear block over ``steps`` steps from ``first_step`` with loads known in advance
-    (rows of ``load_rows`` mapped by ``load_map``). Returns (x, a) every ``every`` steps at
-    ``output_dofs`` (default all) and the full final (x, v)."""
-    loads = KnownLoads(lambda i0, i1: load_rows(first_step + i0, first_step + i1), load_map)
-    sol = integrate(
-        M,
-        D,
-        K,
-        loads,
-        x0,
-        v0,
-        duration=steps * dt,
-        dt=dt,
-        **solver,
-        output_every=every,
-        output_dofs=output_dofs,
-        progress=progress,
-    )
-    return (sol.x, sol.a), sol.final
-
-
-def _lateral_run(
-    M,
-    C,
-    K,
-    G1,
-    load_map,
-    load_rows,
-    omega,
-    final,
-    spin_up,
-    dt,
-    total_steps,
-    solver,
-    every,
-    progress,
-    output_dofs,
-):
-    """The lateral block: during the ramp G is refactorised whenever Ω moves by 10 % of Ω_f and
-    the difference −(Ω(t) − Ω_seg) G₁ ẋ goes on the right-hand side (MODEL.md §10); at the final
-    speed the loads are known in advance and the block goes as a linear run."""
-    n = K.shape[0]
-    has_g = G1.nnz > 0 and final != 0
-    ramp_steps = 0
-    if has_g and spin_up > 0:
-        ramp_steps = min(total_steps, every * math.ceil(round(spin_up / dt) / every))
-    # each factorisation at the middle speed of its piece: Ω stays within RAMP_REFACTOR·Ω_f of it
-    pieces = max(1, math.ceil(0.5 / RAMP_REFACTOR))
-    edges = sorted({every * round(k * ramp_steps / pieces / every) for k in range(pieces + 1)})
-    xs, as_ = [], []
-    x0 = np.zeros(n)
-    v0 = np.zeros(n)
-    for s0, s1 in zip(edges[:-1], edges[1:], strict=True):
-        if s1 <= s0:
-            continue
-        spin = float(omega(0.5 * (s0 + s1) * dt))
-
-        loads = KnownLoads(
-            lambda i0, i1, s0=s0: load_rows(s0 + i0, s0 + i1),
-            load_map,
-            velocity_term=(G1, lambda i, s0=s0, spin=spin: omega((s0 + i) * dt) - spin),
-        )
-        seg = integrate(
-            M,
-            C + spin * G1,
-            K,
-            loads,
-            x0,
-            v0,
-            duration=(s1 - s0) * dt,
-            dt=dt,
-            **solver,
-            output_every=every,
-            output_dofs=output_dofs,
-            progress=_scaled(progress, 0.4 + 0.4 * s0 / total_steps, 0.4 + 0.4 * s1 / total_steps),
-        )
-        start = 0 if not xs else 1
-        xs.append(seg.x[start:])
-        as_.append(seg.a[start:])
-        x0, v0 = seg.final
-    if ramp_steps < total_steps:
-        (x, a), _ = _linear_run(
-            M,
-            C + (final if has_g else 0.0) * G1,
-            K,
-            load_map,
-            load_rows,
-            x0,
-            v0,
-            ramp_steps,
-            total_steps - ramp_steps,
-            dt,
-            solver,
-            every,
-            _scaled(progress, 0.4 + 0.4 * ramp_steps / total_steps, 0.8),
-            output_dofs,
-        )
-        start = 0 if not xs else 1
-        xs.append(x[start:])
-        as_.append(a[start:])
-    return np.concatenate(xs), np.concatenate(as_)

@@ -1,0 +1,141 @@
+"""The linear run's lateral and axial blocks over the steps of a time run (MODEL.md §10).
+
+Loads known in advance (the unbalance from the torsional history, the bit's axial excitation) go
+through :func:`.integrators.integrate` in the two-step form; the lateral block refactorises its
+gyroscopic matrix during the spin-up (the model specification's 10 % rule).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .integrators import KnownLoads, integrate
+
+RAMP_REFACTOR = 0.1  # refactor before Ω is more than this fraction of Ω_f off the factorised Ω
+
+
+def _scaled(progress, lo: float, hi: float):
+    if progress is None:
+        return None
+    return lambda f: progress(lo + (hi - lo) * f)
+
+
+def _linear_run(
+    M,
+    D,
+    K,
+    load_map,
+    load_rows,
+    x0,
+    v0,
+    first_step,
+    steps,
+    dt,
+    solver,
+    every,
+    progress,
+    output_dofs=None,
+):
+    """A linear block over ``steps`` steps from ``first_step`` with loads known in advance
+    (rows of ``load_rows`` mapped by ``load_map``). Returns (x, a) every ``every`` steps at
+    ``output_dofs`` (default all) and the full final (x, v)."""
+    loads = KnownLoads(lambda i0, i1: load_rows(first_step + i0, first_step + i1), load_map)
+    sol = integrate(
+        M,
+        D,
+        K,
+        loads,
+        x0,
+        v0,
+        duration=steps * dt,
+        dt=dt,
+        **solver,
+        output_every=every,
+        output_dofs=output_dofs,
+        progress=progress,
+    )
+    return (sol.x, sol.a), sol.final
+
+
+def _lateral_run(
+    M,
+    C,
+    K,
+    G1,
+    load_map,
+    load_rows,
+    omega,
+    final,
+    spin_up,
+    dt,
+    total_steps,
+    solver,
+    every,
+    progress,
+    output_dofs,
+):
+    """The lateral block: during the ramp G is refactorised whenever Ω moves by 10 % of Ω_f and
+    the difference −(Ω(t) − Ω_seg) G₁ ẋ goes on the right-hand side (MODEL.md §10); at the final
+    speed the loads are known in advance and the block goes as a linear run."""
+    n = K.shape[0]
+    has_g = G1.nnz > 0 and final != 0
+    ramp_steps = 0
+    if has_g and spin_up > 0:
+        ramp_steps = min(total_steps, every * math.ceil(round(spin_up / dt) / every))
+    # each factorisation at the middle speed of its piece: Ω stays within RAMP_REFACTOR·Ω_f of it
+    pieces = max(1, math.ceil(0.5 / RAMP_REFACTOR))
+    edges = sorted({every * round(k * ramp_steps / pieces / every) for k in range(pieces + 1)})
+    xs, as_ = [], []
+    x0 = np.zeros(n)
+    v0 = np.zeros(n)
+    for s0, s1 in zip(edges[:-1], edges[1:], strict=True):
+        if s1 <= s0:
+            continue
+        spin = float(omega(0.5 * (s0 + s1) * dt))
+
+        loads = KnownLoads(
+            lambda i0, i1, s0=s0: load_rows(s0 + i0, s0 + i1),
+            load_map,
+            velocity_term=(G1, lambda i, s0=s0, spin=spin: omega((s0 + i) * dt) - spin),
+        )
+        seg = integrate(
+            M,
+            C + spin * G1,
+            K,
+            loads,
+            x0,
+            v0,
+            duration=(s1 - s0) * dt,
+            dt=dt,
+            **solver,
+            output_every=every,
+            output_dofs=output_dofs,
+            progress=_scaled(progress, 0.4 + 0.4 * s0 / total_steps, 0.4 + 0.4 * s1 / total_steps),
+        )
+        start = 0 if not xs else 1
+        xs.append(seg.x[start:])
+        as_.append(seg.a[start:])
+        x0, v0 = seg.final
+    if ramp_steps < total_steps:
+        (x, a), _ = _linear_run(
+            M,
+            C + (final if has_g else 0.0) * G1,
+            K,
+            load_map,
+            load_rows,
+            x0,
+            v0,
+            ramp_steps,
+            total_steps - ramp_steps,
+            dt,
+            solver,
+            every,
+            _scaled(progress, 0.4 + 0.4 * ramp_steps / total_steps, 0.8),
+            output_dofs,
+        )
+        start = 0 if not xs else 1
+        xs.append(x[start:])
+        as_.append(a[start:])
+    return np.concatenate(xs), np.concatenate(as_)
