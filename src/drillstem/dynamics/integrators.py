@@ -45,15 +45,35 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-import scipy.linalg as la
-import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from scipy.integrate import BDF, DOP853, LSODA, RK45, Radau
 
+from .scalar_newton import (  # re-exported: the scalar law's implicit solve
+    NEWTON_MAX_ITER as NEWTON_MAX_ITER,
+)
+from .scalar_newton import NEWTON_RTOL as NEWTON_RTOL
+from .scalar_newton import NEWTON_STEP_RTOL as NEWTON_STEP_RTOL
+from .scalar_newton import LawFn as LawFn
+from .scalar_newton import _diverged as _diverged
+from .scalar_newton import _law as _law
+from .scalar_newton import _newton as _newton
+from .scalar_newton import _newton_safeguarded as _newton_safeguarded
+from .stability import DENSE_LIMIT as DENSE_LIMIT  # re-exported: the stability limit
+from .stability import StabilityLimitError as StabilityLimitError
+from .stability import _csc as _csc
+from .stability import _fmt_floor as _fmt_floor
+from .stability import _stability_message as _stability_message
+from .stability import central_difference_limit as central_difference_limit
+from .stability import max_frequency as max_frequency
+from .steppers import ForceFn as ForceFn  # re-exported: the one-step loops and their result
+from .steppers import Solution as Solution
+from .steppers import _central_difference, _force_fn, _initial_acceleration, _newmark
+from .steppers import _eval_force as _eval_force
+from .steppers import _is_diagonal as _is_diagonal
+from .steppers import _operator as _operator
 from .stepping import KnownLoads, two_step_run
 
 __all__ = [
@@ -72,120 +92,9 @@ RK_METHODS = ("RK45", "DOP853", "Radau", "BDF", "LSODA")
 _IMPLICIT_RK = ("Radau", "BDF", "LSODA")
 _SOLVERS = {"RK45": RK45, "DOP853": DOP853, "Radau": Radau, "BDF": BDF, "LSODA": LSODA}
 
-DENSE_LIMIT = 200  # DOFs: up to this size max_frequency uses a dense generalized eigensolver
 AUTO_FRACTION = 0.9  # dt="auto" is this fraction of the central-difference limit
 DENSE_JACOBIAN_LIMIT = 1500  # DOFs: a consistent (non-diagonal) M gives an exact dense Jacobian
-SMALL_DENSE = 32  # DOFs: mat-vecs of smaller systems use dense arrays (less call overhead)
-NEWTON_RTOL = 1e-12  # relative residual of the scalar Newton iteration
-NEWTON_STEP_RTOL = 1e-10  # a Newton step below this (relative) ends the iteration
-NEWTON_MAX_ITER = 100
 PROGRESS_CALLS = 100  # progress() is called about this many times
-
-# Newmark average acceleration
-_BETA = 0.25
-_GAMMA = 0.5
-
-ForceFn = Callable[[float, np.ndarray, np.ndarray], np.ndarray]
-LawFn = Callable[[float, float, float], Sequence[float]]
-
-
-class StabilityLimitError(ValueError):
-    """A time step above the central-difference stability limit 2/ω_max was asked for."""
-
-
-@dataclass
-class Solution:
-    """Sampled time history of an integration.
-
-    ``x``, ``v``, ``a`` have one row per sample and one column per output DOF, in the units of the
-    system (m, m/s, m/s² for translations; rad, rad/s, rad/s² for rotations).
-    """
-
-    t: np.ndarray  # sample times, s
-    x: np.ndarray  # (n_samples, n_out) displacements at the requested output DOFs
-    v: np.ndarray  # (n_samples, n_out) velocities there
-    a: np.ndarray  # (n_samples, n_out) accelerations there
-    dt: float  # time step (central difference, Newmark) or sample spacing / output_every (RK), s
-    steps: int  # time steps taken (RK: the adaptive solver's accepted steps)
-    method: str  # "central-difference", "newmark" or "runge-kutta:<rk_method>"
-    final: tuple[np.ndarray, np.ndarray] | None = None  # full (x, v) at the end, all DOFs
-
-
-# --------------------------------------------------------------------------------------------
-# stability limit
-
-
-def _csc(A: Any, n: int | None = None) -> sp.csc_matrix:
-    """A square matrix as CSC (None → zeros of size n)."""
-    if A is None:
-        if n is None:
-            raise ValueError("matrix missing")
-        return sp.csc_matrix((n, n))
-    A = sp.csc_matrix(A, dtype=float)
-    if A.shape[0] != A.shape[1]:
-        raise ValueError(f"matrix must be square, got shape {A.shape}")
-    return A
-
-
-def max_frequency(K: Any, M: Any) -> float:
-    """Largest natural frequency ω_max (rad/s) of K φ = ω² M φ.
-
-    Dense (scipy.linalg.eigh) for n ≤ 200 DOFs, otherwise a Lanczos run for the largest eigenvalue
-    (scipy eigsh, which='LA', with M), falling back to Arnoldi on the operator M⁻¹K (one sparse LU
-    of M) if Lanczos does not converge. K is symmetrised, M must be positive definite. Returns 0
-    when no eigenvalue is positive.
-    """
-    K = _csc(K)
-    M = _csc(M)
-    n = K.shape[0]
-    if M.shape != K.shape:
-        raise ValueError(f"K {K.shape} and M {M.shape} differ in size")
-    if n == 0:
-        return 0.0
-    Ks = ((K + K.T) * 0.5).tocsc()
-    if n <= DENSE_LIMIT:
-        Md = M.toarray()
-        lam = la.eigh(
-            Ks.toarray(), 0.5 * (Md + Md.T), eigvals_only=True, subset_by_index=[n - 1, n - 1]
-        )
-        lam_max = float(lam[-1])
-    else:
-        v0 = np.random.default_rng(20240601).standard_normal(n)
-        try:
-            lam = spla.eigsh(Ks, k=1, M=M, which="LA", v0=v0, ncv=min(n, 40), maxiter=20 * n)[0]
-            lam_max = float(lam[0])
-        except spla.ArpackNoConvergence:
-            lu = spla.splu(M)
-            op = spla.LinearOperator((n, n), matvec=lambda u: lu.solve(Ks @ u), dtype=float)
-            lam = spla.eigs(op, k=1, which="LR", v0=v0, ncv=min(n, 80), maxiter=50 * n)[0]
-            lam_max = float(lam[0].real)
-    return math.sqrt(lam_max) if lam_max > 0 else 0.0
-
-
-def central_difference_limit(K: Any, M: Any) -> float:
-    """Central-difference stability limit Δt_cr = 2/ω_max (s); inf when ω_max = 0."""
-    w = max_frequency(K, M)
-    return 2.0 / w if w > 0 else math.inf
-
-
-def _fmt(value: float, digits: int = 4) -> str:
-    return f"{value:.{digits}g}"
-
-
-def _fmt_floor(value: float, digits: int = 4) -> str:
-    """``value`` rounded down to ``digits`` significant digits (a safe 'use dt ≤ …')."""
-    if not math.isfinite(value) or value <= 0:
-        return _fmt(value, digits)
-    e = math.floor(math.log10(value)) - digits + 1
-    return _fmt(math.floor(value / 10.0**e) * 10.0**e, digits)
-
-
-def _stability_message(dt: float, limit: float, w_max: float) -> str:
-    return (
-        f"Δt = {_fmt(dt)} s is above the central-difference stability limit {_fmt(limit)} s "
-        f"(2/ω_max, ω_max = {_fmt(w_max)} rad/s); use dt ≤ {_fmt_floor(limit)} s or dt: auto"
-    )
-
 
 # --------------------------------------------------------------------------------------------
 # helpers
@@ -209,109 +118,6 @@ class _Progress:
     def finish(self) -> None:
         if self.callback is not None:
             self.callback(1.0)
-
-
-def _force_fn(force: Any, n: int) -> tuple[ForceFn | None, np.ndarray | None]:
-    """(callable, None) for a callable load, (None, constant vector) otherwise."""
-    if force is None:
-        return None, np.zeros(n)
-    if callable(force):
-        return force, None
-    f = np.asarray(force, dtype=float).reshape(-1)
-    if f.shape != (n,):
-        raise ValueError(f"force vector has {f.size} entries, the system {n} DOFs")
-    return None, f
-
-
-def _eval_force(fn: ForceFn | None, const: np.ndarray | None, t: float, x, v, n: int) -> np.ndarray:
-    if fn is None:
-        return const  # type: ignore[return-value]
-    f = np.asarray(fn(t, x, v), dtype=float)
-    if f.shape != (n,):
-        f = f.reshape(-1)
-        if f.shape != (n,):
-            raise ValueError(f"force(t, x, v) returned {f.size} entries, the system has {n} DOFs")
-    return f
-
-
-def _law(fn: LawFn, t: float, x: float, v: float) -> tuple[float, float, float]:
-    """Evaluate the scalar law: (value, d/dv, d/dx)."""
-    out = fn(t, x, v)
-    value = float(out[0])
-    sv = float(out[1])
-    sx = float(out[2]) if len(out) > 2 else 0.0
-    return value, sv, sx
-
-
-def _newton(fn: LawFn, t: float, xa: float, cx: float, va: float, cv: float, guess: float) -> float:
-    """Root Δ of r(Δ) = Δ − F(t, xa + cx Δ, va + cv Δ): two plain Newton steps from ``guess``,
-    and the safeguarded iteration of :func:`_newton_safeguarded` when they do not converge."""
-    d = guess
-    for _ in range(2):
-        out = fn(t, xa + cx * d, va + cv * d)
-        val = out[0]
-        slope = 1.0 - out[1] * cv - (out[2] * cx if len(out) > 2 else 0.0)
-        if not slope > 0:  # also NaN
-            break
-        dn = d - (d - val) / slope
-        if abs(dn - d) <= NEWTON_STEP_RTOL * (abs(dn) + abs(val)):
-            return dn  # a Newton step this small leaves an error of its square
-        d = dn
-    return _newton_safeguarded(fn, t, xa, cx, va, cv, guess)
-
-
-def _newton_safeguarded(
-    fn: LawFn, t: float, xa: float, cx: float, va: float, cv: float, guess: float
-) -> float:
-    """Root Δ of r(Δ) = Δ − F(t, xa + cx Δ, va + cv Δ), safeguarded Newton with bisection.
-
-    For bounded or dissipative laws r is increasing, so r > 0 means the root is below Δ. The
-    iteration keeps a bracket [lo, hi]. A Newton step that leaves it, has a non-positive slope or
-    does not halve the step before last (Newton cycling on a tanh-like law) is replaced by
-    bisection once the root is bracketed, and by the fixed-point step Δ ← F(Δ) before that.
-    """
-    inf = math.inf
-    lo, hi = -inf, inf
-    d = guess
-    step_old = inf
-    r = math.nan
-    for _ in range(NEWTON_MAX_ITER):
-        out = fn(t, xa + cx * d, va + cv * d)  # (value, d/dv[, d/dx]), inlined for speed
-        val = out[0]
-        r = d - val
-        if not math.isfinite(r):
-            raise FloatingPointError(
-                f"solution diverged at t = {t:.6g} s: non-linear force returned {val!r}"
-            )
-        if r == 0.0 or abs(r) <= NEWTON_RTOL * (abs(d) + abs(val)):
-            return d
-        if r > 0:
-            if d < hi:
-                hi = d
-        elif d > lo:
-            lo = d
-        bracketed = lo > -inf and hi < inf
-        if bracketed and hi - lo <= 4e-16 * (abs(lo) + abs(hi)):
-            return 0.5 * (lo + hi)
-        slope = 1.0 - out[1] * cv - (out[2] * cx if len(out) > 2 else 0.0)
-        dn = d - r / slope if slope > 0 else math.nan
-        if not (lo < dn < hi) or (bracketed and abs(dn - d) > 0.5 * abs(step_old)):
-            dn = 0.5 * (lo + hi) if bracketed else val
-        elif abs(dn - d) <= NEWTON_STEP_RTOL * (abs(dn) + abs(val)):
-            return dn  # a Newton step this small leaves an error of its square
-        step_old = dn - d
-        d = dn
-    raise RuntimeError(
-        f"Newton iteration of the non-linear force did not converge at t = {t:.6g} s "
-        f"(residual {r:.3g})"
-    )
-
-
-def _diverged(t: float) -> FloatingPointError:
-    return FloatingPointError(
-        f"solution diverged at t = {t:.6g} s: non-finite displacement (NaN or inf); "
-        "check the time step, the loads and the system's stability"
-    )
 
 
 # --------------------------------------------------------------------------------------------
@@ -508,182 +314,3 @@ def _two_step(known, M, D, K, x0, v0, dt, steps, every, out, j, law, prog, metho
         mass=lu_M,
     )
     return Solution(t, x, v, a, dt, steps, method, final)
-
-
-def _initial_acceleration(
-    M, D, K, fn, fconst, x0, v0, j, law, lu_M=None
-) -> tuple[np.ndarray, float]:
-    """a0 from M a0 = f(0) − D v0 − K x0 (+ e_j F(0)); returns (a0, F(0))."""
-    n = M.shape[0]
-    r = _eval_force(fn, fconst, 0.0, x0, v0, n) - D @ v0 - K @ x0
-    f_nl = 0.0
-    if law is not None:
-        f_nl = _law(law, 0.0, float(x0[j]), float(v0[j]))[0]
-        r = r.copy()
-        r[j] += f_nl
-    if lu_M is None:
-        lu_M = spla.splu(M)
-    a0 = lu_M.solve(r)
-    if not np.all(np.isfinite(a0)):
-        raise _diverged(0.0)
-    return a0, f_nl
-
-
-def _operator(A: sp.spmatrix) -> sp.csr_matrix | np.ndarray:
-    """A for repeated mat-vecs: dense below SMALL_DENSE DOFs (less call overhead), else CSR."""
-    return A.toarray() if A.shape[0] <= SMALL_DENSE else A.tocsr()
-
-
-def _is_diagonal(A: sp.spmatrix) -> bool:
-    coo = A.tocoo()
-    return bool(np.all((coo.row == coo.col) | (coo.data == 0)))
-
-
-def _matvec(A: sp.spmatrix) -> Callable[[np.ndarray], np.ndarray]:
-    """u ↦ A u as fast as the structure allows: diagonal, small dense or CSR."""
-    if A.shape[0] > SMALL_DENSE and _is_diagonal(A):
-        diag = A.diagonal().copy()
-        return lambda u: diag * u
-    op = _operator(A)
-    return op.__matmul__
-
-
-def _allocate(steps: int, every: int, out: np.ndarray) -> tuple[np.ndarray, ...]:
-    ns = steps // every + 1
-    t = np.zeros(ns)
-    return t, np.empty((ns, out.size)), np.empty((ns, out.size)), np.empty((ns, out.size))
-
-
-def _unit_response(lu, n: int, j, law):
-    """z = A⁻¹ e_j and z_j for the scalar Newton step at DOF j (MODEL.md §10); (None, 0) without
-    a non-linear law."""
-    if law is None:
-        return None, 0.0
-    e = np.zeros(n)
-    e[j] = 1.0
-    z = lu.solve(e)
-    return z, float(z[j])
-
-
-def _central_difference(M, D, K, fn, fconst, x0, v0, dt, steps, every, out, j, law, prog):
-    """Implicit-velocity central difference (MODEL.md §10)."""
-    n = M.shape[0]
-    a0, f_nl = _initial_acceleration(M, D, K, fn, fconst, x0, v0, j, law)
-    idt2 = 1.0 / (dt * dt)
-    i2dt = 0.5 / dt
-    A = (M * idt2 + D * i2dt).tocsc()
-    lu = spla.splu(A)
-    B1 = _matvec(M * (2.0 * idt2) - K)  # multiplies x_n
-    B0 = _matvec(D * i2dt - M * idt2)  # multiplies x_{n−1}
-    z, zj = _unit_response(lu, n, j, law)
-
-    ts, xs_out, vs_out, as_out = _allocate(steps, every, out)
-    ts[0] = 0.0
-    xs_out[0], vs_out[0], as_out[0] = x0[out], v0[out], a0[out]
-    x_prev = x0 - dt * v0 + 0.5 * dt * dt * a0
-    x_cur = x0.copy()
-    # x_{n+1} is needed for the velocity of step n: one extra solve at the end
-    final = None
-    delta = f_nl
-    k = 1
-    for step in range(steps + 1):
-        t = step * dt
-        if fn is None:
-            f = fconst
-        else:
-            v_lag = v0 if step == 0 else (x_cur - x_prev) * (1.0 / dt)
-            f = _eval_force(fn, None, t, x_cur, v_lag, n)
-        rhs = B1(x_cur)
-        rhs += B0(x_prev)
-        rhs += f
-        x_new = lu.solve(rhs)
-        if z is not None:
-            va = (x_new[j] - x_prev[j]) * i2dt
-            delta = _newton(law, t, float(x_cur[j]), 0.0, float(va), zj * i2dt, delta)
-            x_new += delta * z
-        if not math.isfinite(np.add.reduce(x_new)):
-            raise _diverged(t + dt)
-        if step == steps:
-            final = (x_cur.copy(), (x_new - x_prev) * i2dt)
-        if step > 0 and step % every == 0:
-            ts[k] = t
-            xs_out[k] = x_cur[out]
-            vs_out[k] = (x_new[out] - x_prev[out]) * i2dt
-            as_out[k] = (x_new[out] - 2.0 * x_cur[out] + x_prev[out]) * idt2
-            k += 1
-        x_prev, x_cur = x_cur, x_new
-        prog(step)
-    prog.finish()
-    return Solution(ts, xs_out, vs_out, as_out, dt, steps, "central-difference", final)
-
-
-def _newmark(M, D, K, fn, fconst, x0, v0, dt, steps, every, out, j, law, prog):
-    """Newmark average acceleration, displacement form, one LU of the effective stiffness.
-
-    With the predictors p = c0 x_n + c2 v_n + c3 a_n and q = c1 x_n + c4 v_n + c5 a_n a step is
-    (K + c0 M + c1 D) x_{n+1} = f_{n+1} + M p + D q, then a_{n+1} = c0 x_{n+1} − p and
-    v_{n+1} = c1 x_{n+1} − q: a dozen vector operations besides the solve and two mat-vecs.
-    """
-    n = M.shape[0]
-    a_cur, f_nl = _initial_acceleration(M, D, K, fn, fconst, x0, v0, j, law)
-    beta, gamma = _BETA, _GAMMA
-    c0 = 1.0 / (beta * dt * dt)
-    c1 = gamma / (beta * dt)
-    c2 = 1.0 / (beta * dt)
-    c3 = 1.0 / (2.0 * beta) - 1.0
-    c4 = gamma / beta - 1.0
-    c5 = dt * (gamma / (2.0 * beta) - 1.0)
-    lu = spla.splu((K + M * c0 + D * c1).tocsc())
-    M_mul = _matvec(M)
-    D_mul = _matvec(D) if D.nnz > 0 else None
-    z, zj = _unit_response(lu, n, j, law)
-
-    ts, xs_out, vs_out, as_out = _allocate(steps, every, out)
-    xs_out[0], vs_out[0], as_out[0] = x0[out], v0[out], a_cur[out]
-    x_cur = x0.copy()
-    v_cur, v_next = v0.copy(), np.empty(n)
-    a_cur, a_next = a_cur.copy(), np.empty(n)
-    p, q, tmp = np.empty(n), np.empty(n), np.empty(n)
-    delta = f_nl
-    k = 1
-    for step in range(steps):
-        t1 = (step + 1) * dt
-        f = fconst if fn is None else _eval_force(fn, None, t1, x_cur, v_cur, n)
-        np.multiply(x_cur, c0, out=p)
-        np.multiply(v_cur, c2, out=tmp)
-        p += tmp
-        if c3 != 0.0:
-            np.multiply(a_cur, c3, out=tmp)
-            p += tmp
-        np.multiply(x_cur, c1, out=q)
-        if c4 != 0.0:
-            np.multiply(v_cur, c4, out=tmp)
-            q += tmp
-        if c5 != 0.0:
-            np.multiply(a_cur, c5, out=tmp)
-            q += tmp
-        rhs = M_mul(p)
-        rhs += f
-        if D_mul is not None:
-            rhs += D_mul(q)
-        x_new = lu.solve(rhs)
-        if z is not None:
-            vs = c1 * x_new[j] - q[j]
-            delta = _newton(law, t1, float(x_new[j]), zj, float(vs), c1 * zj, delta)
-            x_new += delta * z
-        if not math.isfinite(np.add.reduce(x_new)):
-            raise _diverged(t1)
-        np.multiply(x_new, c0, out=a_next)
-        a_next -= p
-        np.multiply(x_new, c1, out=v_next)
-        v_next -= q
-        x_cur = x_new
-        a_cur, a_next = a_next, a_cur
-        v_cur, v_next = v_next, v_cur
-        if (step + 1) % every == 0:
-            ts[k] = t1
-            xs_out[k], vs_out[k], as_out[k] = x_cur[out], v_cur[out], a_cur[out]
-            k += 1
-        prog(step)
-    prog.finish()
-    return Solution(ts, xs_out, vs_out, as_out, dt, steps, "newmark", (x_cur.copy(), v_cur.copy()))
