@@ -58,21 +58,19 @@ from .schema_base import SolidDensity as SolidDensity
 from .schema_base import Speed as Speed
 from .schema_base import Strict as Strict
 from .schema_base import _holds_boolean as _holds_boolean
+from .string import DEFAULT_TOOL_JOINT_SPACING as DEFAULT_TOOL_JOINT_SPACING  # re-exported
+from .string import Component as Component
+from .string import LumpedMass as LumpedMass
+from .string import ShearCoefficient as ShearCoefficient
+from .string import Stabilizer as Stabilizer
+from .string import ToolJoint as ToolJoint
 from .units import (
-    GRAVITY,
-    Angle,
     AxialDamping,
     Force,
-    ForcePerLength,
     Frequency,
-    Inertia,
-    Length,
-    Mass,
     Number,
     Stiffness,
     Torque,
-    TorsionalDamping,
-    TorsionalStiffness,
 )
 from .wellbore import Caliper as Caliper
 from .wellbore import Casing as Casing
@@ -114,181 +112,11 @@ class Analysis(Strict):
         return self
 
 
-ShearCoefficient = Annotated[float, Field(gt=0, le=1.0)] | Literal["cowper"]
-
-
 class Material(Strict):
     youngs_modulus: Modulus = 2.0e11
     density: SolidDensity = 7833.0
     poisson_ratio: Annotated[Number, Field(gt=-1.0, lt=0.5)] = 0.29
     shear_coefficient: ShearCoefficient = 6.0 / 7.0
-
-
-#: default spacing of tool joints (one joint of range-2 pipe), m
-DEFAULT_TOOL_JOINT_SPACING = 9.14
-
-
-class ToolJoint(Strict):
-    """Tool joints of a pipe: outer diameter, length of each and joint spacing (m)."""
-
-    od: PositiveLength
-    length: PositiveLength
-    spacing: PositiveLength = DEFAULT_TOOL_JOINT_SPACING
-
-    @model_validator(mode="after")
-    def _shorter(self) -> ToolJoint:
-        if self.length >= self.spacing:
-            raise ValueError(
-                f"length: {self.length:g} m is not shorter than the spacing {self.spacing:g} m"
-            )
-        return self
-
-
-class Component(Strict):
-    """One string component, top to bit; tool fields only on their own kinds."""
-
-    kind: ComponentKind
-    length: PositiveLength
-    od: PositiveLength
-    id: NonNegativeLength = 0.0
-    element_length: PositiveLength | None = None
-    name: str | None = None
-    youngs_modulus: Modulus | None = None
-    density: SolidDensity | None = None
-    poisson_ratio: Annotated[Number, Field(gt=-1.0, lt=0.5)] | None = None
-    shear_coefficient: ShearCoefficient | None = None
-    linear_weight: Annotated[ForcePerLength, Field(gt=0, le=1e7)] | None = None
-    eccentricity: NonNegativeLength = 0.0
-    eccentricity_phase: Angle = 0.0
-    # tools (MODEL.md §9)
-    torsional_stiffness: Annotated[TorsionalStiffness, Field(gt=0)] | None = None
-    torsional_damping: Annotated[TorsionalDamping, Field(ge=0)] = 0.0
-    axial_stiffness: Annotated[Stiffness, Field(gt=0)] | None = None
-    axial_damping: Annotated[AxialDamping, Field(ge=0)] = 0.0
-    unbalance_mass: Annotated[Mass, Field(ge=0, le=1e6)] | None = None
-    offset_y: Annotated[Length, Field(ge=-10, le=10)] = 0.0
-    offset_z: Annotated[Length, Field(ge=-10, le=10)] = 0.0
-    tool_joint: ToolJoint | None = None
-
-    @model_validator(mode="after")
-    def _check(self) -> Component:
-        if self.id >= self.od:
-            raise ValueError(f"id: {self.id:g} m is not smaller than od {self.od:g} m")
-        if self.tool_joint is not None:
-            if self.kind not in ("drill_pipe", "heavy_weight_drill_pipe"):
-                raise ValueError(
-                    f"tool_joint belongs to drill_pipe or heavy_weight_drill_pipe, not {self.kind}"
-                )
-            if self.tool_joint.od <= self.od:
-                raise ValueError(
-                    f"tool_joint.od: {self.tool_joint.od:g} m is not larger than the pipe od "
-                    f"{self.od:g} m"
-                )
-        if self.linear_weight is not None and self.density is not None:
-            raise ValueError("give either density or linear_weight, not both")
-        tool_fields = {
-            "torsional_vibration_sub": ("torsional_stiffness",),
-            "shock_sub": ("axial_stiffness",),
-            "imbalance_vibration_sub": ("unbalance_mass",),
-        }
-        for kind, names in tool_fields.items():
-            for name in names:
-                given = getattr(self, name) is not None
-                if given and self.kind != kind:
-                    raise ValueError(
-                        f"{name}: {getattr(self, name):g} belongs to a {kind}, not to a {self.kind}"
-                    )
-                if self.kind == kind and not given:
-                    raise ValueError(f"a {kind} needs {name}")
-        if self.kind != "torsional_vibration_sub" and self.torsional_damping:
-            raise ValueError("torsional_damping belongs to a torsional_vibration_sub")
-        if self.kind != "shock_sub" and self.axial_damping:
-            raise ValueError("axial_damping belongs to a shock_sub")
-        if self.kind != "imbalance_vibration_sub" and (self.offset_y or self.offset_z):
-            raise ValueError("offset_y and offset_z belong to an imbalance_vibration_sub")
-        return self
-
-    @property
-    def steel_area(self) -> float:
-        """Cross-section of the body, m²."""
-        return 0.7853981633974483 * (self.od**2 - self.id**2)
-
-    def steel_density(self, material: Material) -> float:
-        """Density of the body, kg/m³ (from ``linear_weight`` where it is given)."""
-        if self.linear_weight is not None:
-            return self.linear_weight / (GRAVITY * self.steel_area)
-        return self.density or material.density
-
-    def bending_stiffness(self, material: Material) -> float:
-        """E I of the body, N·m²."""
-        young = self.youngs_modulus or material.youngs_modulus
-        return young * 0.04908738521234052 * (self.od**4 - self.id**4)
-
-    def buoyed_weight_per_length(self, material: Material, fluid_density: float) -> float:
-        """Weight per length in the fluid (pressure-area method), tool joints included, N/m.
-
-        A given ``linear_weight`` counts as the adjusted weight (tool joints included).
-        """
-        joints = 0.0 if self.linear_weight is not None else self.tool_joint_area
-        rho = self.steel_density(material)
-        return GRAVITY * (rho - fluid_density) * (self.steel_area + joints)
-
-    @property
-    def contact_od(self) -> float:
-        """Outer diameter that touches the wall: the tool joints' where given, else the OD, m."""
-        return self.tool_joint.od if self.tool_joint is not None else self.od
-
-    @property
-    def tool_joint_area(self) -> float:
-        """Tool-joint steel beyond the pipe body, smeared over the joint spacing, m²."""
-        if self.tool_joint is None:
-            return 0.0
-        joint = self.tool_joint
-        return 0.7853981633974483 * (joint.od**2 - self.od**2) * joint.length / joint.spacing
-
-    @property
-    def mesh_length(self) -> float:
-        """Element length used to mesh this component, m."""
-        if self.element_length is not None:
-            return self.element_length
-        return DEFAULT_ELEMENT_LENGTH.get(self.kind, DEFAULT_ELEMENT_LENGTH_OTHER)
-
-
-class Stabilizer(Strict):
-    depth: NonNegativeLength | None = None
-    distance_from_bit: NonNegativeLength | None = None
-    name: str | None = None
-    gauge: PositiveLength | None = None  # blade diameter; None: full gauge (the hole's)
-    stiffness: Annotated[Stiffness, Field(gt=0)] | None = None  # elastic blades; None: rigid
-
-    @model_validator(mode="after")
-    def _one_position(self) -> Stabilizer:
-        if (self.depth is None) == (self.distance_from_bit is None):
-            raise ValueError(
-                f"give exactly one of depth or distance_from_bit (got depth={self.depth}, "
-                f"distance_from_bit={self.distance_from_bit})"
-            )
-        return self
-
-
-class LumpedMass(Strict):
-    """A lumped mass at a depth (bit, MWD, motor): mass and inertias added at its node."""
-
-    depth: NonNegativeLength | None = None
-    distance_from_bit: NonNegativeLength | None = None
-    mass: Annotated[Mass, Field(ge=0)] = 0.0
-    polar_inertia: Annotated[Inertia, Field(ge=0)] = 0.0  # about the string axis, kg·m²
-    transverse_inertia: Annotated[Inertia, Field(ge=0)] = 0.0  # about a diameter, kg·m²
-    name: str | None = None
-
-    @model_validator(mode="after")
-    def _one_position(self) -> LumpedMass:
-        if (self.depth is None) == (self.distance_from_bit is None):
-            raise ValueError(
-                f"give exactly one of depth or distance_from_bit (got depth={self.depth}, "
-                f"distance_from_bit={self.distance_from_bit})"
-            )
-        return self
 
 
 class Bit(Strict):
