@@ -28,8 +28,6 @@ app = typer.Typer(
     add_completion=False,
     pretty_exceptions_enable=False,
 )
-examples_app = typer.Typer(help="The bundled example cases.", no_args_is_help=True)
-app.add_typer(examples_app, name="examples")
 
 out = Console(width=None if sys.stdout.isatty() else 160)
 err = Console(stderr=True, width=None if sys.stderr.isatty() else 160)
@@ -413,50 +411,13 @@ def verify() -> None:
     out.print(f"[green]all {len(rows)} checks within their tolerances[/]")
 
 
-@examples_app.command("list")
-@with_units
-def examples_list(json_out: JsonOpt = False) -> None:
-    """List the bundled example cases."""
-    from rich.table import Table
-
-    from ..case.loader import load_case
-    from ..examples import EXAMPLES, example_path
-
-    rows = [
-        {"name": name, "file": file, "case": load_case(example_path(name)).name}
-        for name, file in EXAMPLES.items()
-    ]
-    if json_out:
-        _emit_json({"examples": rows})
-        return
-    table = Table(title="bundled examples")
-    table.add_column("name")
-    table.add_column("file")
-    table.add_column("case")
-    for row in rows:
-        table.add_row(row["name"], row["file"], row["case"])
-    out.print(table)
-
-
-@examples_app.command("copy")
-@with_units
-def examples_copy(
-    name: Annotated[str, typer.Argument(help="Example name, e.g. C2.")],
-    folder: Annotated[Path, typer.Argument(help="Folder to copy it into.")],
-) -> None:
-    """Copy a bundled example case into a folder."""
-    from ..examples import copy_example
-
-    target = _run(lambda: copy_example(name, folder))
-    out.print(f"copied {name} to {target}")
-
-
 def main() -> None:  # pragma: no cover - entry point
     app()
 
 
 from . import case_commands as _case_commands  # noqa: E402,F401  (registers case from-tally)
 from . import dynamics_commands as _dynamics_commands  # noqa: E402,F401  (response, simulate)
+from . import example_commands as _example_commands  # noqa: E402,F401  (examples list, copy)
 from . import field_commands as _field_commands  # noqa: E402,F401  (registers field, window)
 from . import serve_report  # noqa: E402,F401  (registers report and serve on the app)
 from . import well_commands as _well_commands  # noqa: E402,F401  (registers survey, torque-drag)
