@@ -1,4 +1,6 @@
 // MathJax configuration for pymdownx.arithmatex (generic mode): \( \) inline, \[ \] display.
+// Each page is a full page load (the theme's instant navigation is off), so MathJax typesets
+// the page once when it has loaded; no re-typesetting hook is needed.
 window.MathJax = {
   tex: {
     inlineMath: [["\\(", "\\)"]],
@@ -11,12 +13,3 @@ window.MathJax = {
     processHtmlClass: "arithmatex",
   },
 };
-
-document$.subscribe(() => {
-  if (window.MathJax && MathJax.typesetPromise) {
-    MathJax.startup.output.clearCache();
-    MathJax.typesetClear();
-    MathJax.texReset();
-    MathJax.typesetPromise();
-  }
-});
