@@ -94,4 +94,5 @@ nav:
       - Cases: reference/case.md
       - Analyses: reference/analysis.md
       - Wells: reference/well.md
+      - Hydraulics: reference/hydraulics.md
       - Studies and time runs: reference/study.md

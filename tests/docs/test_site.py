@@ -48,6 +48,7 @@ MAIN_PAGES = [
     "reference/case/index.html",
     "reference/analysis/index.html",
     "reference/well/index.html",
+    "reference/hydraulics/index.html",
     "reference/study/index.html",
 ]
 
