@@ -1,4 +1,4 @@
-"""Tables of docs/validation.md, "Coupled runs (issue 12)": the C4 tools and the C5 wells as
+"""Tables of docs/validation.md, "Coupled runs": the C4 tools and the C5 wells as
 coupled time runs (``simulation.model: coupled``). Run from the repository root with
 ``OPENBLAS_NUM_THREADS=1 python docs/scripts/coupled.py [orbit.png]``; prints Markdown (about 4
 minutes on two free cores, 7 on two shared ones); with a path, also writes the orbit plot of
@@ -26,7 +26,7 @@ from drillstem.case import read_mapping
 from drillstem.dynamics.simulation import simulate
 from drillstem.examples import example_path
 
-#: the RGD bit of benchmarks/dynamics.py (issue 12's example values)
+#: the RGD bit of benchmarks/dynamics.py (the example values of the coupled-run work)
 RGD = {
     "model": "rgd",
     "blades": 4,

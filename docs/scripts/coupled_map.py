@@ -1,4 +1,4 @@
-"""The WOB × rpm maps of docs/validation.md, "Coupled runs (issue 12)": `drillstem study --simulate`
+"""The WOB × rpm maps of docs/validation.md, "Coupled runs": `drillstem study --simulate`
 over operation.wob and operation.rpm for C5 Well A as a coupled run (RGD bit), vertical
 (``c5_well_a_coupled.yaml`` as it is) and in the 15° hole of ``c5_well_a_15deg.yaml`` (the same
 file with that survey, written to a temporary file: not an example). Each point is a coupled run

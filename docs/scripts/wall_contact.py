@@ -1,4 +1,4 @@
-"""Tables of docs/validation.md, "The BHA against the wall" (issue 11): run from the repository
+"""Tables of docs/validation.md, "The BHA against the wall": run from the repository
 root with ``python docs/scripts/wall_contact.py``; prints Markdown."""
 
 from __future__ import annotations
