@@ -3,7 +3,10 @@
 1. ``drillstem --help`` against ``python -c "import numpy"`` (target: ≤ 5×).
 2. ``drillstem check`` on a case written with unit strings (so pint's registry is built; from
    its definition cache after the first run) against ``python -c "import pint"`` (target: ≤ 1 s
-   more); C5 Well A (plain SI numbers) for comparison.
+   more).
+3. ``drillstem check`` on C5 Well A (SI numbers and two unit strings, '600 gal/min' and
+   '39.5 kN') against ``python -c "import numpy"`` (target: ≤ 0.6 s more; pint is imported
+   without dask).
 
 Each is the best of five fresh processes, run here one after the other. Run:
 ``python benchmarks/startup.py``; prints the numbers, exits 1 if a target is missed.
@@ -54,9 +57,15 @@ def main() -> int:
     )
     print(
         f"drillstem check (unit strings) {check:.3f} s, import pint {pint:.3f} s: "
-        f"+{check - pint:.2f} s (≤ 1 s); C5-A (plain numbers) {plain:.3f} s"
+        f"+{check - pint:.2f} s (≤ 1 s)"
     )
-    return 0 if help_ <= 5 * numpy and check - pint <= 1.0 else 1
+    print(
+        f"drillstem check C5-A {plain:.3f} s, import numpy {numpy:.3f} s: "
+        f"+{plain - numpy:.2f} s, {plain / numpy:.1f}× (≤ +0.6 s)"
+    )
+    ok = help_ <= 5 * numpy and check - pint <= 1.0 and plain - numpy <= 0.6
+    print("targets met" if ok else "TARGET MISSED")
+    return 0 if ok else 1
 
 
 if __name__ == "__main__":

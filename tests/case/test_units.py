@@ -3,6 +3,9 @@
 from __future__ import annotations
 
 import math
+import os
+import subprocess
+import sys
 
 import pytest
 from hypothesis import given, settings
@@ -249,3 +252,23 @@ def test_rayleigh_damping_takes_units():
     case = load_case(_case(damping={"rayleigh": {"alpha": "2 1/s", "beta": "1 ms"}}))
     assert case.damping.rayleigh.alpha == pytest.approx(2.0, rel=1e-12)
     assert case.damping.rayleigh.beta == pytest.approx(1e-3, rel=1e-12)
+
+
+def test_the_registry_is_built_without_dask_and_dask_still_imports_afterwards():
+    # pint looks for dask at import; the registry hides it for that import only
+    code = (
+        "import sys\n"
+        "from drillstem.case.units import registry, to_si\n"
+        "assert abs(to_si('1 ft', 'length') - 0.3048) < 1e-15\n"
+        "assert 'dask' not in sys.modules, 'pint imported dask'\n"
+        "import pint.compat\n"
+        "assert not pint.compat.HAS_DASK\n"
+        "import dask\n"  # the mark is gone: the sweeps can still import dask
+        "print(dask.__name__)\n"
+    )
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)}
+    done = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=120
+    )
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == "dask"

@@ -267,6 +267,8 @@ def use_units(system: str | OutputUnits | None) -> Iterator[OutputUnits]:
 # --- helpers ------------------------------------------------------------------------------
 @lru_cache(maxsize=256)
 def _factor(si_unit: str, unit: str) -> float:
+    if unit == si_unit:  # SI output: no conversion, and no unit registry to build
+        return 1.0
     ureg = registry()
     ratio = ureg.parse_expression(si_unit) / ureg.parse_expression(unit)
     return float(ratio.to("dimensionless").magnitude)

@@ -4,6 +4,9 @@ from __future__ import annotations
 
 import math
 import re
+import sys
+from collections.abc import Iterator
+from contextlib import contextmanager
 from functools import lru_cache
 from typing import TYPE_CHECKING, Annotated, Any
 
@@ -24,7 +27,8 @@ def registry() -> pint.UnitRegistry:
     Adds the drillers' tonne of force (``"7 tonne_force"``, ``"7 tf"``: 1000 kgf). pint's
     definition cache (in the user's cache folder) makes the second start fast.
     """
-    import pint
+    with _dask_hidden():
+        import pint
 
     try:
         ureg = pint.UnitRegistry(cache_folder=":auto:")
@@ -32,6 +36,26 @@ def registry() -> pint.UnitRegistry:
         ureg = pint.UnitRegistry()
     ureg.define("tonne_force = 1000 * kilogram_force = tf")
     return ureg
+
+
+@contextmanager
+def _dask_hidden() -> Iterator[None]:
+    """Import pint without dask: pint looks for dask when it is imported (``pint.compat``:
+    ``find_spec("dask")``, then ``from dask.base import ...``, some 0.2 s) to support dask arrays
+    of quantities, which drillstem never makes. For the import, ``sys.modules["dask"]`` holds
+    None, the import system's documented mark of a module that cannot be imported (``find_spec``
+    then answers None), so pint takes dask as absent; the mark is removed at once, and dask
+    imports normally afterwards for the sweeps that use it. A dask already imported is left as
+    it is (pint then finds it, at no cost)."""
+    if "dask" in sys.modules:
+        yield
+        return
+    sys.modules["dask"] = None  # type: ignore[assignment]
+    try:
+        yield
+    finally:
+        if sys.modules.get("dask", 0) is None:
+            del sys.modules["dask"]
 
 
 #: dimension name -> (pint dimensionality, SI unit used inside the code, words for errors)
