@@ -1,4 +1,10 @@
-"""Torque and drag against bit depth (the broomstick): the drill pipe grows with the depth."""
+"""Torque and drag against bit depth (the broomstick): the drill pipe grows with the depth.
+
+Each depth is torque and drag (``torque_drag``) of the case with its bit there
+(``case.depth.case_at_depth``); the grids of all depths are built together from the one
+validated case (``depth_grids``) and integrated together (``soft_string_lanes``), so a
+depth costs a share of array operations rather than a case file and an integration of its own.
+"""
 
 from __future__ import annotations
 
@@ -6,12 +12,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..case.depth import case_at_depth
-from ..case.loader import load_case
 from ..case.model import Case
+from .buckling import point_limits
+from .depth_grids import DepthGrids, depth_grids, lane_points
 from .grid import DEFAULT_STEP
-from .survey_io import check_depths_within_survey, portable_mapping
-from .torque_drag import OPERATIONS, TorqueDragResult, torque_drag
+from .soft_string import side_forces_at, stage_vectors
+from .soft_string_lanes import integrate_trips
+from .survey_io import check_depths_within_survey
+from .torque_drag import _SIGN, OPERATIONS, OperationResult, TorqueDragResult, bit_torque
 
 
 @dataclass
@@ -72,23 +80,132 @@ class Broomstick:
         return plot_broomstick(self, path=path)
 
 
+def _suffix_sums(values: np.ndarray, ends: np.ndarray, index: np.ndarray) -> np.ndarray:
+    """Σ values[index:end] of each lane (``ends``: the index past the lane's last value, per
+    entry of ``index``): a suffix sum within the lane, from one cumulative sum."""
+    total = np.concatenate([np.cumsum(values[::-1])[::-1], [0.0]])
+    return total[index] - total[ends]
+
+
+def _rotating_tension(grids: DepthGrids, t_bit: float) -> np.ndarray:
+    """``torque_drag._rotating_tension`` of every lane, N at the nodes."""
+    increments = grids.weight * grids.length * grids.cos_inclination
+    upper = grids.upper
+    lane_end = grids.last[grids.lane] + 1
+    tension = np.full(len(grids.nodes.md), float(t_bit))
+    tension[upper] += _suffix_sums(increments, lane_end, np.arange(len(upper)))
+    node_lane = np.repeat(np.arange(len(grids.first)), grids.last - grids.first + 2)
+    node_end = grids.last[node_lane] + node_lane + 2
+    nodes = np.arange(len(node_lane))
+    tension += _suffix_sums(grids.point_weight, node_end, np.minimum(nodes + 1, node_end))
+    return tension
+
+
+def _torque(grids: DepthGrids, n_up, n_mid, n_low, m_bit: float) -> np.ndarray:
+    """``torque_drag._torque`` of every lane, N·m at the nodes."""
+    scale = grids.friction * grids.contact_radius
+    increments = grids.length * scale * (n_low + 4 * n_mid + n_up) / 6.0
+    torque = np.full(len(grids.nodes.md), float(m_bit))
+    lane_end = grids.last[grids.lane] + 1
+    torque[grids.upper] += _suffix_sums(increments, lane_end, np.arange(len(increments)))
+    return torque
+
+
+def _lane_result(case, grids, j, arrays, wob, m_drill, notes) -> TorqueDragResult:
+    nodes = grids.node_slice(j)
+    md, tvd = grids.nodes.md[nodes], grids.nodes.tvd[nodes]
+    operations = {}
+    for name, (tension, torque, side, locked, lock_md, _) in arrays.items():
+        operations[name] = OperationResult(
+            name, md, tension[nodes], torque[nodes], side[nodes], locked[j], lock_md[j], tvd
+        )
+    return TorqueDragResult(
+        case_name=case.name,
+        bit_md_m=float(md[-1]),
+        bit_tvd_m=float(tvd[-1]),
+        wob_n=wob,
+        bit_torque_nm=m_drill,
+        operations=operations,
+        notes=notes,
+        path=lane_points(grids.nodes, nodes),
+    )
+
+
+def _operation_arrays(case, grids, name, limits, stages, wob, m_drill, weight_scale):
+    """Tension, torque and side force at every node of every lane, and each lane's lock-up."""
+    lanes = len(grids.first)
+    on_bottom = name == "drilling"
+    t_bit = -wob if on_bottom else 0.0
+    sign = _SIGN[name]
+    if sign == 0.0:
+        tension = _rotating_tension(grids, t_bit)
+        lock = np.full(lanes, np.nan)
+    else:
+        tension, lock = integrate_trips(grids, sign, t_bit, limits, weight_scale, stages)
+    upper = grids.upper
+    n_up, n_mid, n_low = side_forces_at(grids, tension[upper], tension[upper + 1], limits, stages)
+    side = np.empty(len(tension))
+    side[upper + 1] = n_low
+    side[grids.first + np.arange(lanes)] = n_up[grids.first]
+    if sign == 0.0:
+        torque = _torque(grids, n_up, n_mid, n_low, m_drill if on_bottom else 0.0)
+    else:
+        torque = np.zeros_like(tension)
+    locked = np.isfinite(lock)
+    # a locked lane's profile: the tension reached, zero torque and side force
+    locked_nodes = locked[np.repeat(np.arange(lanes), grids.last - grids.first + 2)]
+    torque[locked_nodes] = 0.0
+    side[locked_nodes] = 0.0
+    lock_md = [float(v) if np.isfinite(v) else None for v in lock]
+    slack = np.zeros(lanes, bool)
+    if sign < 0:  # slack-off lock-up: the string does not go in under its own weight
+        slack = (tension[grids.first + np.arange(lanes)] <= 0) & ~locked
+        for j in np.flatnonzero(slack):
+            lock_md[j] = 0.0
+    return tension, torque, side, (locked | slack).tolist(), lock_md, slack
+
+
 def broomstick(case: Case, depths, operations=OPERATIONS, step: float = DEFAULT_STEP) -> Broomstick:
     """Torque and drag at each bit depth (m): the top-most drill pipe grows as in the sweeps.
 
-    A depth below the survey's last station is refused (CaseError naming the survey).
+    A depth below the survey's last station is refused (CaseError naming the survey), and so is
+    one the string cannot reach or does not fit at (``depth_grids``).
     """
     check_depths_within_survey(case, depths, "--depths")
-    data = portable_mapping(case)
+    depths = np.asarray(depths, float)
+    grids = depth_grids(case, depths, step)
+    limits = point_limits(grids)
+    stages = stage_vectors(grids)
+    wob = case.operation.wob
+    m_drill, note = bit_torque(case)
+    weight_scale = np.add.reduceat(grids.weight * grids.length, grids.first) + wob + 1.0
+    arrays = {
+        name: _operation_arrays(case, grids, name, limits, stages, wob, m_drill, weight_scale)
+        for name in operations
+    }
     results = []
     notes: list[str] = []
-    for depth in np.asarray(depths, float):
-        at = load_case(case_at_depth(data, float(depth), case.operation.wob, case.operation.rpm))
-        result = torque_drag(at, operations, step)
-        for note in result.notes:
-            if note.startswith("drilling: no bit torque") and note in notes:
+    for j, depth in enumerate(depths):
+        here = [] if note is None or "drilling" not in operations else [note]
+        for name, (tension, _, _, locked, lock_md, slack) in arrays.items():
+            if not locked[j]:
                 continue
-            notes.append(note if "lock-up" not in note else f"bit at {depth:.0f} m: {note}")
-        results.append(result)
+            if slack[j]:
+                here.append(
+                    f"{name}: the hook load would be {tension[grids.first[j] + j]:.0f} N ≤ 0 — "
+                    "the string does not go in under its own weight (slack-off lock-up)"
+                )
+            else:
+                here.append(
+                    f"{name}: lock-up at md {lock_md[j]:.0f} m — the helically buckled "
+                    "string's wall friction outgrows its weight; the string cannot be slacked "
+                    "off further"
+                )
+        results.append(_lane_result(case, grids, j, arrays, wob, m_drill, here))
+        for text in here:
+            if text.startswith("drilling: no bit torque") and text in notes:
+                continue
+            notes.append(text if "lock-up" not in text else f"bit at {depth:.0f} m: {text}")
     md = np.array([r.bit_md_m for r in results])
     tvd = np.array([r.bit_tvd_m for r in results])
     return Broomstick(case.name, md, tvd, results, notes=notes)

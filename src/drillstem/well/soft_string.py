@@ -39,7 +39,8 @@ def stage_vectors(grid: StringGrid):
     kn_up, g_up = parts(grid.nodes)
     kn_mid, g_mid = parts(grid.middles)
     kn_low, g_low = parts(grid.lower_ends)
-    return (kn_up[:n], g_up[:n]), (kn_mid, g_mid), (kn_low, g_low)
+    upper = getattr(grid, "upper", slice(0, n))  # several grids in one (``depth_grids``)
+    return (kn_up[upper], g_up[upper]), (kn_mid, g_mid), (kn_low, g_low)
 
 
 def side_force(t: float, kn, wg) -> float:
@@ -218,6 +219,11 @@ def integrate_trip(
 def side_forces(grid: StringGrid, tension: np.ndarray, limits: PointLimits, stages=None):
     """Side force per length (N/m) at each element's upper end, middle and lower end, with
     Mitchell's r T²/(4 EI) where the helical criterion holds at that point's own compression."""
+    return side_forces_at(grid, tension[:-1], tension[1:], limits, stages)
+
+
+def side_forces_at(grid, t_up: np.ndarray, t_low: np.ndarray, limits: PointLimits, stages=None):
+    """``side_forces`` from the tension (N) at each element's upper and lower end."""
     ups, mids, lows = stage_vectors(grid) if stages is None else stages
     w = grid.weight[:, None]
     r = np.nan_to_num(grid.clearance, nan=0.0)
@@ -225,11 +231,7 @@ def side_forces(grid: StringGrid, tension: np.ndarray, limits: PointLimits, stag
     ei = grid.bending_stiffness
     vertical = limits.vertical_helical
     out = []
-    for t, (kn, g) in (
-        (tension[:-1], ups),
-        (0.5 * (tension[:-1] + tension[1:]), mids),
-        (tension[1:], lows),
-    ):
+    for t, (kn, g) in ((t_up, ups), (0.5 * (t_up + t_low), mids), (t_low, lows)):
         n = np.linalg.norm(t[:, None] * kn + w * g, axis=1)  # |q| at the compression −T
         with np.errstate(divide="ignore", invalid="ignore"):
             onset = HELICAL * 4.0 * ei * n / np.where(hole, r, 1.0)
