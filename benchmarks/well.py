@@ -1,7 +1,8 @@
 """Speed of torque and drag (issue: directional wells), in one process.
 
-1. A 40-depth broomstick of the bundled 3000 m J-well (four operations each, the drill pipe
-   growing with depth): target under 2 s.
+1. A 40-depth broomstick of the bundled 3000 m J-well (four operations each, one friction
+   factor per line, the drill pipe growing with depth): target under 2 s, and at most 8× one
+   torque-and-drag call of the J-well at its own depth.
 2. Torque and drag of the J-well at its own depth against one ``modal`` call of the same case:
    target under 5 % of it.
 
@@ -33,12 +34,15 @@ def main() -> int:
     t_td = median_time(lambda: torque_drag(case))
     t_modal = median_time(lambda: ds.modal(case), runs=3)
     share = t_td / t_modal
-    print(f"broomstick, 40 depths × 4 operations: {t_broom:.3f} s (target < 2 s)")
+    print(
+        f"broomstick, 40 depths × 4 operations: {t_broom:.3f} s (target < 2 s), "
+        f"{t_broom / t_td:.1f}× one torque and drag (target ≤ 8×)"
+    )
     print(
         f"torque and drag at 3000 m: {t_td * 1e3:.1f} ms; one modal call {t_modal:.3f} s; "
         f"ratio {share:.3%} (target < 5 %)"
     )
-    ok = t_broom < 2.0 and share < 0.05
+    ok = t_broom < 2.0 and t_broom <= 8 * t_td and share < 0.05
     print("targets met" if ok else "TARGET MISSED")
     return 0 if ok else 1
 

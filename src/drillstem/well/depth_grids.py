@@ -13,6 +13,8 @@ element ``g`` of depth (lane) ``j`` lies between nodes ``g + j`` and ``g + j + 1
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
+from itertools import accumulate
 
 import numpy as np
 
@@ -45,12 +47,12 @@ class DepthGrids:
     middles: PathPoints
     lower_ends: PathPoints  # each element's lower end, on its own arc
 
-    @property
+    @cached_property
     def upper(self) -> np.ndarray:
         """Node index of each element's upper end."""
         return np.arange(len(self.length)) + self.lane
 
-    @property
+    @cached_property
     def cos_inclination(self) -> np.ndarray:
         """ΔTVD / ΔMD of each element."""
         tvd = self.nodes.tvd
@@ -74,58 +76,89 @@ def _fit_key(case: Case, lengths: np.ndarray, stabilizer_depths: list[float]):
     if wellbore.hole or wellbore.caliper is not None:
         return None
     shoe = max((c.shoe_depth for c in wellbore.casing), default=0.0)
-    ends = np.cumsum(lengths)
-    tops = ends - lengths
-    reach = tuple(bool(b > max(t, shoe)) for t, b in zip(tops, ends, strict=True))
+    ends = list(accumulate(lengths.tolist()))
+    tops = [0.0, *ends[:-1]]
+    reach = tuple(b > max(t, shoe) for t, b in zip(tops, ends, strict=True))
     under = tuple(
         (
-            tuple(int(k) for k in np.flatnonzero((tops - 1e-9 <= d) & (d <= ends + 1e-9))),
-            bool(d > shoe),
+            tuple(
+                k
+                for k, (t, b) in enumerate(zip(tops, ends, strict=True))
+                if t - 1e-9 <= d <= b + 1e-9
+            ),
+            d > shoe,
         )
         for d in stabilizer_depths
     )
-    return reach, bool(ends[-1] > shoe), under
+    return reach, ends[-1] > shoe, under
 
 
-def _at_depth(
-    case: Case, first_pipe: int | None, depth: float, checked: dict
-) -> tuple[Case, np.ndarray]:
-    """An unvalidated copy of ``case`` with its bit at ``depth`` (m), and the component lengths;
-    CaseError where the string cannot reach it or does not fit its hole there (``checked``:
-    the fit keys already passed)."""
-    total = case.total_length
-    lengths = np.array([c.length for c in case.string], float)
-    if first_pipe is None:
-        if abs(depth - total) > 1e-6:
-            raise CaseError("sweep.depths: a string with no drill pipe cannot change its depth")
-        return case, lengths
-    length = float(lengths[first_pipe]) + depth - total
-    if length <= 0:
-        raise CaseError(
-            f"depth {depth:g} m is shallower than the BHA (the drill pipe would be {length:g} m)"
+class _Depths:
+    """The case's string at other bit depths: component lengths, and the checks of each depth."""
+
+    def __init__(self, case: Case):
+        self.case = case
+        self.first_pipe = next(
+            (i for i, c in enumerate(case.string) if c.kind == "drill_pipe"), None
         )
-    lengths[first_pipe] = length
-    string = list(case.string)
-    string[first_pipe] = string[first_pipe].model_copy(update={"length": length})
-    top_pipe_end = float(np.sum([c.length for c in case.string[: first_pipe + 1]]))
-    stabilizers = [
-        s.model_copy(update={"depth": None, "distance_from_bit": total - s.depth})
-        if s.depth is not None and s.depth > top_pipe_end
-        else s
-        for s in case.stabilizers
-    ]
-    moved = case.model_copy(update={"string": string, "stabilizers": stabilizers})
-    moved._derived = dict(case._derived)  # the survey's path and the caliper curve, not back
-    key = _fit_key(moved, lengths, moved.stabilizer_depths())
-    if key is None or key not in checked:
-        try:
-            check_geometry(moved)
-        except ValueError as exc:
-            raise CaseError(f"depth {depth:g} m: {exc}") from None
-        checked[key] = True
-    if case.wellbore.caliper is not None and not case.wellbore.hole:
-        open_hole_diameter(moved, np.empty(0))  # the log covers the open hole, the string fits
-    return moved, lengths
+        self.total = case.total_length
+        self.lengths = np.array([c.length for c in case.string], float)
+        pipe = 0 if self.first_pipe is None else self.first_pipe + 1
+        self.top_pipe_end = float(np.sum([c.length for c in case.string[:pipe]]))
+        self.checked: dict = {}
+        self.last_copy = case
+
+    def _moved(self, length: float) -> Case:
+        """An unvalidated copy of the case with its top-most drill pipe ``length`` m long."""
+        case, total = self.case, self.total
+        string = list(case.string)
+        string[self.first_pipe] = string[self.first_pipe].model_copy(update={"length": length})
+        stabilizers = [
+            s.model_copy(update={"depth": None, "distance_from_bit": total - s.depth})
+            if s.depth is not None and s.depth > self.top_pipe_end
+            else s
+            for s in case.stabilizers
+        ]
+        moved = case.model_copy(update={"string": string, "stabilizers": stabilizers})
+        moved._derived = dict(case._derived)  # the survey's path and the caliper curve, not back
+        return moved
+
+    def lengths_at(self, depth: float) -> np.ndarray:
+        """The component lengths (m) with the bit at ``depth``; CaseError where the string
+        cannot reach it or does not fit its casing and hole there."""
+        case, total = self.case, self.total
+        lengths = self.lengths.copy()
+        if self.first_pipe is None:
+            if abs(depth - total) > 1e-6:
+                raise CaseError("sweep.depths: a string with no drill pipe cannot change its depth")
+            return lengths
+        length = float(lengths[self.first_pipe]) + depth - total
+        if length <= 0:
+            raise CaseError(
+                f"depth {depth:g} m is shallower than the BHA (the drill pipe would be "
+                f"{length:g} m)"
+            )
+        lengths[self.first_pipe] = length
+        new_total = float(np.sum(lengths))
+        stab_depths = [
+            (new_total - (total - s.depth) if s.depth > self.top_pipe_end else s.depth)
+            if s.depth is not None
+            else new_total - s.distance_from_bit
+            for s in case.stabilizers
+        ]
+        key = _fit_key(case, lengths, stab_depths)
+        if key is None or key not in self.checked:
+            moved = self._moved(length)
+            try:
+                check_geometry(moved)
+            except ValueError as exc:
+                raise CaseError(f"depth {depth:g} m: {exc}") from None
+            if case.wellbore.caliper is not None and not case.wellbore.hole:
+                # the log covers the open hole and the string fits it
+                open_hole_diameter(moved, np.empty(0))
+            self.checked[key] = True
+            self.last_copy = moved
+        return lengths
 
 
 def _breakpoints(case: Case, path_md: np.ndarray, ends: np.ndarray, depth: float) -> np.ndarray:
@@ -140,7 +173,7 @@ def depth_grids(case: Case, depths, step: float = DEFAULT_STEP) -> DepthGrids:
     ``grid.string_grid`` of ``case_at_depth`` makes it; a depth the string cannot reach or does
     not fit at is refused (CaseError naming the depth)."""
     depths = np.asarray(depths, float)
-    first_pipe = next((i for i, c in enumerate(case.string) if c.kind == "drill_pipe"), None)
+    at_depth = _Depths(case)
     path = trajectory(case)
     vertical = path is None
     if vertical:
@@ -160,9 +193,8 @@ def depth_grids(case: Case, depths, step: float = DEFAULT_STEP) -> DepthGrids:
     ]
     node_md, components, lanes, counts = [], [], [], []
     point_weight = []
-    checked, fits = case, {}
     for j, depth in enumerate(depths):
-        checked, lengths = _at_depth(case, first_pipe, float(depth), fits)
+        lengths = at_depth.lengths_at(float(depth))
         ends = np.cumsum(lengths)
         total = float(ends[-1])
         station_md = np.array([0.0, max(total, 1.0)]) if vertical else path.md
@@ -192,7 +224,7 @@ def depth_grids(case: Case, depths, step: float = DEFAULT_STEP) -> DepthGrids:
     mid = 0.5 * (md[upper] + md[upper + 1])
     component = np.concatenate(components)
     od = od_c[component]
-    hole = hole_diameter(checked, mid)  # a copy whose caliper coverage was checked
+    hole = hole_diameter(at_depth.last_copy, mid)  # a copy whose caliper use was checked
     with np.errstate(invalid="ignore"):
         clearance = np.where(np.isfinite(hole), (hole - od) / 2, np.nan)
     return DepthGrids(
@@ -207,10 +239,23 @@ def depth_grids(case: Case, depths, step: float = DEFAULT_STEP) -> DepthGrids:
         clearance=clearance,
         friction=wall_friction(case, mid),
         point_weight=np.concatenate(point_weight),
-        nodes=path.at(md),
-        middles=path.at(mid),
-        lower_ends=path.at(md[upper + 1] - _INSIDE),
+        **_points(path, {"nodes": md, "middles": mid, "lower_ends": md[upper + 1] - _INSIDE}),
     )
+
+
+def _points(path: Trajectory, where: dict[str, np.ndarray]) -> dict[str, PathPoints]:
+    """``path.at`` of each MD array, evaluated once per distinct MD: the depths share most of
+    their nodes (above the moving drill pipe's end the cuts are the same)."""
+    values, inverse = np.unique(np.concatenate(list(where.values())), return_inverse=True)
+    at = path.at(values)
+    out, start = {}, 0
+    for name, md in where.items():
+        index = inverse[start : start + len(md)]
+        start += len(md)
+        out[name] = PathPoints(
+            md, at.position[index], at.tangent[index], at.curvature[index], at.normal[index]
+        )
+    return out
 
 
 def lane_points(points: PathPoints, index) -> PathPoints:

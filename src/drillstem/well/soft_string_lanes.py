@@ -46,8 +46,8 @@ class _Elements:
         """(κ n̂, w ĝ⊥), (n, 3) each, at the fractions ``theta`` of elements ``e`` from their
         lower ends: the stored ends and middle where ``theta`` is 0, ½ or 1, else the element's
         circular arc (``soft_string._Element.at``)."""
-        if np.ndim(theta) == 0 and float(theta) in self.stored:
-            kn, wg = self.stored[float(theta)]
+        if isinstance(theta, float):
+            kn, wg = self.stored[theta]  # only the stored fractions are passed as floats
             return kn[e], wg[e]
         theta = np.broadcast_to(np.asarray(theta, float), e.shape)
         ds, kappa = self.ds[e], self.kappa[e]
@@ -75,34 +75,48 @@ class _Elements:
                 wg[hit] = wg_s[e[hit]]
         return kn, wg
 
-    def side(self, t, kn, wg):
+    @staticmethod
+    def side(t, kn, wg):
         """|T κ n̂ + w ĝ⊥|, N/m."""
         v = t[:, None] * kn + wg
-        return np.sqrt(np.sum(v * v, axis=1))
+        return np.sqrt(np.add.reduce(v * v, axis=1))
 
     def buckled(self, e, t, theta) -> np.ndarray:
-        """The helical criterion at tension ``t`` (N) and fraction ``theta`` of elements ``e``."""
+        """The helical criterion at tension ``t`` (N) and fraction ``theta`` of elements ``e``:
+        computed only where the pipe is in compression beyond its vertical limit."""
         r = self.r[e]
-        f = -t
-        kn, wg = self.at(e, theta)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            onset = HELICAL * 4.0 * self.ei[e] * self.side(t, kn, wg) / np.where(r > 0, r, 1.0)
-        return (t < 0.0) & (r > 0.0) & (f > self.vertical[e]) & (f * f > onset)
-
-    def rate(self, e, t, theta, branch):
-        kn, wg = self.at(e, theta)
-        n = self.side(t, kn, wg)
-        n = np.where(branch, n + self.r[e] * t * t / (4.0 * self.ei[e]), n)
-        return self.wcos[e] + self.signed_mu[e] * n
+        out = (t < 0.0) & (r > 0.0) & (-t > self.vertical[e])
+        if not out.any():
+            return out
+        k = np.flatnonzero(out)
+        kn, wg = self.at(e[k], theta if isinstance(theta, float) else theta[k])
+        f = -t[k]
+        onset = HELICAL * 4.0 * self.ei[e[k]] * self.side(t[k], kn, wg) / r[k]
+        out[k] = f * f > onset
+        return out
 
     def rk4(self, e, t, a, b, branch):
         """One RK4 step of elements ``e`` from fractions ``a`` to ``b`` on fixed branches."""
         h = (b - a) * self.ds[e]
         m = 0.5 * (a + b)
-        k1 = self.rate(e, t, a, branch)
-        k2 = self.rate(e, t + 0.5 * h * k1, m, branch)
-        k3 = self.rate(e, t + 0.5 * h * k2, m, branch)
-        k4 = self.rate(e, t + h * k3, b, branch)
+        wcos, mu = self.wcos[e], self.signed_mu[e]
+        at_a, at_m, at_b = self.at(e, a), self.at(e, m), self.at(e, b)
+        if branch.any():
+            r, ei = self.r[e], self.ei[e]
+
+            def rate(t, geometry):
+                n = self.side(t, *geometry)
+                return wcos + mu * np.where(branch, n + r * t * t / (4.0 * ei), n)
+
+        else:
+
+            def rate(t, geometry):
+                return wcos + mu * self.side(t, *geometry)
+
+        k1 = rate(t, at_a)
+        k2 = rate(t + 0.5 * h * k1, at_m)
+        k3 = rate(t + 0.5 * h * k2, at_m)
+        k4 = rate(t + h * k3, at_b)
         return t + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
 
     def step(self, e: np.ndarray, t: np.ndarray) -> np.ndarray:
@@ -115,8 +129,10 @@ class _Elements:
         for event in range(_MAX_EVENTS + 1):
             # the first try of every lane is the whole element: its stored ends and middle
             end = self.rk4(e, t, 0.0 if event == 0 else theta, 1.0, branch)
-            done = ~np.isfinite(end)
-            done[~done] = self.buckled(e[~done], end[~done], 1.0) == branch[~done]
+            # a non-finite end fails every comparison: not buckled, and done
+            done = ~np.isfinite(end) | (self.buckled(e, end, 1.0) == branch)
+            if event == 0 and done.all():
+                return end
             out[lanes[done]] = end[done]
             keep = ~done
             lanes, e, t, theta, branch = lanes[keep], e[keep], t[keep], theta[keep], branch[keep]
