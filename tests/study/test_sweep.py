@@ -64,8 +64,10 @@ def test_depths_and_schedules(well_a, serial_table):
 
 
 def test_serial_cluster_and_threads_give_identical_tables(well_a, serial_table):
-    processes = critical_speeds(well_a, workers=2)
-    threads = critical_speeds(well_a, workers=2, threads=True)
+    # on the cluster whatever the estimate (four depths would run serially, see test_plan)
+    processes = critical_speeds(well_a, workers=2, serial_fallback=False)
+    threads = critical_speeds(well_a, workers=2, threads=True, serial_fallback=False)
+    assert processes.notes == [] and threads.notes == []
     assert processes.to_dict() == serial_table.to_dict()
     assert threads.to_dict() == serial_table.to_dict()
 

@@ -155,7 +155,9 @@ def test_a_killed_worker_s_points_are_retried_and_rows_are_identical(tmp_path):
             Client(cluster) as client,
         ):
             client.register_plugin(KillOnce(str(marker)))
-            table = critical_speeds(WELL_A, scheduler=cluster.scheduler_address)
+            table = critical_speeds(
+                WELL_A, scheduler=cluster.scheduler_address, serial_fallback=False
+            )
     finally:
         cloudpickle.unregister_pickle_by_value(sys.modules[__name__])
     assert marker.exists(), "no worker was killed"
@@ -170,7 +172,10 @@ def test_serial_and_two_workers_write_the_same_csv_bytes(tmp_path):
     env = {k: v for k, v in os.environ.items() if not k.endswith("_NUM_THREADS")}  # all cores
     serial, parallel = tmp_path / "serial.csv", tmp_path / "workers.csv"
     first = _cli("critical-speeds", WELL_A, "--csv", serial, env=env)
-    second = _cli("critical-speeds", WELL_A, "--csv", parallel, "--workers", "2", env=env)
+    second = _cli(
+        "critical-speeds", WELL_A, "--csv", parallel, "--workers", "2", "--no-serial-fallback",
+        env=env,
+    )  # fmt: skip
     assert first.returncode == 0 and second.returncode == 0, first.stderr + second.stderr
     assert serial.read_bytes() == parallel.read_bytes()
     assert len(serial.read_bytes().splitlines()) > 50

@@ -329,6 +329,14 @@ def critical_speeds_command(
             help="Count the drill pipe's lateral modes (in the trough, pipe spans) as unsafe too.",
         ),
     ] = False,
+    serial_fallback: Annotated[
+        bool,
+        typer.Option(
+            "--serial-fallback/--no-serial-fallback",
+            help="With --workers or --scheduler: run serially where one point's time says a "
+            "cluster cannot win (default), or always on the cluster.",
+        ),
+    ] = True,
     json_out: JsonOpt = False,
     plot: PlotOpt = None,
 ) -> None:
@@ -356,8 +364,11 @@ def critical_speeds_command(
                 progress=lambda f: bar.update(task, completed=f),
                 connect_timeout=connect_timeout,
                 include_pipe_modes=include_pipe_modes,
+                serial_fallback=serial_fallback,
             )
         )
+    for note in table.notes:  # serial or on the cluster, and why
+        err.print(_message("note:", "cyan", note), highlight=False)
     warn(table.warnings)
     failed = [r for r in table.rows if r["error"]]
     units = active_units()

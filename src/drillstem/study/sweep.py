@@ -173,6 +173,7 @@ class CriticalSpeedTable:
     warnings: list[str] = field(default_factory=list)
     interrupted: bool = False
     include_pipe_modes: bool = False
+    notes: list[str] = field(default_factory=list)  # how it ran (serial or on a cluster)
 
     def to_dict(self) -> dict:
         return {
@@ -255,6 +256,7 @@ def critical_speeds(
     mode_types=None,
     connect_timeout: float = 10.0,
     include_pipe_modes: bool = False,
+    serial_fallback: bool = True,
 ) -> CriticalSpeedTable:
     """Critical speeds at each bit depth of ``case.sweep`` (or ``depths``, m).
 
@@ -266,7 +268,10 @@ def critical_speeds(
     ``connect_timeout`` (s) bounds the wait for a scheduler; ``CaseError`` when it does not
     answer or a local cluster cannot start. The unsafe speeds count the BHA's lateral families
     and the string's axial and torsional modes; ``include_pipe_modes`` counts the drill pipe's
-    lateral families too (see :mod:`drillstem.analysis.mode_families`).
+    lateral families too (see :mod:`drillstem.analysis.mode_families`). With ``workers`` or
+    ``scheduler`` the first point is run here and timed, and the rest goes to the cluster only
+    where that is estimated to win (:mod:`.plan`); otherwise it runs serially, and ``notes``
+    says which (``serial_fallback=False``: always the cluster).
     """
     case = load_case(case)
     depth_values = sweep_depths(case, depths)
@@ -286,7 +291,7 @@ def critical_speeds(
     points = [
         (float(d), float(w), float(r)) for d, w, r in zip(depth_values, wobs, rpms, strict=True)
     ]
-    rows, lateral, interrupted = _run(
+    rows, lateral, interrupted, notes = _run(
         data,
         points,
         keys,
@@ -299,6 +304,7 @@ def critical_speeds(
         progress,
         connect_timeout,
         include_pipe_modes,
+        serial_fallback,
     )
     warnings = []
     if lateral and all(isinstance(v, str) for v in lateral.values()):
@@ -307,7 +313,7 @@ def critical_speeds(
         done = sum(r["error"] != "interrupted" for r in rows)
         warnings.append(f"interrupted: {done} of {len(rows)} depths done, the rest say so")
     return CriticalSpeedTable(
-        case.name, rows, margin, types, warnings, interrupted, include_pipe_modes
+        case.name, rows, margin, types, warnings, interrupted, include_pipe_modes, notes
     )
 
 
@@ -347,9 +353,11 @@ def _run(
     progress,
     timeout,
     include_pipe=False,
+    fallback=True,
 ):
-    """Rows of every point (and the BHA results by key), serial or on a Dask cluster, and
-    whether the run was interrupted (Ctrl-C: the rows not done say "interrupted").
+    """Rows of every point (and the BHA results by key), serial or on a Dask cluster, whether
+    the run was interrupted (Ctrl-C: the rows not done say "interrupted") and notes on how it
+    ran (``fallback``: a cluster is used only where it is estimated to win, ``plan``).
 
     Every point runs the same functions with one BLAS thread however it is run, so serial and
     Dask rows are bit-identical. On Dask the full-string part of the points (in chunks, to keep
@@ -360,6 +368,7 @@ def _run(
     partial: list[dict | None] = [None] * total
     lateral: dict = {}
     interrupted = False
+    notes: list[str] = []
     with single_threaded_blas():
         try:
             if workers is None and scheduler is None:
@@ -370,27 +379,14 @@ def _run(
                     if progress is not None:
                         progress((i + 1) / total)
             else:
-                from .distributed import connect, run_on_dask
+                from .plan import run_points
 
-                client, cluster = connect(workers, scheduler, threads, timeout)
-                try:
-                    run_on_dask(
-                        client,
-                        data,
-                        points,
-                        keys,
-                        _string_points,
-                        _bha_or_reason,
-                        types,
-                        count,
-                        partial,
-                        lateral,
-                        progress,
-                    )
-                finally:
-                    client.close()
-                    if cluster is not None:
-                        cluster.close()
+                functions = (_string_point, _string_points, _bha_or_reason)
+                cluster = (workers, scheduler, threads, timeout)
+                notes += run_points(
+                    data, points, keys, functions, types, count, partial, lateral, progress,
+                    cluster, fallback,
+                )  # fmt: skip
         except KeyboardInterrupt:
             interrupted = True  # keep what is done
     key_set = set(keys)
@@ -413,4 +409,4 @@ def _run(
             )
         else:
             rows.append(_finish(row, lateral.get((w, rpm)), types, margin, include_pipe))
-    return rows, lateral, interrupted
+    return rows, lateral, interrupted, notes

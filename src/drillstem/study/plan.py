@@ -1,0 +1,159 @@
+"""Whether a sweep asked to run on Dask is worth a cluster: an estimate from one point's time.
+
+The sweep runs its first point (and its first BHA model) here and times it; the rest of the
+serial work is that time × the points left. A cluster costs its start-up and the shipping of
+the case to its workers, and then shares the rest among the workers that can run at once
+(no more than the cores of this machine for a local cluster). The sweep goes to the cluster only
+where that is estimated to take at most ``WIN`` of the serial time left; otherwise it runs on
+serially and says so. The start-up costs are measured figures (a 2-worker local cluster of
+processes starts in 3–6 s on a 2-core machine: the spawned interpreters import distributed,
+numpy, scipy and drillstem), taken on the high side so that a sweep that is run serially by
+mistake loses little, and one sent to a cluster by mistake loses at most the start-up.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+
+#: s: starting a local cluster of worker processes and warming its workers (their first task
+#: imports drillstem and loads the case)
+PROCESS_START_S = 5.0
+#: s: a local cluster of threads in this process (no interpreters to start)
+THREAD_START_S = 0.5
+#: s: a scheduler given by address: connecting, shipping the case, warming its workers
+SCHEDULER_START_S = 2.0
+#: share of the serial time left that the cluster's estimate must stay within
+WIN = 0.8
+#: threads of one process share the interpreter: count each as half a worker
+THREAD_EFFICIENCY = 0.5
+
+
+@dataclass(frozen=True)
+class Plan:
+    """The choice and its numbers (s)."""
+
+    distribute: bool
+    serial_s: float  # estimated serial time of the work left
+    cluster_s: float  # estimated time of the work left on the cluster, start-up included
+    note: str
+
+
+def _cores() -> int:
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
+
+
+def plan(
+    point_s: float, points_left: int, workers: int | None, scheduler: str | None, threads: bool
+) -> Plan:
+    """Serial or cluster for ``points_left`` points of about ``point_s`` seconds each.
+
+    ``workers``: a local cluster of that many workers (threads with ``threads``); ``scheduler``:
+    a cluster given by address (its workers are not known before connecting: counted as one
+    per core here, at least two).
+    """
+    serial = max(point_s, 0.0) * points_left
+    if scheduler is not None:
+        start, parallel, kind = SCHEDULER_START_S, max(2, _cores()), "the scheduler's cluster"
+    elif threads:
+        start = THREAD_START_S
+        parallel = max(1.0, min(workers or 1, _cores()) * THREAD_EFFICIENCY)
+        kind = f"a local cluster of {workers} threads"
+    else:
+        start, parallel = PROCESS_START_S, min(workers or 1, _cores())
+        kind = f"a local cluster of {workers} worker processes"
+    cluster = start + serial / max(parallel, 1.0)
+    distribute = points_left > 0 and parallel > 1.0 and cluster <= WIN * serial
+    note = (
+        f"run on {kind}: the {points_left} points left are estimated at {serial:.1f} s serially "
+        f"({point_s:.2f} s for the first), {cluster:.1f} s there with its start-up"
+        if distribute
+        else f"run serially: the {points_left} points left are estimated at {serial:.1f} s "
+        f"({point_s:.2f} s for the first point), and {kind} would take about {cluster:.1f} s "
+        f"with its start-up (it is used where it is estimated at most {WIN:.0%} of the serial "
+        "time)"
+    )
+    return Plan(distribute, serial, cluster, note)
+
+
+def run_points(
+    data,
+    points: list,
+    keys: list,
+    functions: tuple,
+    types,
+    count: int,
+    partial: list,
+    lateral: dict,
+    progress,
+    cluster: tuple,
+    fallback: bool = True,
+) -> list[str]:
+    """Fill ``partial`` and ``lateral`` (``sweep._run``) on a cluster, or serially where the
+    estimate says the cluster cannot win (``fallback``); returns the notes saying which.
+
+    ``functions``: the sweep's (string point, string points, BHA model) functions;
+    ``cluster``: (workers, scheduler, threads, connect timeout).
+    """
+    import time
+
+    from .distributed import connect, run_on_dask
+
+    string_point, string_points, bha_point = functions
+    workers, scheduler, threads, timeout = cluster
+    total = len(points)
+    notes: list[str] = []
+    if not total:
+        return notes
+    # a scheduler given by address is reached first: one that does not answer is an error
+    # (CaseError), not a reason to run serially
+    client, local = connect(workers, scheduler, threads, timeout) if scheduler else (None, None)
+    try:
+        first = 0
+        if fallback:
+            # the first point (and BHA model) here, timed: their rows are kept
+            start = time.perf_counter()
+            if keys:
+                lateral[keys[0]] = bha_point(data, *keys[0], count)
+            bha_s = time.perf_counter() - start
+            partial[0] = string_point(data, *points[0], types, count)
+            point_s = time.perf_counter() - start - bha_s
+            first = 1
+            if progress is not None:
+                progress(1 / total)
+            per_point = point_s + bha_s * max(len(keys) - 1, 0) / max(total - 1, 1)
+            choice = plan(per_point, total - 1, workers, scheduler, threads)
+            notes.append(choice.note)
+            if not choice.distribute:
+                for k in keys[1:]:
+                    lateral[k] = bha_point(data, *k, count)
+                for i in range(1, total):
+                    partial[i] = string_point(data, *points[i], types, count)
+                    if progress is not None:
+                        progress((i + 1) / total)
+                return notes
+        if client is None:
+            client, local = connect(workers, scheduler, threads, timeout)
+        rest: list = [None] * (total - first)
+
+        def shifted(share: float) -> None:
+            if progress is not None:
+                progress((first + share * (total - first)) / total)
+
+        try:
+            keys_left = [k for k in keys if k not in lateral]
+            run_on_dask(
+                client, data, points[first:], keys_left, string_points, bha_point, types,
+                count, rest, lateral, shifted,
+            )  # fmt: skip
+        finally:
+            partial[first:] = rest
+    finally:
+        if client is not None:
+            client.close()
+        if local is not None:
+            local.close()
+    return notes
