@@ -1,14 +1,16 @@
 """Whether a sweep asked to run on Dask is worth a cluster: an estimate from one point's time.
 
-The sweep runs its first point (and its first BHA model) here and times it; the rest of the
-serial work is that time × the points left. A cluster costs its start-up and the shipping of
-the case to its workers, and then shares the rest among the workers that can run at once
-(no more than the cores of this machine for a local cluster). The sweep goes to the cluster only
-where that is estimated to take at most ``WIN`` of the serial time left; otherwise it runs on
-serially and says so. The start-up costs are measured figures (a 2-worker local cluster of
-processes starts in 3–6 s on a 2-core machine: the spawned interpreters import distributed,
-numpy, scipy and drillstem), taken on the high side so that a sweep that is run serially by
-mistake loses little, and one sent to a cluster by mistake loses at most the start-up.
+The sweep runs its middle point (and its first BHA model) here and times it; the rest of the
+serial work is that time × the points left (a point's work grows with the string's length, so
+along a sweep of depth the middle point's time is about the mean one). A cluster costs its
+start-up and the shipping of the case to its workers, and then shares the rest among the
+workers that can run at once (no more than the cores of this machine for a local cluster).
+The sweep goes to the cluster only where that is estimated to take at most ``WIN`` of the
+serial time left; otherwise it runs on serially and says so. The start-up costs are measured
+figures (a 2-worker local cluster of processes starts in 3–6 s on a 2-core machine: the
+spawned interpreters import distributed, numpy, scipy and drillstem), taken on the high side
+so that a sweep run serially by mistake loses little, and one sent to a cluster by mistake
+loses at most the start-up.
 """
 
 from __future__ import annotations
@@ -69,10 +71,10 @@ def plan(
     distribute = points_left > 0 and parallel > 1.0 and cluster <= WIN * serial
     note = (
         f"run on {kind}: the {points_left} points left are estimated at {serial:.1f} s serially "
-        f"({point_s:.2f} s for the first), {cluster:.1f} s there with its start-up"
+        f"({point_s:.2f} s for one), {cluster:.1f} s there with its start-up"
         if distribute
         else f"run serially: the {points_left} points left are estimated at {serial:.1f} s "
-        f"({point_s:.2f} s for the first point), and {kind} would take about {cluster:.1f} s "
+        f"({point_s:.2f} s for one point), and {kind} would take about {cluster:.1f} s "
         f"with its start-up (it is used where it is estimated at most {WIN:.0%} of the serial "
         "time)"
     )
@@ -112,16 +114,18 @@ def run_points(
     # (CaseError), not a reason to run serially
     client, local = connect(workers, scheduler, threads, timeout) if scheduler else (None, None)
     try:
-        first = 0
+        left = list(range(total))
         if fallback:
-            # the first point (and BHA model) here, timed: their rows are kept
+            # the middle point (and the first BHA model) here, timed: their rows are kept. A
+            # point's work grows with the string's length, so along a sweep of depth the
+            # middle point's time is about the mean one (the first would be the least)
+            timed = left.pop(total // 2)
             start = time.perf_counter()
             if keys:
                 lateral[keys[0]] = bha_point(data, *keys[0], count)
             bha_s = time.perf_counter() - start
-            partial[0] = string_point(data, *points[0], types, count)
+            partial[timed] = string_point(data, *points[timed], types, count)
             point_s = time.perf_counter() - start - bha_s
-            first = 1
             if progress is not None:
                 progress(1 / total)
             per_point = point_s + bha_s * max(len(keys) - 1, 0) / max(total - 1, 1)
@@ -130,27 +134,29 @@ def run_points(
             if not choice.distribute:
                 for k in keys[1:]:
                     lateral[k] = bha_point(data, *k, count)
-                for i in range(1, total):
+                for done, i in enumerate(left, start=2):
                     partial[i] = string_point(data, *points[i], types, count)
                     if progress is not None:
-                        progress((i + 1) / total)
+                        progress(done / total)
                 return notes
         if client is None:
             client, local = connect(workers, scheduler, threads, timeout)
-        rest: list = [None] * (total - first)
+        rest: list = [None] * len(left)
+        before = total - len(left)
 
         def shifted(share: float) -> None:
             if progress is not None:
-                progress((first + share * (total - first)) / total)
+                progress((before + share * len(left)) / total)
 
         try:
             keys_left = [k for k in keys if k not in lateral]
             run_on_dask(
-                client, data, points[first:], keys_left, string_points, bha_point, types,
-                count, rest, lateral, shifted,
+                client, data, [points[i] for i in left], keys_left, string_points, bha_point,
+                types, count, rest, lateral, shifted,
             )  # fmt: skip
         finally:
-            partial[first:] = rest
+            for i, row in zip(left, rest, strict=True):
+                partial[i] = row
     finally:
         if client is not None:
             client.close()
