@@ -81,3 +81,14 @@ def test_a_sweep_the_estimate_sends_to_the_cluster_gives_the_serial_rows(monkeyp
     assert table.to_dict() == serial.to_dict()
     assert table.notes[0].startswith("run on a local cluster of 2 worker processes")
     assert shares[0] == pytest.approx(0.25) and shares[-1] == pytest.approx(1.0)
+
+
+def test_a_loaded_machine_leaves_fewer_cores_for_workers(monkeypatch):
+    # 2 cores, load 1 (this command): both free; load 3.5: the other work takes them (one left)
+    monkeypatch.setattr(planning.os, "sched_getaffinity", lambda pid: {0, 1}, raising=False)
+    monkeypatch.setattr(planning.os, "getloadavg", lambda: (1.0, 1.0, 1.0))
+    assert planning._cores() == 2.0
+    assert plan(0.15, 199, 2, None, False).distribute
+    monkeypatch.setattr(planning.os, "getloadavg", lambda: (3.5, 3.0, 2.0))
+    assert planning._cores() == 1.0
+    assert not plan(0.15, 199, 2, None, False).distribute

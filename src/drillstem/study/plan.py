@@ -4,7 +4,8 @@ The sweep runs its middle point (and its first BHA model) here and times it; the
 serial work is that time × the points left (a point's work grows with the string's length, so
 along a sweep of depth the middle point's time is about the mean one). A cluster costs its
 start-up and the shipping of the case to its workers, and then shares the rest among the
-workers that can run at once (no more than the cores of this machine for a local cluster).
+workers that can run at once (no more than the cores of this machine that its load average
+leaves free, for a local cluster).
 The sweep goes to the cluster only where that is estimated to take at most ``WIN`` of the
 serial time left; otherwise it runs on serially and says so. The start-up costs are measured
 figures (a 2-worker local cluster of processes starts in 3–6 s on a 2-core machine: the
@@ -41,11 +42,19 @@ class Plan:
     note: str
 
 
-def _cores() -> int:
+def _cores() -> float:
+    """The cores free for workers: this machine's (its affinity) less the load average's excess
+    over one (the command's own process), at least one. On a machine shared with other work
+    more workers than free cores only take turns."""
     try:
-        return len(os.sched_getaffinity(0))
+        cores = len(os.sched_getaffinity(0))
     except AttributeError:  # not on Linux
-        return os.cpu_count() or 1
+        cores = os.cpu_count() or 1
+    try:
+        load = os.getloadavg()[0]
+    except (AttributeError, OSError):
+        load = 0.0
+    return max(1.0, cores - max(0.0, load - 1.0))
 
 
 def plan(
@@ -55,7 +64,7 @@ def plan(
 
     ``workers``: a local cluster of that many workers (threads with ``threads``); ``scheduler``:
     a cluster given by address (its workers are not known before connecting: counted as one
-    per core here, at least two).
+    per free core here, at least two).
     """
     serial = max(point_s, 0.0) * points_left
     if scheduler is not None:

@@ -63,9 +63,6 @@ class DepthGrids:
         """The nodes of lane ``j``."""
         return slice(int(self.first[j]) + j, int(self.last[j]) + j + 2)
 
-    def element_slice(self, j: int) -> slice:
-        return slice(int(self.first[j]), int(self.last[j]) + 1)
-
 
 def _fit_key(case: Case, lengths: np.ndarray, stabilizer_depths: list[float]):
     """What ``check_geometry`` reads of the string's position where the open hole is one
