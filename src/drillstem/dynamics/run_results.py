@@ -82,6 +82,9 @@ class SimulationResult:
     stall_threshold: float = 0.05
     stopped: str | None = None  # where a run that did not finish stopped (and why)
     interrupted: bool = False  # stopped by Ctrl-C: the rows done are kept
+    #: s: the stepping of the run and its outputs (set-up, statics and the summaries excluded;
+    #: a coupled run also excludes the kernel's compilation), None where not measured
+    wall_time_s: float | None = None
 
     @property
     def summary_mask(self) -> np.ndarray:
@@ -106,6 +109,9 @@ class SimulationResult:
         }
         if self.solver is not None:
             out.update(self.solver)
+        if self.wall_time_s is not None:
+            out["wall_time_s"] = float(self.wall_time_s)
+            out["simulated_s"] = float(self.t[-1]) if self.t.size else 0.0
         if self.interrupted:  # an uninterrupted linear run's JSON has neither key
             out["stopped"], out["interrupted"] = self.stopped, True
         return out

@@ -13,6 +13,8 @@ row kept is complete. A second Ctrl-C aborts (``KeyboardInterrupt``).
 
 from __future__ import annotations
 
+import time
+
 import numpy as np
 import scipy.sparse as sp
 
@@ -164,6 +166,7 @@ def _linear_simulate(case: Case, progress, allow_long: bool, stop) -> Simulation
 
     if stop is not None and stop():  # Ctrl-C while setting up: nothing to keep
         raise KeyboardInterrupt
+    tic = time.perf_counter()  # wall_time_s: the three blocks' stepping and their outputs
     torsion_load = KnownLoads(lambda i0, i1: omega_dot(np.arange(i0, i1) * dt), inertia[:, None])
     tors = integrate(
         Mt,
@@ -345,6 +348,7 @@ def _linear_simulate(case: Case, progress, allow_long: bool, stop) -> Simulation
         if len(ax_x) < samples:
             run_steps = _stopped_at((len(ax_x) - 1) * every, every)
             samples = run_steps // every + 1
+    wall_time = time.perf_counter() - tic
     axial_nodes = np.zeros((len(ax_x), system.mesh.n_nodes))
     axial_nodes[:, ca_cons.free] = ax_x
     if kind == "displacement":  # the bit follows its prescribed displacement
@@ -404,6 +408,7 @@ def _linear_simulate(case: Case, progress, allow_long: bool, stop) -> Simulation
     result.stopped, result.interrupted = stopped, stopped is not None
     result.clearance = clearance
     result.stall_threshold = sim.stall_threshold
+    result.wall_time_s = wall_time
     if method == "runge-kutta":
         result.solver = {"rk_method": sim.rk_method, "rtol": sim.rtol, "atol": sim.atol}
     return result

@@ -1,0 +1,82 @@
+"""Speed of the coupled run against the linear run of the same well (MODEL.md §10), as ratios in
+one process.
+
+Three bundled runs, each as it is shipped (20 s): the coupled ``C5-A-coupled`` (vertical hole,
+``dt: auto``), the 15° well of ``C5-A-15deg`` run with the coupled example's simulation section
+(the string lies on the low side: contact at every step) and the linear ``C5-A`` (Newmark,
+Δt = 1 ms). Each rate is simulated s per s of the JSON's ``wall_time_s``, measured the same way
+for both models: the stepping loop and its outputs (set-up, statics and the summaries out; the
+coupled kernel's compilation out by a warm-up run). Medians of ``REPEATS`` runs of the loaded
+case. One thread (``OPENBLAS_NUM_THREADS=1``; the compiled kernel is serial).
+
+Targets: the vertical coupled run ≥ 1.0× the linear one, the 15° coupled run ≥ 0.5×.
+
+Run: ``python benchmarks/coupled_step.py``; exits 1 if a target is missed.
+"""
+
+from __future__ import annotations
+
+import os
+
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")  # see benchmarks/modal.py
+
+import statistics  # noqa: E402
+import sys  # noqa: E402
+
+from drillstem.case import load_case, read_mapping  # noqa: E402
+from drillstem.dynamics.simulation import simulate  # noqa: E402
+from drillstem.examples import example_path  # noqa: E402
+
+REPEATS = 3
+VERTICAL_TARGET = 1.0  # coupled C5-A / linear C5-A, simulated s per wall s
+INCLINED_TARGET = 0.5  # coupled C5-A-15deg / linear C5-A
+
+
+def coupled_15deg() -> dict:
+    """The 15° Well A with the bundled coupled example's simulation section."""
+    data = read_mapping(example_path("C5-A-15deg"))
+    data["simulation"] = read_mapping(example_path("C5-A-coupled"))["simulation"]
+    return data
+
+
+def rate(data: dict, repeats: int = REPEATS) -> tuple[float, dict]:
+    """(simulated s per s of ``wall_time_s``, the last run's JSON) of the loaded case."""
+    case = load_case(data)
+    rates, out = [], {}
+    for _ in range(repeats):
+        out = simulate(case).to_dict()
+        rates.append(out["simulated_s"] / out["wall_time_s"])
+    return statistics.median(rates), out
+
+
+def main() -> int:
+    warm = read_mapping(example_path("C5-A-coupled"))
+    warm["simulation"].update(duration=0.5, spin_up=0.1, summary_start=0.2)
+    simulate(load_case(warm))  # the kernel's compilation (or its cache load) out of the way
+    linear, lin = rate(read_mapping(example_path("C5-A")))
+    vertical, ver = rate(read_mapping(example_path("C5-A-coupled")))
+    inclined, inc = rate(coupled_15deg())
+    print("C5 Well A, 20 s, simulated s per s of wall_time_s:")
+    print(f"  {'run':34s} {'rate':>7s}  {'dt_s':>9s} {'steps':>7s}  {'contact share':>13s}  ratio")
+    for label, speed, out in (
+        ("linear C5-A (Newmark, 1 ms)", linear, lin),
+        ("coupled C5-A-coupled (dt auto)", vertical, ver),
+        ("coupled C5-A-15deg (dt auto)", inclined, inc),
+    ):
+        share = out.get("time_step_s", {}).get("contact_step_share")
+        share_text = f"{share:13.3f}" if share is not None else f"{'-':>13s}"
+        print(
+            f"  {label:34s} {speed:7.2f}  {out['dt_s']:9.3g} {out['steps']:7d}  {share_text}  "
+            f"{speed / linear:5.2f}x"
+        )
+    ok = vertical / linear >= VERTICAL_TARGET and inclined / linear >= INCLINED_TARGET
+    print(
+        "target met"
+        if ok
+        else f"TARGET MISSED (vertical ≥ {VERTICAL_TARGET}x, 15° ≥ {INCLINED_TARGET}x linear)"
+    )
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
