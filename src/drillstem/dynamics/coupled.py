@@ -27,13 +27,18 @@ from .bit_rock import depth_of_cut, rgd_parameters
 from .coupled_kernel import AT_THE_WALL, NON_FINITE, run_steps, unbalance_load
 from .coupled_results import assemble_result
 from .coupled_setup import (
+    HOLD_CONTACTS,
+    LOOK_AHEAD_STEPS,
     auto_time_step,
     build_blocks,
     contact_damping,
+    free_step_ratio,
     initial_law,
     newmark_step,
     rock_start,
+    step_set,
     time_step_limits,
+    unit_response,
 )
 from .coupled_wall import wall_and_system
 from .integrators import StabilityLimitError
@@ -109,6 +114,10 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
                 f"use dt ≤ {limits['contact_s']:.4g} s or dt: auto"
             )
     total, every = steps_of_run(sim.duration, dt, sim.output_interval)
+    # dt: auto with a wall: the free step m·dt while no node is within reach of the wall
+    ratio = 1
+    if sim.dt == "auto" and wall is not None and wall.size:
+        ratio = min(free_step_ratio(limits, dt, sim.output_interval), every)
     dofs = sum(block[0].shape[0] for block in (blocks.torsion, blocks.axial, blocks.lateral))
     size = estimate(total, 0, 0, total // every + 1, dofs)
     check_run_size(sim.duration, dt, size["steps"], size["memory_bytes"], allow_long)
@@ -127,14 +136,6 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     axial_f = newmark_step(Ka, Ma, Ca, dt, "axial")
     lat_f = newmark_step(Kl, Ml, Dl, dt, "lateral")
     mass_t = band_factor(Mt, "torsional inertia")
-
-    def unit_response(factor, size, j):
-        z = np.zeros(size)
-        if j >= 0:
-            e = np.zeros(size)
-            e[j] = 1.0
-            band_solve(factor[0].band, factor[0].lower, factor[0].upper, e, z)
-        return z
 
     n_t, n_a, n_l = Kt.shape[0], Ka.shape[0], Kl.shape[0]
     kind_t, lp_t, st, sv = torque_law(case, blocks.bit_t, rgd_params)
@@ -282,9 +283,15 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
         np.full(m, -np.inf), np.array([np.inf, -np.inf, 0.0, 0.0, 0.0]), np.zeros(2),
     )  # fmt: skip
     status = np.zeros(3, np.int64)
-    ref = np.array([omega_f, sim.spin_up, hook_speed, hook_ramp, summary_step, 0.0])
+    contact_set = step_set(blocks, dt)
+    sizes = (contact_set, step_set(blocks, ratio * dt) if ratio > 1 else contact_set)
+    hold = math.ceil(HOLD_CONTACTS * math.pi / (limits["omega_c"] * dt)) if ratio > 1 else 0
+    look = LOOK_AHEAD_STEPS * ratio * dt
+    ref = np.array([omega_f, sim.spin_up, hook_speed, hook_ramp, summary_step, total, ratio,
+                    hold, look])  # fmt: skip
+    adapt = np.array([dt, dt, 0.0, 0.0, 0.0, 0.0])  # spacings, last span, hold, step counts
     args = (ref, tors, axial, lat, blocks.pos_t, blocks.pos_a, blocks.pos_l, laws, rock,
-            wall_arrays, guard, elem, unb, out, stats, status)  # fmt: skip
+            wall_arrays, guard, elem, unb, out, stats, status, sizes, adapt)  # fmt: skip
     run_steps(0, 0, dt, *args)  # compiles (or loads the cache) outside the timed run
     wall_time = 0.0
     done = 0
@@ -292,7 +299,8 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     steps = total + 1  # one step past the end: the last sample's central differences
     interrupted = False
     with ctrl_c(interruptible) as pressed:  # Ctrl-C: stop after this chunk, keep the rows
-        for n0 in range(0, steps, CHUNK):
+        n0 = 0
+        while n0 < steps:
             n1 = min(steps, n0 + CHUNK)
             tic = time.perf_counter()
             run_steps(n0, n1, dt, *args)
@@ -301,7 +309,8 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
                 stopped = _stop_message(*(int(v) for v in status), dt, mesh, blocks)
                 done = int(status[1])
                 break
-            done = min(n1, total)
+            n0 = max(int(status[1]), n1)  # a free step may end past n1
+            done = min(n0, total)
             if progress is not None:
                 progress(done / total)
             if pressed() and done < total:
@@ -316,6 +325,13 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
         out, stats, stopped, warnings, wall_time, limits, hook_speed, rgd,
     )  # fmt: skip
     result.interrupted = interrupted
+    result.run["time_step_s"] = {
+        "contact": dt,
+        "free": ratio * dt,
+        "free_ratio": ratio,
+        "steps_taken": int(adapt[4]),
+        "contact_step_share": float(adapt[5] * dt / max(done * dt, dt)) if done else 1.0,
+    }
     if record_energy:
         result.run["lateral_energy_j"] = energy[: result.t.size].tolist()
     return result

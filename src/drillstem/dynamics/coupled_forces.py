@@ -21,11 +21,14 @@ from .contact_law import wall_force
 
 
 @njit(cache=True)
-def wall_forces(n, dt, w_ref, hook_speed, summary_step, x_l, ve_l, ve_a, theta_v, pos_l, pos_a,
-                pos_t, wall, guard, stats, g_l, g_t, g_a):  # fmt: skip  # pragma: no cover
+def wall_forces(n, dt, h1, h2, span, weight, w_ref, hook_speed, x_l, ve_l, ve_a, theta_v, pos_l,
+                pos_a, pos_t, wall, guard, stats, g_l, g_t, g_a):  # fmt: skip  # pragma: no cover
     """Wall contact at every contact node: normal force less the static one, friction held to
-    its stick limit, its torque and axial drag; the contact statistics. Returns the node of a
-    non-finite force, or −1."""
+    its stick limit, its torque and axial drag; the contact statistics. ``dt`` the step about to
+    be taken (s), h1 and h2 the two before it (t_n − t_{n−1}, t_{n−1} − t_{n−2}: the penetration
+    rate's backward difference on a changing step), ``span`` the fine steps the step covers and
+    ``weight`` those of them in the summary window (the statistics count fine steps). Returns
+    the node of a non-finite force, or −1."""
     nodes, clear, kc, damp, cmass, mu, radius = (
         wall[0], wall[1], wall[2], wall[3], wall[4], wall[5], wall[6],
     )  # fmt: skip
@@ -52,9 +55,15 @@ def wall_forces(n, dt, w_ref, hook_speed, summary_step, x_l, ve_l, ve_a, theta_v
         inside = max(r_now - clear[c], 0.0)
         if n == 0:  # the start: the normal velocity, and a history that continues it
             rate = (vy * py + vz * pz) / r_now if r_now > 0.0 else math.sqrt(vy * vy + vz * vz)
-            history[c, 0] = max(r_now - clear[c] - dt * rate, 0.0)
-        else:
-            rate = (3.0 * inside - 4.0 * history[c, 0] + history[c, 1]) / (2.0 * dt)
+            history[c, 0] = max(r_now - clear[c] - h1 * rate, 0.0)
+        elif h1 == h2:
+            rate = (3.0 * inside - 4.0 * history[c, 0] + history[c, 1]) / (2.0 * h1)
+        else:  # the same second-order backward difference on the uneven grid
+            rate = (
+                inside * (2.0 * h1 + h2) / (h1 * (h1 + h2))
+                - history[c, 0] * (h1 + h2) / (h1 * h2)
+                + history[c, 1] * h1 / (h2 * (h1 + h2))
+            )
         history[c, 1] = history[c, 0]
         history[c, 0] = inside
         fy, fz, fx, mx, fnorm, pen = wall_force(
@@ -70,13 +79,13 @@ def wall_forces(n, dt, w_ref, hook_speed, summary_step, x_l, ve_l, ve_a, theta_v
             nz = pz / r_now if r_now > 0.0 else 0.0
             slip = -vy * nz + vz * ny + radius[c] * w_node
             bound = abs(slip) / (dt * (minv_l[c] + radius[c] ** 2 * minv_t[c]))
-            friction_stats[0] += 1
+            friction_stats[0] += span
             if abs(ft) > bound:
                 scale = bound / abs(ft)
                 fy += (scale - 1.0) * ft * (-nz)
                 fz += (scale - 1.0) * ft * ny
                 mx *= scale
-                friction_stats[1] += 1
+                friction_stats[1] += span
             bound_x = abs(vx) * cmass[c] / dt
             if abs(fx) > bound_x:
                 fx = math.copysign(bound_x, fx)
@@ -91,14 +100,34 @@ def wall_forces(n, dt, w_ref, hook_speed, summary_step, x_l, ve_l, ve_a, theta_v
             g_a[ja] += fx
         if pen > max_pen[c]:
             max_pen[c] = pen
-        if n >= summary_step and fnorm > 0.0:
-            contact_steps[c] += 1
+        if weight > 0 and fnorm > 0.0:
+            contact_steps[c] += weight
             if fnorm > contact_max[c]:
                 contact_max[c] = fnorm
             if in_contact[c] == 0:
                 impacts[c] += 1
         in_contact[c] = 1 if fnorm > 0.0 else 0
     return -1
+
+
+@njit(cache=True)
+def near_wall(x_l, ve_l, pos_l, wall, look):  # pragma: no cover - compiled
+    """True if a contact node is within ``look`` seconds of the wall's surface at its normal
+    speed, |δ| < |δ̇| look: a gap that may close, or a contact that may open, within that time
+    (δ = r − c the penetration, δ̇ the radial speed of the backward-difference velocity)."""
+    nodes, clear, p0y, p0z = wall[0], wall[1], wall[7], wall[8]
+    for c in range(nodes.shape[0]):
+        jy = pos_l[4 * nodes[c]]
+        jz = pos_l[4 * nodes[c] + 2]
+        py = p0y[c] + (x_l[jy] if jy >= 0 else 0.0)
+        pz = p0z[c] + (x_l[jz] if jz >= 0 else 0.0)
+        vy = ve_l[jy] if jy >= 0 else 0.0
+        vz = ve_l[jz] if jz >= 0 else 0.0
+        r = math.sqrt(py * py + pz * pz)
+        rate = (vy * py + vz * pz) / r if r > 0.0 else math.sqrt(vy * vy + vz * vz)
+        if abs(r - clear[c]) <= abs(rate) * look:
+            return True
+    return False
 
 
 @njit(cache=True)

@@ -16,6 +16,14 @@ the slip velocity (μF_n/v_ε), far more than a step on a node's torsional inert
 explicit friction is held to the stick limit, the force that stops the slip within one step
 (|F_t| ≤ |v_s| / (Δt (M⁻¹_yy + r² M⁻¹_θθ))), which is what an implicit friction would give at
 stick, and never reverses it. The bit laws are implicit (:mod:`.scalar_laws`).
+
+Two step sizes (``dt: auto`` with a wall): the contact step h, which resolves an impact, and the
+free step m·h, taken while no contact node is within reach of the wall's surface (a gap that may
+close or a contact that may open within the look-ahead time, :func:`.coupled_forces.near_wall`)
+and for a hold time after the last such state. The step index n counts contact steps: a free
+step advances it by m. A change of step restarts the two-step form by its one-step form from
+x_n and the Newmark velocity v_n (:func:`.coupled_parts._step_rhs`); an output sample that falls
+inside a free step is reached by contact steps.
 """
 
 from __future__ import annotations
@@ -27,138 +35,21 @@ from numba import njit
 
 from .band_kernels import band_solve, csr_add_product
 from .bit_rock import depth_of_cut, profile_advance, rgd_axial
-from .coupled_forces import axial_lateral_terms, pin_torques, wall_forces
-from .scalar_laws import RGD_AXIAL, RGD_TORQUE, law_value, solve_law
+from .coupled_forces import axial_lateral_terms, near_wall, pin_torques, wall_forces
+from .coupled_parts import (
+    _advance,
+    _lateral_energy,
+    _law_history,
+    _reference,
+    _solve_bit_law,
+    _step_rhs,
+    unbalance_load,
+)
+from .scalar_laws import RGD_AXIAL, RGD_TORQUE, law_value
+
+__all__ = ["AT_THE_WALL", "NON_FINITE", "OK", "run_steps", "unbalance_load"]
 
 OK, NON_FINITE, AT_THE_WALL = 0, 1, 2
-
-
-@njit(cache=True)
-def _reference(t, omega_f, spin_up):  # pragma: no cover - compiled
-    """(Ω, Ω̇, ∫Ω) of the set speed at t: a linear ramp over spin_up, then constant."""
-    if spin_up > 0.0:
-        if t < spin_up:
-            return omega_f * t / spin_up, omega_f / spin_up, 0.5 * omega_f * t * t / spin_up
-        return omega_f, 0.0, 0.5 * omega_f * spin_up + omega_f * (t - spin_up)
-    return omega_f, 0.0, omega_f * t
-
-
-@njit(cache=True)
-def unbalance_load(out, pos_l, unb, ang, w, wdot, theta, theta_v, theta_a):  # pragma: no cover
-    """out = the unbalance loads (N) at reference angle ``ang``, speed ``w`` and acceleration
-    ``wdot`` (rad, rad/s, rad/s²) with each node's twist, its rate and acceleration added."""
-    ub_e, ub_me, ub_ph, pattern, ub_n, ub_amp, ub_nph = unb
-    out[:] = 0.0
-    for k in range(ub_e.shape[0]):
-        e = ub_e[k]
-        psi = ang + 0.5 * (theta[e] + theta[e + 1]) + ub_ph[k]
-        dpsi = w + 0.5 * (theta_v[e] + theta_v[e + 1])
-        ddpsi = wdot + 0.5 * (theta_a[e] + theta_a[e + 1])
-        cs, sn = math.cos(psi), math.sin(psi)
-        lv = ub_me[k] * (dpsi * dpsi * cs + ddpsi * sn)
-        lw = ub_me[k] * (dpsi * dpsi * sn - ddpsi * cs)
-        for r in range(4):
-            dof = 4 * (e + r // 2) + r % 2
-            jv = pos_l[dof]
-            jw = pos_l[dof + 2]
-            if jv >= 0:
-                out[jv] += pattern[e, r] * lv
-            if jw >= 0:
-                out[jw] += pattern[e, r] * lw
-    for k in range(ub_n.shape[0]):
-        node = ub_n[k]
-        psi = ang + theta[node] + ub_nph[k]
-        dpsi = w + theta_v[node]
-        ddpsi = wdot + theta_a[node]
-        cs, sn = math.cos(psi), math.sin(psi)
-        jv = pos_l[4 * node]
-        jw = pos_l[4 * node + 2]
-        if jv >= 0:
-            out[jv] += ub_amp[k] * (dpsi * dpsi * cs + ddpsi * sn)
-        if jw >= 0:
-            out[jw] += ub_amp[k] * (dpsi * dpsi * sn - ddpsi * cs)
-
-
-@njit(cache=True)
-def _lateral_energy(x, v, M, K, wall, pos_l, work):  # pragma: no cover - compiled
-    """The lateral block's energy about the static state (J): ½vᵀMv + ½xᵀKx + Σ over the contact
-    nodes of V(u_s + x) − V(u_s) + f₀·x, V the wall's elastic energy and f₀ its static force (the
-    potential of the constant load −f₀ the run subtracts); see :func:`.coupled.coupled_run`."""
-    work[:] = 0.0
-    csr_add_product(M[0], M[1], M[2], v, 0.5, work)
-    total = 0.0
-    for i in range(x.shape[0]):
-        total += v[i] * work[i]
-    work[:] = 0.0
-    csr_add_product(K[0], K[1], K[2], x, 0.5, work)
-    for i in range(x.shape[0]):
-        total += x[i] * work[i]
-    nodes, clear, kc, p0y, p0z, law = wall[0], wall[1], wall[2], wall[7], wall[8], wall[11]
-    f0y, f0z = wall[9], wall[10]
-    for c in range(nodes.shape[0]):
-        jy = pos_l[4 * nodes[c]]
-        jz = pos_l[4 * nodes[c] + 2]
-        uy = x[jy] if jy >= 0 else 0.0
-        uz = x[jz] if jz >= 0 else 0.0
-        total += f0y[c] * uy + f0z[c] * uz
-        delta = math.sqrt((p0y[c] + uy) ** 2 + (p0z[c] + uz) ** 2) - clear[c]
-        delta0 = math.sqrt(p0y[c] ** 2 + p0z[c] ** 2) - clear[c]
-        total += _wall_energy(delta, kc[c], law) - _wall_energy(delta0, kc[c], law)
-    return total
-
-
-@njit(cache=True)
-def _wall_energy(delta, k, law):  # pragma: no cover - compiled
-    """The wall's elastic energy at penetration δ (J): ½kδ², 0.4kδ^2.5 (Hertz), 0 in a gap."""
-    if delta <= 0.0:
-        return 0.0
-    return 0.4 * k * delta**2.5 if law == 1 else 0.5 * k * delta * delta
-
-
-@njit(cache=True)
-def _law_history(rhs, j, F, first):  # pragma: no cover - compiled
-    """The bit law's known values on the right-hand side: ½F_n + ¼F_{n−1} (first step: ¼F_0)."""
-    if j >= 0:
-        rhs[j] += 0.25 * F[1] if first else 0.5 * F[1] + 0.25 * F[0]
-
-
-@njit(cache=True)
-def _solve_bit_law(kind, lp, st, sv, t1, dt, new, x, v, z, j, F, aux):  # pragma: no cover
-    """The law's newest value F_{n+1} (weight ¼ through z = A₂⁻¹e_j) added to ``new``; False if
-    it diverged."""
-    xj = new[j]
-    va = 2.0 * (xj - x[j]) / dt - v[j]
-    guess = 2.0 * F[1] - F[0]
-    value = solve_law(kind, lp, st, sv, t1, xj, 0.25 * z[j], va, 0.5 * z[j] / dt, guess, aux)
-    if not math.isfinite(value):
-        return False
-    for i in range(new.shape[0]):
-        new[i] += 0.25 * value * z[i]
-    F[0], F[1] = F[1], value
-    return True
-
-
-@njit(cache=True)
-def _advance(new, x, xp, v, dt):  # pragma: no cover - compiled
-    """x_{n+1} in, x_n to the history, Newmark's v_{n+1} = 2(x_{n+1} − x_n)/Δt − v_n."""
-    for i in range(new.shape[0]):
-        vn = 2.0 * (new[i] - x[i]) / dt - v[i]
-        xp[i] = x[i]
-        x[i] = new[i]
-        v[i] = vn
-
-
-@njit(cache=True)
-def _step_rhs(rhs, a1, a0, x, xp, f_next, f_cur, f_prev, g, first):  # pragma: no cover
-    n = rhs.shape[0]
-    if first:
-        for i in range(n):
-            rhs[i] = 0.25 * (f_next[i] + f_cur[i]) + 0.5 * g[i]
-        return
-    for i in range(n):
-        rhs[i] = 0.25 * f_next[i] + 0.5 * f_cur[i] + 0.25 * f_prev[i] + g[i]
-    csr_add_product(a1[0], a1[1], a1[2], x, -1.0, rhs)
-    csr_add_product(a0[0], a0[1], a0[2], xp, -1.0, rhs)
 
 
 @njit(cache=True)
@@ -166,7 +57,8 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
     n0,
     n1,
     dt,
-    ref,  # [Ω_f, spin_up, hook speed, hook ramps (1/0), summary step, unused]
+    ref,  # [Ω_f, spin_up, hook speed, hook ramps (1/0), summary step, last step, m, hold steps,
+    #        look-ahead s]
     tors,  # (B, p, q, A1, A0, x, xp, v, a, f_prev, f_cur, inertia, M_lu, Mp, Mq, C, K, z, j)
     axial,  # (B, p, q, A1, A0, x, xp, v, f_prev, f_cur, mass1, damp1, stiff1, top_load, z, j)
     lat,  # (B, p, q, A1, A0, x, xp, v, f_prev, f_cur, M, K, kick, energy)
@@ -182,13 +74,15 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
     unb,  # (elements, me, phase, pattern (ne,4), nodes, amp, nphase)
     out,  # sampling arrays
     stats,  # contact stats
-    status,  # [code, step, index]
+    status,  # [code, step, index]: step the one reached (or that failed)
+    sizes,  # (contact step set, free step set): (B, p, q, A1, A0) ×3 blocks, z_t, z_a, (Rx, Rv) ×3
+    adapt,  # [h_{n} − h_{n−1} spacings h1, h2, last step's span, hold until, steps, contact steps]
 ):  # pragma: no cover - compiled
-    (B_t, p_t, q_t, A1_t, A0_t, x_t, xp_t, v_t, a_t, fp_t, fc_t, inertia, Mlu, Mp, Mq, C_t, K_t,
-     z_t, j_t) = tors  # fmt: skip
-    (B_a, p_a, q_a, A1_a, A0_a, x_a, xp_a, v_a, fp_a, fc_a, mass1, damp1, stiff1, top_load, z_a,
+    (_, _, _, _, _, x_t, xp_t, v_t, a_t, fp_t, fc_t, inertia, Mlu, Mp, Mq, C_t, K_t,
+     _, j_t) = tors  # fmt: skip
+    (_, _, _, _, _, x_a, xp_a, v_a, fp_a, fc_a, mass1, damp1, stiff1, top_load, _,
      j_a) = axial  # fmt: skip
-    (B_l, p_l, q_l, A1_l, A0_l, x_l, xp_l, v_l, fp_l, fc_l, M_l, K_l, kick, energy) = lat
+    (_, _, _, _, _, x_l, xp_l, v_l, fp_l, fc_l, M_l, K_l, _, energy) = lat
     kind_t, lp_t, st, sv, kind_a, lp_a, F_t, F_a = laws
     profile, pstate, dw = rock[0], rock[1], rock[2]
     contact_on = wall[13]
@@ -198,6 +92,7 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
     bit_stats = stats[5]  # [W min, W max, steps W ≤ 0, steps, d sum]
 
     spin_up, hook_speed, hook_ramp, summary_step = ref[1], ref[2], ref[3], int(ref[4])
+    last, m_free, hold, look = int(ref[5]), int(ref[6]), int(ref[7]), ref[8]
     n_t, n_a, n_l = x_t.shape[0], x_a.shape[0], x_l.shape[0]
     n_nodes = pos_t.shape[0]
     g_t = np.zeros(n_t)
@@ -224,61 +119,83 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
     aux = np.zeros(4)
     n_probes = probe_nodes.shape[0]
 
-    for n in range(n0, n1):
+    n = n0
+    while n < n1:
+        first = n == 0
+        h_prev = adapt[0] if not first else dt
+        # velocities of the explicit forces: backward differences (x_n − x_{n−1})/Δt, as in
+        # central difference; the Newmark velocities carry a free (−1)^n component that a
+        # velocity-dependent force (friction) would pump
+        for i in range(n_l):
+            ve_l[i] = v_l[i] if first else (x_l[i] - xp_l[i]) / h_prev
+        for i in range(n_a):
+            ve_a[i] = v_a[i] if first else (x_a[i] - xp_a[i]) / h_prev
+        # ---- the step: free (m contact steps) unless a node is within reach of the wall
+        span = 1
+        if m_free > 1:
+            if contact_on and near_wall(x_l, ve_l, pos_l, wall, look):
+                adapt[3] = n + hold
+            if n >= adapt[3] and (n + m_free - 1) // every == n // every:
+                span = m_free  # no output sample falls inside it
+        if span == 1:
+            sizes_now = sizes[0]
+        else:
+            sizes_now = sizes[1]
+        (B_t, p_t, q_t, A1_t, A0_t, B_a, p_a, q_a, A1_a, A0_a, B_l, p_l, q_l, A1_l, A0_l,
+         z_t, z_a, Rx_t, Rv_t, Rx_a, Rv_a, Rx_l, Rv_l) = sizes_now  # fmt: skip
+        step = span * dt
+        if first:
+            h_prev = step
+        restart = first or span != int(adapt[2])
         t = n * dt
-        t1 = t + dt
+        t1 = t + step
         w_ref, _, _ = _reference(t, omega_f, spin_up)
         w_ref1, wdot_ref1, ang_ref1 = _reference(t1, omega_f, spin_up)
         ramp = w_ref / omega_f if (hook_ramp > 0 and omega_f > 0) else 1.0
         ramp1 = w_ref1 / omega_f if (hook_ramp > 0 and omega_f > 0) else 1.0
         wdot1 = wdot_ref1 / omega_f if (hook_ramp > 0 and omega_f > 0) else 0.0
-        first = n == 0
+        # the fine steps of this step inside the summary window (up to the last one)
+        weight = max(0, min(n + span, last + 1) - max(n, summary_step))
         # ---- explicit forces of the state at step n
         g_t[:] = 0.0
         g_a[:] = 0.0
         g_l[:] = 0.0
-        # velocities of the explicit forces: backward differences (x_n − x_{n−1})/Δt, as in
-        # central difference; the Newmark velocities carry a free (−1)^n component that a
-        # velocity-dependent force (friction) would pump
-        for i in range(n_l):
-            ve_l[i] = v_l[i] if first else (x_l[i] - xp_l[i]) / dt
-        for i in range(n_a):
-            ve_a[i] = v_a[i] if first else (x_a[i] - xp_a[i]) / dt
         for i in range(n_nodes):
             jt = pos_t[i]
             theta_v[i] = 0.0
             if jt >= 0:
-                theta_v[i] = v_t[jt] if first else (x_t[jt] - xp_t[jt]) / dt
+                theta_v[i] = v_t[jt] if first else (x_t[jt] - xp_t[jt]) / h_prev
             theta_v0[i] = v_t[jt] if jt >= 0 else 0.0
             theta_a0[i] = a_t[jt] if jt >= 0 else 0.0
             theta0[i] = x_t[jt] if jt >= 0 else 0.0
         if contact_on:
+            h2 = adapt[1] if not first else step
             code = wall_forces(
-                n, dt, w_ref, hook_speed * ramp, summary_step, x_l, ve_l, ve_a, theta_v, pos_l,
-                pos_a, pos_t, wall, guard, stats, g_l, g_t, g_a,
+                n, step, h_prev, h2, span, weight, w_ref, hook_speed * ramp, x_l, ve_l, ve_a,
+                theta_v, pos_l, pos_a, pos_t, wall, guard, stats, g_l, g_t, g_a,
             )  # fmt: skip
             if code >= 0:
                 status[0], status[1], status[2] = AT_THE_WALL, n, code
                 return
-            pin_torques(w_ref, theta_v, pos_t, wall, guard[2], dt, g_t)
+            pin_torques(w_ref, theta_v, pos_t, wall, guard[2], step, g_t)
         if parametric or gyro:
             axial_lateral_terms(x_a, x_l, ve_l, theta_v, pos_a, pos_l, elem, w_ref, g_l)
         # ---- torsion
         for i in range(n_t):
             fn_t[i] = inertia[i] * wdot_ref1
-        _step_rhs(rhs_t, A1_t, A0_t, x_t, xp_t, fn_t, fc_t, fp_t, g_t, first)
-        _law_history(rhs_t, j_t, F_t, first)
+        _step_rhs(rhs_t, A1_t, A0_t, x_t, xp_t, v_t, Rx_t, Rv_t, fn_t, fc_t, fp_t, g_t, restart)
+        _law_history(rhs_t, j_t, F_t, restart)
         band_solve(B_t, p_t, q_t, rhs_t, new_t)
         if j_t >= 0 and kind_t > 0:
             aux[0] = w_ref1
             aux[2] = dw[0]
             aux[3] = dw[1]
             if not _solve_bit_law(
-                kind_t, lp_t, st, sv, t1, dt, new_t, x_t, v_t, z_t, j_t, F_t, aux
+                kind_t, lp_t, st, sv, t1, step, new_t, x_t, v_t, z_t, j_t, F_t, aux
             ):
                 status[0], status[1], status[2] = NON_FINITE, n, -1
                 return
-        _advance(new_t, x_t, xp_t, v_t, dt)
+        _advance(new_t, x_t, xp_t, v_t, step)
         # torsional accelerations from the equilibrium at n+1 (they drive the unbalance)
         for i in range(n_t):
             tmp_t[i] = fn_t[i] + g_t[i]
@@ -308,8 +225,8 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
         for i in range(n_a):
             fn_a[i] = top_load[i] - hook_speed * (mass1[i] * wdot1 + damp1[i] * ramp1)
             fn_a[i] -= stiff1[i] * s_hook
-        _step_rhs(rhs_a, A1_a, A0_a, x_a, xp_a, fn_a, fc_a, fp_a, g_a, first)
-        _law_history(rhs_a, j_a, F_a, first)
+        _step_rhs(rhs_a, A1_a, A0_a, x_a, xp_a, v_a, Rx_a, Rv_a, fn_a, fc_a, fp_a, g_a, restart)
+        _law_history(rhs_a, j_a, F_a, restart)
         band_solve(B_a, p_a, q_a, rhs_a, new_a)
         bit = n_nodes - 1
         phi0 = 0.0
@@ -326,20 +243,20 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
             aux[1] = hook_speed * ramp1
             aux[2] = surface
             if not _solve_bit_law(
-                kind_a, lp_a, st, sv, t1, dt, new_a, x_a, v_a, z_a, j_a, F_a, aux
+                kind_a, lp_a, st, sv, t1, step, new_a, x_a, v_a, z_a, j_a, F_a, aux
             ):
                 status[0], status[1], status[2] = NON_FINITE, n, -2
                 return
-        _advance(new_a, x_a, xp_a, v_a, dt)
+        _advance(new_a, x_a, xp_a, v_a, step)
         for i in range(n_a):
             fp_a[i] = fc_a[i]
             fc_a[i] = fn_a[i]
         if kind_a == RGD_AXIAL:
             x_bit1 = s_hook + x_a[j_a]
             d1, _ = depth_of_cut(profile, lp_a[1], phi1, x_bit1, int(pstate[0]), pstate[1])
-            weight, _, _, w_f = rgd_axial(d1, aux[1] + v_a[j_a], lp_a)
+            weight_b, _, _, w_f = rgd_axial(d1, aux[1] + v_a[j_a], lp_a)
             profile_advance(profile, lp_a[1], phi0, phi1, x_bit0, x_bit1, pstate)
-            dw[0], dw[1], dw[2] = d1, w_f, weight
+            dw[0], dw[1], dw[2] = d1, w_f, weight_b
             dw[4] = x_bit1
             aux[0] = w_ref1
             aux[2] = d1
@@ -350,31 +267,35 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
             dw[3] = -F_t[1]
         # ---- lateral: unbalance at each node's new angle
         unbalance_load(fn_l, pos_l, unb, ang_ref1, w_ref1, wdot_ref1, theta, theta_v, theta_a)
-        _step_rhs(rhs_l, A1_l, A0_l, x_l, xp_l, fn_l, fc_l, fp_l, g_l, first)
-        if first:
-            for i in range(n_l):
-                rhs_l[i] += kick[i]
+        _step_rhs(rhs_l, A1_l, A0_l, x_l, xp_l, v_l, Rx_l, Rv_l, fn_l, fc_l, fp_l, g_l, restart)
         band_solve(B_l, p_l, q_l, rhs_l, new_l)
         for i in range(n_l):
             if not math.isfinite(new_l[i]):
                 status[0], status[1], status[2] = NON_FINITE, n, i
                 return
         # ---- samples (step n, now that x_{n+1} is known) and the per-step records
-        if n >= summary_step and kind_a == RGD_AXIAL:
-            weight = dw[2]
-            if weight < bit_stats[0]:
-                bit_stats[0] = weight
-            if weight > bit_stats[1]:
-                bit_stats[1] = weight
-            if weight <= 0.0:
-                bit_stats[2] += 1
-            bit_stats[3] += 1
-            bit_stats[4] += dw[0]
+        if weight > 0 and kind_a == RGD_AXIAL:
+            wob = dw[2]
+            if wob < bit_stats[0]:
+                bit_stats[0] = wob
+            if wob > bit_stats[1]:
+                bit_stats[1] = wob
+            if wob <= 0.0:
+                bit_stats[2] += weight
+            bit_stats[3] += weight
+            bit_stats[4] += dw[0] * weight
         record = n % every == 0
-        stride_hit = n >= summary_step and (n - summary_step) % fine_stride == 0
-        if record or stride_hit:
+        # the fine records of the contact steps this step covers (held over a free step)
+        first_hit = -1
+        hits = 0
+        for j in range(span):
+            idx = n + j
+            if idx >= summary_step and (idx - summary_step) % fine_stride == 0:
+                if first_hit < 0:
+                    first_hit = j
+                hits += 1
+        if record or hits > 0:
             k = n // every
-            kf = (n - summary_step) // fine_stride
             w_n, wdot_n, ang_n = _reference(t, omega_f, spin_up)
             for pi in range(n_probes):
                 node = probe_nodes[pi]
@@ -382,10 +303,12 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
                 jz = pos_l[4 * node + 2]
                 ay = 0.0
                 az = 0.0
+                # the second central difference, on the uneven grid across a change of step
+                scale = 2.0 / (step + h_prev)
                 if jy >= 0 and n > 0:
-                    ay = (new_l[jy] - 2.0 * x_l[jy] + xp_l[jy]) / (dt * dt)
+                    ay = scale * ((new_l[jy] - x_l[jy]) / step - (x_l[jy] - xp_l[jy]) / h_prev)
                 if jz >= 0 and n > 0:
-                    az = (new_l[jz] - 2.0 * x_l[jz] + xp_l[jz]) / (dt * dt)
+                    az = scale * ((new_l[jz] - x_l[jz]) / step - (x_l[jz] - xp_l[jz]) / h_prev)
                 if record and k < out_t.shape[0]:
                     out_lat[k, pi, 0] = x_l[jy] if jy >= 0 else 0.0
                     out_lat[k, pi, 1] = x_l[jz] if jz >= 0 else 0.0
@@ -394,23 +317,29 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
                     out_lat[k, pi, 4] = ang_n + theta0[node]
                     ja = pos_a[node]
                     out_ax[k, pi] = xp_a[ja] if ja >= 0 else 0.0
-                if stride_hit and kf < fine.shape[0]:
-                    fine[kf, pi, 0] = ay
-                    fine[kf, pi, 1] = az
-                    fine[kf, pi, 2] = ang_n + theta0[node]
-                    fine[kf, pi, 3] = w_n + theta_v0[node]
-                    fine[kf, pi, 4] = wdot_n + theta_a0[node]
+                speed = w_n + theta_v0[node]
+                for j in range(first_hit, span if hits > 0 else first_hit):
+                    idx = n + j
+                    if (idx - summary_step) % fine_stride != 0:
+                        continue
+                    kf = (idx - summary_step) // fine_stride
+                    if kf < fine.shape[0]:
+                        fine[kf, pi, 0] = ay
+                        fine[kf, pi, 1] = az
+                        fine[kf, pi, 2] = ang_n + theta0[node] + speed * j * dt
+                        fine[kf, pi, 3] = speed
+                        fine[kf, pi, 4] = wdot_n + theta_a0[node]
             if record and k < out_t.shape[0]:
                 out_t[k] = t
                 if energy.shape[0] > 0:
                     energy[k] = _lateral_energy(x_l, v_l, M_l, K_l, wall, pos_l, rhs_l)
         # the lateral state moves on
-        _advance(new_l, x_l, xp_l, v_l, dt)
+        _advance(new_l, x_l, xp_l, v_l, step)
         for i in range(n_l):
             fp_l[i] = fc_l[i]
             fc_l[i] = fn_l[i]
         # torsion and axial samples at n+1 (their state is already there)
-        n_next = n + 1
+        n_next = n + span
         if n_next % every == 0:
             k = n_next // every
             if k < out_t.shape[0]:
@@ -424,4 +353,11 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
                 out_bit[k, 3] = theta[1] - theta[0]
                 out_bit[k, 4] = s_hook + (x_a[j_a] if j_a >= 0 else 0.0)
                 out_bit[k, 5] = s_hook
-    status[0] = OK
+        adapt[1] = h_prev if not first else step
+        adapt[0] = step
+        adapt[2] = span
+        adapt[4] += 1
+        if span == 1:
+            adapt[5] += 1
+        n = n_next
+    status[0], status[1] = OK, n

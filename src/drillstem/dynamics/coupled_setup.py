@@ -23,13 +23,21 @@ from ..case.errors import CaseError
 from ..case.model import AxialSpring, Case
 from ..fem.constraints import Constraints, nodal_constraints, plane_constraints
 from ..fem.elements import series_stiffness
-from .band_kernels import band_factor, csr
+from .band_kernels import band_factor, band_solve, csr
 from .bit_rock import initial_profile, rgd_parameters, steady_depth_of_cut
 from .coupled_wall import Wall
 from .scalar_laws import law_value
 from .stepping import _coefficients
 
-__all__ = ["Blocks", "build_blocks", "contact_damping", "inverse_diagonal", "time_step_limits"]
+__all__ = [
+    "Blocks",
+    "build_blocks",
+    "contact_damping",
+    "free_step_ratio",
+    "inverse_diagonal",
+    "step_sets",
+    "time_step_limits",
+]
 
 AUTO_FRACTION = 0.5  # dt: auto is at most this fraction of the explicit part's limit
 #: and at most this over the contact frequency ω_c: 30 steps a contact, 0.3 % energy error over
@@ -38,6 +46,13 @@ AUTO_CONTACT_RESOLUTION = 0.1
 #: m/s: the smallest reference impact speed of a Hertz wall's step (hertz_reference_depth); the
 #: thrown-node checks of tests/dynamics go at 0.2 m/s
 HERTZ_REFERENCE_SPEED = 1.0
+#: dt: auto with a wall takes a free step of up to this ω_c Δt (and half the stability limit)
+#: while no contact node is within reach of the wall's surface: a whole number m of contact steps
+AUTO_FREE_RESOLUTION = 0.4
+#: the free steps ahead a node must not reach the wall's surface within (at its normal speed)
+LOOK_AHEAD_STEPS = 2.0
+#: after a node was last within reach, contact steps for this many contact durations π/ω_c
+HOLD_CONTACTS = 1.0
 DENSE_INVERSE_LIMIT = 4000  # DOFs: up to this size M⁻¹ is formed to find the contact limit
 
 
@@ -164,6 +179,47 @@ def newmark_step(K, M, D, dt: float, name: str):
     """(factor of A₂, CSR A₁, CSR A₀) of the Newmark two-step form."""
     A2, A1, A0, _ = _coefficients(M, D, K, dt, "newmark")
     return band_factor(A2, name), csr(A1), csr(A0)
+
+
+def unit_response(factor, size: int, j: int) -> np.ndarray:
+    """z = A₂⁻¹ e_j of a step factorisation (zeros for a fixed DOF, j < 0)."""
+    z = np.zeros(size)
+    if j >= 0:
+        e = np.zeros(size)
+        e[j] = 1.0
+        band_solve(factor[0].band, factor[0].lower, factor[0].upper, e, z)
+    return z
+
+
+def step_set(blocks: Blocks, dt: float) -> tuple:
+    """What the kernel needs of one step size dt (s): per block the factor of A₂ with A₁, A₀ of
+    the two-step form, the bit's z = A₂⁻¹e of torsion and axial, and per block the one-step
+    form's (M/Δt² + D/(2Δt) − K/4, M/Δt) that restarts it (:func:`.coupled_parts._step_rhs`)."""
+    out, restart = [], []
+    zs = []
+    for (K, M, D), name, j in (
+        (blocks.torsion, "torsion", blocks.bit_t),
+        (blocks.axial, "axial", blocks.bit_a),
+        (blocks.lateral, "lateral", -1),
+    ):
+        factor = newmark_step(K, M, D, dt, name)
+        out += [factor[0].band, factor[0].lower, factor[0].upper, factor[1], factor[2]]
+        if name != "lateral":
+            zs.append(unit_response(factor, K.shape[0], j))
+        restart += [csr(M / (dt * dt) + D * (0.5 / dt) - K * 0.25), csr(M / dt)]
+    return (*out, *zs, *restart)
+
+
+def free_step_ratio(limits: dict, dt: float, output_interval: float) -> int:
+    """m of the free step m·dt of dt: auto (1: a single step size): ω_c m dt ≤
+    AUTO_FREE_RESOLUTION, within half the stability limit and the output interval."""
+    if limits["omega_c"] <= 0:
+        return 1
+    longest = min(
+        AUTO_FREE_RESOLUTION / limits["omega_c"], AUTO_FRACTION * limits["contact_s"],
+        output_interval,
+    )  # fmt: skip
+    return max(1, int(math.floor(longest / dt * (1 + 1e-9))))
 
 
 def rock_start(case: Case, blocks: Blocks):
