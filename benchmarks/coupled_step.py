@@ -6,8 +6,9 @@ Three bundled runs, each as it is shipped (20 s): the coupled ``C5-A-coupled`` (
 (the string lies on the low side: contact at every step) and the linear ``C5-A`` (Newmark,
 Δt = 1 ms). Each rate is simulated s per s of the JSON's ``wall_time_s``, measured the same way
 for both models: the stepping loop and its outputs (set-up, statics and the summaries out; the
-coupled kernel's compilation out by a warm-up run). Medians of ``REPEATS`` runs of the loaded
-case. One thread (``OPENBLAS_NUM_THREADS=1``; the compiled kernel is serial).
+coupled kernel's compilation out by a warm-up run). Each ratio is the median of ``REPEATS``
+rounds of the three loaded cases run in turn (a change of the machine's load hits all three).
+One thread (``OPENBLAS_NUM_THREADS=1``; the compiled kernel is serial).
 
 Targets: the vertical coupled run ≥ 1.0× the linear one, the 15° coupled run ≥ 0.5×.
 
@@ -39,37 +40,45 @@ def coupled_15deg() -> dict:
     return data
 
 
-def rate(data: dict, repeats: int = REPEATS) -> tuple[float, dict]:
-    """(simulated s per s of ``wall_time_s``, the last run's JSON) of the loaded case."""
-    case = load_case(data)
-    rates, out = [], {}
-    for _ in range(repeats):
-        out = simulate(case).to_dict()
-        rates.append(out["simulated_s"] / out["wall_time_s"])
-    return statistics.median(rates), out
+def rate(case) -> tuple[float, dict]:
+    """(simulated s per s of ``wall_time_s``, the JSON) of one run of the loaded case."""
+    out = simulate(case).to_dict()
+    return out["simulated_s"] / out["wall_time_s"], out
 
 
 def main() -> int:
     warm = read_mapping(example_path("C5-A-coupled"))
     warm["simulation"].update(duration=0.5, spin_up=0.1, summary_start=0.2)
     simulate(load_case(warm))  # the kernel's compilation (or its cache load) out of the way
-    linear, lin = rate(read_mapping(example_path("C5-A")))
-    vertical, ver = rate(read_mapping(example_path("C5-A-coupled")))
-    inclined, inc = rate(coupled_15deg())
+    cases = [
+        load_case(read_mapping(example_path("C5-A"))),
+        load_case(read_mapping(example_path("C5-A-coupled"))),
+        load_case(coupled_15deg()),
+    ]
+    rates: list[list[float]] = [[], [], []]
+    outs: list[dict] = [{}, {}, {}]
+    for _ in range(REPEATS):  # interleaved, so that a change of the machine's load hits all
+        for i, case in enumerate(cases):
+            speed, outs[i] = rate(case)
+            rates[i].append(speed)
+    lin, ver, inc = outs
+    linear, vertical, inclined = (statistics.median(r) for r in rates)
+    ratio_v = statistics.median(v / w for v, w in zip(rates[1], rates[0], strict=True))
+    ratio_i = statistics.median(v / w for v, w in zip(rates[2], rates[0], strict=True))
     print("C5 Well A, 20 s, simulated s per s of wall_time_s:")
     print(f"  {'run':34s} {'rate':>7s}  {'dt_s':>9s} {'steps':>7s}  {'contact share':>13s}  ratio")
-    for label, speed, out in (
-        ("linear C5-A (Newmark, 1 ms)", linear, lin),
-        ("coupled C5-A-coupled (dt auto)", vertical, ver),
-        ("coupled C5-A-15deg (dt auto)", inclined, inc),
+    for label, speed, out, ratio in (
+        ("linear C5-A (Newmark, 1 ms)", linear, lin, 1.0),
+        ("coupled C5-A-coupled (dt auto)", vertical, ver, ratio_v),
+        ("coupled C5-A-15deg (dt auto)", inclined, inc, ratio_i),
     ):
         share = out.get("time_step_s", {}).get("contact_step_share")
         share_text = f"{share:13.3f}" if share is not None else f"{'-':>13s}"
         print(
             f"  {label:34s} {speed:7.2f}  {out['dt_s']:9.3g} {out['steps']:7d}  {share_text}  "
-            f"{speed / linear:5.2f}x"
+            f"{ratio:5.2f}x"
         )
-    ok = vertical / linear >= VERTICAL_TARGET and inclined / linear >= INCLINED_TARGET
+    ok = ratio_v >= VERTICAL_TARGET and ratio_i >= INCLINED_TARGET
     print(
         "target met"
         if ok

@@ -117,7 +117,7 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     # dt: auto with a wall: the free step m·dt while no node is within reach of the wall
     ratio = 1
     if sim.dt == "auto" and wall is not None and wall.size:
-        ratio = min(free_step_ratio(limits, dt, sim.output_interval), every)
+        ratio = free_step_ratio(limits, dt, sim.output_interval, every)
     dofs = sum(block[0].shape[0] for block in (blocks.torsion, blocks.axial, blocks.lateral))
     size = estimate(total, 0, 0, total // every + 1, dofs)
     check_run_size(sim.duration, dt, size["steps"], size["memory_bytes"], allow_long)

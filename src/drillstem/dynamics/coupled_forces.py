@@ -112,9 +112,9 @@ def wall_forces(n, dt, h1, h2, span, weight, w_ref, hook_speed, x_l, ve_l, ve_a,
 
 @njit(cache=True)
 def near_wall(x_l, ve_l, pos_l, wall, look):  # pragma: no cover - compiled
-    """True if a contact node is within ``look`` seconds of the wall's surface at its normal
-    speed, |δ| < |δ̇| look: a gap that may close, or a contact that may open, within that time
-    (δ = r − c the penetration, δ̇ the radial speed of the backward-difference velocity)."""
+    """True if a contact node needs the contact step (:mod:`.coupled_kernel`): in contact
+    (δ = r − c > 0), or within ``look`` seconds of the wall at its normal speed, −δ < δ̇ look
+    (δ̇ the radial speed of the backward-difference velocity)."""
     nodes, clear, p0y, p0z = wall[0], wall[1], wall[7], wall[8]
     for c in range(nodes.shape[0]):
         jy = pos_l[4 * nodes[c]]
@@ -125,7 +125,7 @@ def near_wall(x_l, ve_l, pos_l, wall, look):  # pragma: no cover - compiled
         vz = ve_l[jz] if jz >= 0 else 0.0
         r = math.sqrt(py * py + pz * pz)
         rate = (vy * py + vz * pz) / r if r > 0.0 else math.sqrt(vy * vy + vz * vz)
-        if abs(r - clear[c]) <= abs(rate) * look:
+        if r - clear[c] > -max(rate, 0.0) * look:
             return True
     return False
 

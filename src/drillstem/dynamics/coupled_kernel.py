@@ -130,7 +130,17 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
             ve_l[i] = v_l[i] if first else (x_l[i] - xp_l[i]) / h_prev
         for i in range(n_a):
             ve_a[i] = v_a[i] if first else (x_a[i] - xp_a[i]) / h_prev
-        # ---- the step: free (m contact steps) unless a node is within reach of the wall
+        t = n * dt
+        w_ref, _, _ = _reference(t, omega_f, spin_up)
+        for i in range(n_nodes):
+            jt = pos_t[i]
+            theta_v[i] = 0.0
+            if jt >= 0:
+                theta_v[i] = v_t[jt] if first else (x_t[jt] - xp_t[jt]) / h_prev
+            theta_v0[i] = v_t[jt] if jt >= 0 else 0.0
+            theta_a0[i] = a_t[jt] if jt >= 0 else 0.0
+            theta0[i] = x_t[jt] if jt >= 0 else 0.0
+        # ---- the step: free (m contact steps) unless a node is in or near contact
         span = 1
         if m_free > 1:
             if contact_on and near_wall(x_l, ve_l, pos_l, wall, look):
@@ -147,9 +157,7 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
         if first:
             h_prev = step
         restart = first or span != int(adapt[2])
-        t = n * dt
         t1 = t + step
-        w_ref, _, _ = _reference(t, omega_f, spin_up)
         w_ref1, wdot_ref1, ang_ref1 = _reference(t1, omega_f, spin_up)
         ramp = w_ref / omega_f if (hook_ramp > 0 and omega_f > 0) else 1.0
         ramp1 = w_ref1 / omega_f if (hook_ramp > 0 and omega_f > 0) else 1.0
@@ -160,14 +168,6 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
         g_t[:] = 0.0
         g_a[:] = 0.0
         g_l[:] = 0.0
-        for i in range(n_nodes):
-            jt = pos_t[i]
-            theta_v[i] = 0.0
-            if jt >= 0:
-                theta_v[i] = v_t[jt] if first else (x_t[jt] - xp_t[jt]) / h_prev
-            theta_v0[i] = v_t[jt] if jt >= 0 else 0.0
-            theta_a0[i] = a_t[jt] if jt >= 0 else 0.0
-            theta0[i] = x_t[jt] if jt >= 0 else 0.0
         if contact_on:
             h2 = adapt[1] if not first else step
             code = wall_forces(

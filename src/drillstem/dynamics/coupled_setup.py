@@ -35,7 +35,7 @@ __all__ = [
     "contact_damping",
     "free_step_ratio",
     "inverse_diagonal",
-    "step_sets",
+    "step_set",
     "time_step_limits",
 ]
 
@@ -49,7 +49,8 @@ HERTZ_REFERENCE_SPEED = 1.0
 #: dt: auto with a wall takes a free step of up to this ω_c Δt (and half the stability limit)
 #: while no contact node is within reach of the wall's surface: a whole number m of contact steps
 AUTO_FREE_RESOLUTION = 0.4
-#: the free steps ahead a node must not reach the wall's surface within (at its normal speed)
+#: the free steps ahead within which no node may reach the wall at its normal speed (and none
+#: may be in contact) for a free step to be taken
 LOOK_AHEAD_STEPS = 2.0
 #: after a node was last within reach, contact steps for this many contact durations π/ω_c
 HOLD_CONTACTS = 1.0
@@ -210,16 +211,22 @@ def step_set(blocks: Blocks, dt: float) -> tuple:
     return (*out, *zs, *restart)
 
 
-def free_step_ratio(limits: dict, dt: float, output_interval: float) -> int:
-    """m of the free step m·dt of dt: auto (1: a single step size): ω_c m dt ≤
-    AUTO_FREE_RESOLUTION, within half the stability limit and the output interval."""
+def free_step_ratio(limits: dict, dt: float, output_interval: float, every: int) -> int:
+    """m of the free step m·dt of dt: auto (1: a single step size): the largest whole m with
+    ω_c m dt ≤ AUTO_FREE_RESOLUTION, within half the stability limit and the output interval,
+    that divides the output interval's ``every`` contact steps, so that every output sample is
+    the end of a free step (a change of step inside a run of free steps perturbs the state: the
+    run restarts its two-step form there)."""
     if limits["omega_c"] <= 0:
         return 1
     longest = min(
         AUTO_FREE_RESOLUTION / limits["omega_c"], AUTO_FRACTION * limits["contact_s"],
         output_interval,
     )  # fmt: skip
-    return max(1, int(math.floor(longest / dt * (1 + 1e-9))))
+    m = max(1, min(every, int(math.floor(longest / dt * (1 + 1e-9)))))
+    while every % m:
+        m -= 1
+    return m
 
 
 def rock_start(case: Case, blocks: Blocks):
