@@ -289,9 +289,10 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     look = LOOK_AHEAD_STEPS * ratio * dt
     ref = np.array([omega_f, sim.spin_up, hook_speed, hook_ramp, summary_step, total, ratio,
                     hold, look])  # fmt: skip
-    adapt = np.array([dt, dt, 0.0, 0.0, 0.0, 0.0])  # spacings, last span, hold, step counts
+    adapt = np.array([dt, dt, 0.0, 0.0, 0.0, 0.0, 0.0])  # spacings, span, hold, step counts
+    older = (np.zeros((2, n_t)), np.zeros((2, n_a)), np.zeros((2, n_l)))
     args = (ref, tors, axial, lat, blocks.pos_t, blocks.pos_a, blocks.pos_l, laws, rock,
-            wall_arrays, guard, elem, unb, out, stats, status, sizes, adapt)  # fmt: skip
+            wall_arrays, guard, elem, unb, out, stats, status, sizes, adapt, older)  # fmt: skip
     run_steps(0, 0, dt, *args)  # compiles (or loads the cache) outside the timed run
     wall_time = 0.0
     done = 0
@@ -309,7 +310,7 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
                 stopped = _stop_message(*(int(v) for v in status), dt, mesh, blocks)
                 done = int(status[1])
                 break
-            n0 = max(int(status[1]), n1)  # a free step may end past n1
+            n0 = n1
             done = min(n0, total)
             if progress is not None:
                 progress(done / total)

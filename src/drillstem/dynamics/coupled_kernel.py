@@ -22,8 +22,8 @@ free step m·h, taken while no contact node is within reach of the wall's surfac
 close or a contact that may open within the look-ahead time, :func:`.coupled_forces.near_wall`)
 and for a hold time after the last such state. The step index n counts contact steps: a free
 step advances it by m. A change of step restarts the two-step form by its one-step form from
-x_n and the Newmark velocity v_n (:func:`.coupled_parts._step_rhs`); an output sample that falls
-inside a free step is reached by contact steps.
+x_n and the Newmark velocity v_n (:func:`.coupled_parts._step_rhs`); a chunk's end (``n1``)
+that falls inside a free step is reached by contact steps.
 """
 
 from __future__ import annotations
@@ -46,6 +46,14 @@ from .coupled_parts import (
     unbalance_load,
 )
 from .scalar_laws import RGD_AXIAL, RGD_TORQUE, law_value
+
+
+@njit(cache=True)
+def _clean_velocity(v, older):  # pragma: no cover - compiled
+    """v ← ¾v_n + ½v_{n−1} − ¼v_{n−2} (``older`` = [v_{n−1}, v_{n−2}]): no (−1)^n component."""
+    for i in range(v.shape[0]):
+        v[i] = 0.75 * v[i] + 0.5 * older[0, i] - 0.25 * older[1, i]
+
 
 __all__ = ["AT_THE_WALL", "NON_FINITE", "OK", "run_steps", "unbalance_load"]
 
@@ -76,7 +84,9 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
     stats,  # contact stats
     status,  # [code, step, index]: step the one reached (or that failed)
     sizes,  # (contact step set, free step set): (B, p, q, A1, A0) ×3 blocks, z_t, z_a, (Rx, Rv) ×3
-    adapt,  # [h_{n} − h_{n−1} spacings h1, h2, last step's span, hold until, steps, contact steps]
+    adapt,  # [spacings h1, h2, last step's span, hold until, steps, contact steps, steps since
+    #          the last change of step]
+    older,  # the Newmark velocities v_{n−1}, v_{n−2} of torsion, axial, lateral
 ):  # pragma: no cover - compiled
     (_, _, _, _, _, x_t, xp_t, v_t, a_t, fp_t, fc_t, inertia, Mlu, Mp, Mq, C_t, K_t,
      _, j_t) = tors  # fmt: skip
@@ -118,6 +128,7 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
     theta_a0 = np.zeros(n_nodes)
     aux = np.zeros(4)
     n_probes = probe_nodes.shape[0]
+    vo_t, vo_a, vo_l = older  # the Newmark velocities of the two steps before, (2, n) each
 
     n = n0
     while n < n1:
@@ -145,8 +156,8 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
         if m_free > 1:
             if contact_on and near_wall(x_l, ve_l, pos_l, wall, look):
                 adapt[3] = n + hold
-            if n >= adapt[3] and (n + m_free - 1) // every == n // every:
-                span = m_free  # no output sample falls inside it
+            if n >= adapt[3] and (n + m_free - 1) // every == n // every and n + m_free <= n1:
+                span = m_free  # no output sample falls inside it, nor the chunk's end
         if span == 1:
             sizes_now = sizes[0]
         else:
@@ -157,6 +168,13 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
         if first:
             h_prev = step
         restart = first or span != int(adapt[2])
+        if restart and not first and adapt[6] >= 2:
+            # the velocity the one-step form restarts from: the Newmark velocity carries a free
+            # (−1)^n component (from the explicit forces' changes, an impact's onset); ¾v_n +
+            # ½v_{n−1} − ¼v_{n−2} removes it and keeps a velocity linear in time exact
+            _clean_velocity(v_t, vo_t)
+            _clean_velocity(v_a, vo_a)
+            _clean_velocity(v_l, vo_l)
         t1 = t + step
         w_ref1, wdot_ref1, ang_ref1 = _reference(t1, omega_f, spin_up)
         ramp = w_ref / omega_f if (hook_ramp > 0 and omega_f > 0) else 1.0
@@ -195,6 +213,8 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
             ):
                 status[0], status[1], status[2] = NON_FINITE, n, -1
                 return
+        vo_t[1] = vo_t[0]
+        vo_t[0] = v_t
         _advance(new_t, x_t, xp_t, v_t, step)
         # torsional accelerations from the equilibrium at n+1 (they drive the unbalance)
         for i in range(n_t):
@@ -247,6 +267,8 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
             ):
                 status[0], status[1], status[2] = NON_FINITE, n, -2
                 return
+        vo_a[1] = vo_a[0]
+        vo_a[0] = v_a
         _advance(new_a, x_a, xp_a, v_a, step)
         for i in range(n_a):
             fp_a[i] = fc_a[i]
@@ -334,6 +356,8 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
                 if energy.shape[0] > 0:
                     energy[k] = _lateral_energy(x_l, v_l, M_l, K_l, wall, pos_l, rhs_l)
         # the lateral state moves on
+        vo_l[1] = vo_l[0]
+        vo_l[0] = v_l
         _advance(new_l, x_l, xp_l, v_l, step)
         for i in range(n_l):
             fp_l[i] = fc_l[i]
@@ -355,6 +379,7 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
                 out_bit[k, 5] = s_hook
         adapt[1] = h_prev if not first else step
         adapt[0] = step
+        adapt[6] = 1 if restart else adapt[6] + 1
         adapt[2] = span
         adapt[4] += 1
         if span == 1:
