@@ -44,12 +44,13 @@ def thrown_auto(zeta: float, duration: float = 0.03):
     return case, velocity
 
 
-@pytest.mark.parametrize("zeta", [0.1, 0.3, 0.5])
+@pytest.mark.parametrize("zeta", [0.1, 0.3])
 def test_rebound_across_the_change_of_step(zeta):
     """Thrown from 2 mm at 0.2 m/s, the node flies on the free step (4 contact steps) and takes
     the contact step before it reaches the wall; it rebounds at Schwager and Pöschel's clamped
     ratio within 2 % (the kernel's own rebound check; the speeds from the samples outside the
-    wall, 12 contact steps apart)."""
+    wall, 12 contact steps apart: −1.28 % and −1.56 % measured, the same to 1e-5 as on the
+    contact step alone sampled alike)."""
     case, velocity = thrown_auto(zeta)
     result = coupled_run(case, lateral_velocity=velocity)
     assert result.stopped is None
@@ -64,6 +65,14 @@ def test_rebound_across_the_change_of_step(zeta):
     speed_out = -np.min(np.diff(y[first:])) / dt
     assert speed_in == pytest.approx(SPEED, rel=0.05)  # the bending slowed it (2 %)
     assert speed_out / speed_in == pytest.approx(schwager_poschel(zeta), rel=0.02)
+
+
+def test_a_stiffly_damped_wall_keeps_one_step():
+    """Above ζ = 0.3 the run keeps the contact step throughout (the restart's velocity would
+    carry the dashpot's jump at an impact's onset: 3.5 % fast at ζ = 0.5)."""
+    case, velocity = thrown_auto(0.5, duration=2e-3)
+    result = coupled_run(case, lateral_velocity=velocity)
+    assert result.run["time_step_s"]["free_ratio"] == 1
 
 
 def test_energy_across_the_changes_of_step():

@@ -27,6 +27,7 @@ from .bit_rock import depth_of_cut, rgd_parameters
 from .coupled_kernel import AT_THE_WALL, NON_FINITE, run_steps, unbalance_load
 from .coupled_results import assemble_result
 from .coupled_setup import (
+    FREE_STEP_DAMPING_RATIO,
     HOLD_CONTACTS,
     LOOK_AHEAD_STEPS,
     auto_time_step,
@@ -117,7 +118,8 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     # dt: auto with a wall: the free step m·dt while no node is within reach of the wall
     ratio = 1
     if sim.dt == "auto" and wall is not None and wall.size:
-        ratio = free_step_ratio(limits, dt, sim.output_interval, every)
+        if wall.damping_ratio <= FREE_STEP_DAMPING_RATIO:
+            ratio = free_step_ratio(limits, dt, sim.output_interval, every)
     dofs = sum(block[0].shape[0] for block in (blocks.torsion, blocks.axial, blocks.lateral))
     size = estimate(total, 0, 0, total // every + 1, dofs)
     check_run_size(sim.duration, dt, size["steps"], size["memory_bytes"], allow_long)
@@ -289,10 +291,9 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     look = LOOK_AHEAD_STEPS * ratio * dt
     ref = np.array([omega_f, sim.spin_up, hook_speed, hook_ramp, summary_step, total, ratio,
                     hold, look])  # fmt: skip
-    adapt = np.array([dt, dt, 0.0, 0.0, 0.0, 0.0, 0.0])  # spacings, span, hold, step counts
-    older = (np.zeros((2, n_t)), np.zeros((2, n_a)), np.zeros((2, n_l)))
+    adapt = np.array([dt, dt, 0.0, 0.0, 0.0, 0.0])  # spacings, last span, hold, step counts
     args = (ref, tors, axial, lat, blocks.pos_t, blocks.pos_a, blocks.pos_l, laws, rock,
-            wall_arrays, guard, elem, unb, out, stats, status, sizes, adapt, older)  # fmt: skip
+            wall_arrays, guard, elem, unb, out, stats, status, sizes, adapt)  # fmt: skip
     run_steps(0, 0, dt, *args)  # compiles (or loads the cache) outside the timed run
     wall_time = 0.0
     done = 0

@@ -47,14 +47,6 @@ from .coupled_parts import (
 )
 from .scalar_laws import RGD_AXIAL, RGD_TORQUE, law_value
 
-
-@njit(cache=True)
-def _clean_velocity(v, older):  # pragma: no cover - compiled
-    """v ← ¾v_n + ½v_{n−1} − ¼v_{n−2} (``older`` = [v_{n−1}, v_{n−2}]): no (−1)^n component."""
-    for i in range(v.shape[0]):
-        v[i] = 0.75 * v[i] + 0.5 * older[0, i] - 0.25 * older[1, i]
-
-
 __all__ = ["AT_THE_WALL", "NON_FINITE", "OK", "run_steps", "unbalance_load"]
 
 OK, NON_FINITE, AT_THE_WALL = 0, 1, 2
@@ -84,9 +76,7 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
     stats,  # contact stats
     status,  # [code, step, index]: step the one reached (or that failed)
     sizes,  # (contact step set, free step set): (B, p, q, A1, A0) ×3 blocks, z_t, z_a, (Rx, Rv) ×3
-    adapt,  # [spacings h1, h2, last step's span, hold until, steps, contact steps, steps since
-    #          the last change of step]
-    older,  # the Newmark velocities v_{n−1}, v_{n−2} of torsion, axial, lateral
+    adapt,  # [spacings h1, h2, last step's span, hold until, steps, contact steps]
 ):  # pragma: no cover - compiled
     (_, _, _, _, _, x_t, xp_t, v_t, a_t, fp_t, fc_t, inertia, Mlu, Mp, Mq, C_t, K_t,
      _, j_t) = tors  # fmt: skip
@@ -128,7 +118,6 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
     theta_a0 = np.zeros(n_nodes)
     aux = np.zeros(4)
     n_probes = probe_nodes.shape[0]
-    vo_t, vo_a, vo_l = older  # the Newmark velocities of the two steps before, (2, n) each
 
     n = n0
     while n < n1:
@@ -168,13 +157,6 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
         if first:
             h_prev = step
         restart = first or span != int(adapt[2])
-        if restart and not first and adapt[6] >= 2:
-            # the velocity the one-step form restarts from: the Newmark velocity carries a free
-            # (−1)^n component (from the explicit forces' changes, an impact's onset); ¾v_n +
-            # ½v_{n−1} − ¼v_{n−2} removes it and keeps a velocity linear in time exact
-            _clean_velocity(v_t, vo_t)
-            _clean_velocity(v_a, vo_a)
-            _clean_velocity(v_l, vo_l)
         t1 = t + step
         w_ref1, wdot_ref1, ang_ref1 = _reference(t1, omega_f, spin_up)
         ramp = w_ref / omega_f if (hook_ramp > 0 and omega_f > 0) else 1.0
@@ -213,8 +195,6 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
             ):
                 status[0], status[1], status[2] = NON_FINITE, n, -1
                 return
-        vo_t[1] = vo_t[0]
-        vo_t[0] = v_t
         _advance(new_t, x_t, xp_t, v_t, step)
         # torsional accelerations from the equilibrium at n+1 (they drive the unbalance)
         for i in range(n_t):
@@ -267,8 +247,6 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
             ):
                 status[0], status[1], status[2] = NON_FINITE, n, -2
                 return
-        vo_a[1] = vo_a[0]
-        vo_a[0] = v_a
         _advance(new_a, x_a, xp_a, v_a, step)
         for i in range(n_a):
             fp_a[i] = fc_a[i]
@@ -356,8 +334,6 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
                 if energy.shape[0] > 0:
                     energy[k] = _lateral_energy(x_l, v_l, M_l, K_l, wall, pos_l, rhs_l)
         # the lateral state moves on
-        vo_l[1] = vo_l[0]
-        vo_l[0] = v_l
         _advance(new_l, x_l, xp_l, v_l, step)
         for i in range(n_l):
             fp_l[i] = fc_l[i]
@@ -379,7 +355,6 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
                 out_bit[k, 5] = s_hook
         adapt[1] = h_prev if not first else step
         adapt[0] = step
-        adapt[6] = 1 if restart else adapt[6] + 1
         adapt[2] = span
         adapt[4] += 1
         if span == 1:

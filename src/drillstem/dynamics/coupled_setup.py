@@ -49,6 +49,11 @@ HERTZ_REFERENCE_SPEED = 1.0
 #: dt: auto with a wall takes a free step of up to this ω_c Δt (and half the stability limit)
 #: while no contact node is within reach of the wall's surface: a whole number m of contact steps
 AUTO_FREE_RESOLUTION = 0.4
+#: the free step only up to this wellbore.contact.damping_ratio: the change of step restarts from
+#: the Newmark velocity, whose free (−1)^n component an impact's onset sets off in proportion to
+#: the dashpot's jump (a node leaving a ζ = 0.5 impact across the change rebounded 3.5 % fast,
+#: 0.3 and below as on the contact step alone)
+FREE_STEP_DAMPING_RATIO = 0.3
 #: the free steps ahead within which no node may reach the wall at its normal speed (and none
 #: may be in contact) for a free step to be taken
 LOOK_AHEAD_STEPS = 2.0
