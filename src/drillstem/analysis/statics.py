@@ -5,128 +5,18 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-import scipy.linalg as la
-import scipy.sparse as sp
 
 from ..case.errors import CaseError
 from ..case.loader import load_case
 from ..case.model import Case
+from .linear_buckling import (  # noqa: F401  (re-exported: the statics' buckling check)
+    WOB_RELATIVE_TOLERANCE,
+    BucklingCheck,
+    buckling_check,
+    is_positive_definite,
+    lowest_mode,
+)
 from .system import AxialForce, StringSystem, full_system
-
-WOB_RELATIVE_TOLERANCE = 1e-7  # bisection stops at this relative bracket on the buckling WOB
-
-
-def _banded(matrix: sp.spmatrix) -> np.ndarray:
-    """Lower banded storage of a symmetric sparse matrix for LAPACK."""
-    coo = sp.tril(matrix, format="coo")
-    bandwidth = int(np.max(coo.row - coo.col)) if coo.nnz else 0
-    ab = np.zeros((bandwidth + 1, matrix.shape[0]))
-    ab[coo.row - coo.col, coo.col] = coo.data
-    return ab
-
-
-def is_positive_definite(matrix: sp.spmatrix) -> bool:
-    """True when a symmetric banded sparse matrix admits a Cholesky factorisation."""
-    try:
-        la.cholesky_banded(_banded(matrix), lower=True, check_finite=False)
-    except la.LinAlgError:
-        return False
-    return True
-
-
-def lowest_mode(matrix: sp.spmatrix) -> np.ndarray:
-    """Eigenvector of the lowest eigenvalue of a symmetric banded sparse matrix.
-
-    Inverse iteration with a banded Cholesky factor when the matrix is positive definite (it is
-    nearly singular just below the buckling load, so a few steps converge); LAPACK's banded
-    eigen solver otherwise.
-    """
-    ab = _banded(matrix)
-    try:
-        factor = la.cholesky_banded(ab, lower=True, check_finite=False)
-    except la.LinAlgError:
-        _, vecs = la.eig_banded(ab, lower=True, select="i", select_range=(0, 0))
-        return vecs[:, 0]
-    x = np.random.default_rng(7).standard_normal(matrix.shape[0])
-    for _ in range(30):
-        y = la.cho_solve_banded((factor, True), x, check_finite=False)
-        y /= np.linalg.norm(y)
-        if np.linalg.norm(np.abs(y) - np.abs(x)) < 1e-10:
-            return y
-        x = y
-    return x
-
-
-@dataclass
-class BucklingCheck:
-    """Linear buckling of the full string's lateral block (one plane)."""
-
-    buckled: bool
-    buckling_wob: float | None  # N; None when no WOB up to the buoyed weight buckles it
-    span: tuple[float, float] | None  # depths of the supports around the buckle, m
-    mode_depths: np.ndarray | None = None
-    mode_shape: np.ndarray | None = None
-    searched_up_to: float | None = None  # N: the top of the WOB search (None: not searched)
-
-
-def buckling_check(system: StringSystem, wob: float, find_wob: bool = True) -> BucklingCheck:
-    """Is K + K_G + K_f positive definite at ``wob``; the buckling WOB by bisection on WOB.
-
-    ``find_wob=False`` skips the bisection (and the buckling mode) when the string is stable at
-    ``wob``: ``buckling_wob`` is then None without meaning that no WOB buckles it.
-    """
-    cons = system.lateral_constraints(planes=1)
-    base = system.axial_force(0.0)
-    k_zero = cons.reduce(system.plane_block(base)[0])
-    k_unit = cons.reduce(system.geometric_unit())
-
-    def stiffness(w: float) -> sp.csr_matrix:
-        return (k_zero - w * k_unit).tocsr()
-
-    buckled = not is_positive_definite(stiffness(wob))
-    if not (buckled or find_wob):
-        return BucklingCheck(False, None, None)
-    gravity = system.case.analysis.gravity
-    upper = system.buoyed_weight() if gravity else 1e9
-    critical: float | None
-    if not is_positive_definite(k_zero):
-        critical = 0.0
-    elif upper <= 0 or is_positive_definite(stiffness(upper)):
-        critical = None
-    else:
-        lo, hi = 0.0, upper
-        while hi - lo > WOB_RELATIVE_TOLERANCE * hi:
-            mid = 0.5 * (lo + hi)
-            if is_positive_definite(stiffness(mid)):
-                lo = mid
-            else:
-                hi = mid
-        critical = 0.5 * (lo + hi)
-    span = None
-    depths = shape = None
-    if critical is not None or buckled:
-        # the buckling mode: just below the critical WOB (at the applied WOB without one)
-        vec = lowest_mode(stiffness((1 - 1e-6) * critical if critical else wob))
-        full = cons.expand(vec[:, None])[:, 0]
-        lateral = full[0::2]
-        depths = system.mesh.x
-        shape = lateral / np.max(np.abs(lateral))
-        peak = int(np.argmax(np.abs(lateral)))
-        supports = system.lateral_support_nodes()
-        above = [n for n in supports if n <= peak]
-        below = [n for n in supports if n >= peak]
-        top_node = max(above) if above else 0
-        bottom_node = min(below) if below else system.mesh.n_nodes - 1
-        # the buckle lies where the string is in compression: the span starts no higher than
-        # the top of the compressed run holding the mode's peak (not at the surface's pin)
-        force = system.axial_force(wob if buckled else (critical or 0.0)).at_nodes()
-        top_compressed = peak
-        while top_compressed > 0 and force[top_compressed - 1] < 0:
-            top_compressed -= 1
-        if force[peak] < 0:
-            top_node = max(top_node, top_compressed)
-        span = (float(depths[top_node]), float(depths[bottom_node]))
-    return BucklingCheck(buckled, critical, span, depths, shape, searched_up_to=upper)
 
 
 @dataclass
