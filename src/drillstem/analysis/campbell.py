@@ -145,7 +145,7 @@ def campbell(
     system = bha_system(case)
     support = state.support
     solver = None
-    if not full_solve and system.support is None and system.torque is None:
+    if not full_solve:
         from .reduced import ReducedLateral
 
         solver = ReducedLateral(system, 2 * count, float(rpm[-1]) * RPM_TO_RAD_S)

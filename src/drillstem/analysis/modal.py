@@ -266,7 +266,7 @@ def lateral_modes(
             if spin != 0.0:
                 modes[-1].whirl = "planar"
         return modes
-    if solver is not None and support is None and system.torque is None:
+    if solver is not None:
         cons = solver.cons
         lam, vecs = solver.solve(spin, 2 * count)
         weights = solver.weights

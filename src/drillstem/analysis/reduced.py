@@ -1,6 +1,8 @@
 """The rotating lateral problem in a basis of its non-rotating modes (Campbell diagrams).
 
-Only the gyroscopic term depends on the spin: M ẍ + (C + Ω G) ẋ + K x = 0. In the basis Φ of
+Only the gyroscopic term depends on the spin: M ẍ + (C + Ω G) ẋ + K x = 0 (K with Greenhill's
+torque term and, about the wall-contact state, the wall's supports: both symmetric and
+independent of the spin). In the basis Φ of
 the lowest ``m`` undamped two-plane modes (Φᵀ M Φ = I, Φᵀ K Φ = diag ω²) the problem is
 ``q̈ + (c + Ω g) q̇ + diag(ω²) q = 0`` with c = Φᵀ C Φ, g = Φᵀ G Φ: a dense first-order problem of
 size 2m, solved in a millisecond or two at each speed, with no assembly. The basis is checked
@@ -27,8 +29,11 @@ class ReducedLateral:
 
     def __init__(self, system, count: int, top_spin: float):
         force = system.axial_force()
-        K, M, C = system.lateral_block(force, 0.0)
+        K, M, C = system.lateral_block(force, 0.0)  # with Greenhill's torque term, if any
         self.cons = system.lateral_constraints(planes=2)
+        support = system.support  # about the wall-contact state: its supports and constraints
+        if support is not None:
+            K, self.cons = K + support.stiffness, support.constraints
         self.K, self.M, self.C = (self.cons.reduce(a) for a in (K, M, C))
         self.G = self.cons.reduce(system.fe.lateral_gyroscopic())
         self.weights = system.translational_mass_weights()
