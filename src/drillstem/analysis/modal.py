@@ -333,16 +333,17 @@ def _lateral_mode(system, lam, shape, energy, multiplicity, whirl, scope, orders
     )
 
 
-def _mac_on_common_nodes(a: Mode, b: Mode, bha_top: float) -> float:
-    da = np.round(a.depth_m, 6)
-    db = np.round(b.depth_m, 6)
+def _common_nodes(a_depth: np.ndarray, b_depth: np.ndarray, bha_top: float):
+    """Indices into two meshes of their common nodes (m, to 1 µm) from the BHA's top down."""
+    da = np.round(a_depth, 6)
+    db = np.round(b_depth, 6)
     common = np.intersect1d(da[da >= bha_top - 1e-6], db)
-    ia = np.searchsorted(da, common)
-    ib = np.searchsorted(db, common)
-    x = a.shape[ia][:, [1, 3]].ravel()
-    y = b.shape[ib][:, [1, 3]].ravel()
-    den = np.vdot(x, x).real * np.vdot(y, y).real
-    return float(abs(np.vdot(x, y)) ** 2 / den) if den > 0 else 0.0
+    return np.searchsorted(da, common), np.searchsorted(db, common)
+
+
+def _translations(mode: Mode, nodes: np.ndarray) -> np.ndarray:
+    """The mode's (v, w) at ``nodes``, flattened."""
+    return mode.shape[nodes][:, [1, 3]].ravel()
 
 
 def bha_lateral_modes(case: Case, count: int, spin: float, refine: float = 1.0) -> list[Mode]:
@@ -355,11 +356,19 @@ def bha_lateral_modes(case: Case, count: int, spin: float, refine: float = 1.0) 
         return modes  # the sub-model is the whole string: no pin to be sensitive to
     alternative = bha_system(case, pipe_length=2 * stub if stub > 0 else 28.0, refine=refine)
     other = lateral_modes(alternative, 2 * count + 2, spin, "bha", orders)
+    if not other:
+        return modes
+    # MAC over the common BHA nodes, the node indices found once for the two meshes
+    ia, ib = _common_nodes(base.mesh.x, alternative.mesh.x, case.bha_top_depth)
+    others = np.array([_translations(o, ib) for o in other])
+    norms = np.einsum("ij,ij->i", others.conj(), others).real
     for mode in modes:
-        candidates = [o for o in other if o.whirl == mode.whirl] or other
-        if not candidates:
-            continue
-        best = max(candidates, key=lambda o: _mac_on_common_nodes(mode, o, case.bha_top_depth))
+        pick = [i for i, o in enumerate(other) if o.whirl == mode.whirl] or list(range(len(other)))
+        x = _translations(mode, ia)
+        den = np.vdot(x, x).real * norms[pick]
+        num = np.abs(others[pick].conj() @ x) ** 2
+        mac = np.divide(num, den, out=np.zeros_like(num), where=den > 0)
+        best = other[pick[int(np.argmax(mac))]]
         change = abs(best.frequency_hz - mode.frequency_hz) / mode.frequency_hz
         mode.boundary_sensitive = bool(change > BOUNDARY_SENSITIVE)
     return modes
