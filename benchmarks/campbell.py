@@ -7,6 +7,9 @@
    process after a warm-up on another case (C1); best of three (target ≤ 3×).
 3. The Campbell diagram in its checked modal basis against the full solve at every speed:
    lateral frequencies and critical speeds within 1e-6 relative.
+4. The same two checks on the J-well (``jwell_directional.yaml``: lateral modes about the
+   wall-contact state, with Greenhill's torque), whose Campbell diagram also runs in the checked
+   basis: 31 speeds ≤ 3× one ``modal``, critical speeds within 1e-6 of the full solve.
 
 Run: ``python benchmarks/campbell.py``; prints the numbers, exits 1 if a target is missed.
 """
@@ -36,19 +39,20 @@ import drillstem as ds
 from drillstem.examples import example_path
 warm = ds.load_case(example_path("C1"))
 ds.modal(warm); ds.campbell(warm, np.arange(0, 301, 100.0))
-case = ds.load_case(example_path("C5-A"))
+case = ds.load_case(example_path("{name}"))
 start = time.perf_counter()
 {call}
 print(time.perf_counter() - start)
 """
 
 
-def fresh(call: str) -> float:
-    """Best of three fresh processes, each timing ``call`` after the warm-up."""
+def fresh(call: str, name: str = "C5-A") -> float:
+    """Best of three fresh processes, each timing ``call`` on example ``name`` after the
+    warm-up (a fresh case: its contact statics, if any, are solved inside the timing)."""
     times = []
     for _ in range(3):
         out = subprocess.run(
-            [sys.executable, "-c", FRESH.format(call=call)],
+            [sys.executable, "-c", FRESH.format(call=call, name=name)],
             capture_output=True,
             text=True,
             check=True,
@@ -89,6 +93,23 @@ def main() -> int:
     )
     ok &= ratio <= 3
 
+    ok &= against_full_solve(case)
+
+    jwell = "jwell_directional.yaml"
+    t_modal = fresh("ds.modal(case)", jwell)
+    t_campbell = fresh(f"ds.campbell(case, {SPEEDS})", jwell)
+    ratio = t_campbell / t_modal
+    print(
+        f"J-well, fresh process: modal {t_modal:.3f} s, 31-speed campbell {t_campbell:.3f} s: "
+        f"{ratio:.2f}× one modal (≤ 3×)"
+    )
+    ok &= ratio <= 3
+    ok &= against_full_solve(ds.load_case(example_path(jwell)))
+    return 0 if ok else 1
+
+
+def against_full_solve(case) -> bool:
+    """The diagram in its checked basis against the full solve at every speed (≤ 1e-6)."""
     speeds = np.arange(0, 301, 10.0)
     reduced = ds.campbell(case, speeds)
     start = time.perf_counter()
@@ -102,11 +123,11 @@ def main() -> int:
     f_err = float(np.max(np.abs(freq / freq_full - 1)))
     c_err = float(np.max(np.abs(crit / crit_full - 1))) if same and len(crit) else 0.0
     print(
-        f"campbell against the full solve at every speed ({t_full:.2f} s): lateral frequencies "
-        f"{f_err:.1e}, {len(crit)} critical speeds {c_err:.1e} relative (≤ 1e-6)"
+        f"{case.name}: campbell against the full solve at every speed ({t_full:.2f} s): "
+        f"lateral frequencies {f_err:.1e}, {len(crit)} critical speeds {c_err:.1e} relative "
+        "(≤ 1e-6)"
     )
-    ok &= same and f_err <= 1e-6 and c_err <= 1e-6
-    return 0 if ok else 1
+    return same and f_err <= 1e-6 and c_err <= 1e-6
 
 
 if __name__ == "__main__":

@@ -72,8 +72,20 @@ def _mac(a: np.ndarray, b: np.ndarray) -> float:
     return float(abs(np.vdot(x, y)) ** 2 / den) if den > 0 else 0.0
 
 
+def _macs(a: list[np.ndarray], b: list[np.ndarray]) -> np.ndarray:
+    """MAC of every shape of ``a`` with every shape of ``b`` (as :func:`_mac`, in one product)."""
+    x = np.array([s.ravel() for s in a])
+    y = np.array([s.ravel() for s in b])
+    num = np.abs(x.conj() @ y.T) ** 2
+    den = np.outer(np.einsum("ij,ij->i", x.conj(), x).real, np.einsum("ij,ij->i", y.conj(), y).real)
+    return np.divide(num, den, out=np.zeros_like(num), where=den > 0)
+
+
 def _lateral_at(system, count: int, rpm: float, solver=None) -> list[Mode]:
-    return lateral_modes(system, count, rpm * RPM_TO_RAD_S, "bha", [1.0], solver=solver)
+    # the diagram needs frequency, whirl and shape only: where each mode lives is left out
+    return lateral_modes(
+        system, count, rpm * RPM_TO_RAD_S, "bha", [1.0], solver=solver, describe=False
+    )
 
 
 def _split(modes: list[Mode]) -> dict[str, list[Mode]]:
@@ -160,8 +172,8 @@ def campbell(
         tracks = [[m] for m in current]
         for sample in samples[1:]:
             candidates = sample[whirl]
-            cost = np.array(
-                [[-_mac(t[-1].shape[:, 1:5], c.shape[:, 1:5]) for c in candidates] for t in tracks]
+            cost = -_macs(
+                [t[-1].shape[:, 1:5] for t in tracks], [c.shape[:, 1:5] for c in candidates]
             )
             rows, cols = linear_sum_assignment(cost)
             for r, c in zip(rows, cols, strict=True):

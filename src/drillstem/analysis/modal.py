@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 import numpy as np
 import scipy.sparse as sp
 
@@ -11,7 +9,8 @@ from ..case.loader import load_case
 from ..case.model import MAX_RPM, Case
 from .eigen import first_order_modes, undamped_modes
 from .mode_families import STRING_FAMILIES, lateral_location
-from .statics import StaticsResult, static_state
+from .modes import ModalResult, Mode
+from .statics import static_state
 from .system import StringSystem, bha_system, full_system
 
 RPM_TO_RAD_S = 2 * np.pi / 60
@@ -19,118 +18,6 @@ EQUAL_FREQUENCY = 1e-6  # relative: two lateral modes closer than this are one, 
 WHIRL_EPSILON = 1e-3  # |whirl index| below this is planar
 UNSTABLE = 1e-8  # σ > UNSTABLE |λ| is an unstable mode
 BOUNDARY_SENSITIVE = 0.05  # a BHA mode moving more than this with twice the stub is sensitive
-
-
-@dataclass
-class Mode:
-    """One mode: frequency in Hz, critical rotary speeds in rpm, shape on its model's nodes.
-
-    ``shape`` has one row per node and the six DOFs ``(u, v, φv, w, φw, θ)`` (complex), normalised
-    by its translational entry of largest modulus; ``depth_m`` are the node depths from the top.
-    """
-
-    type: str
-    scope: str
-    frequency_hz: float
-    critical_rpm: list[float]
-    damping_ratio: float
-    multiplicity: int
-    whirl: str | None
-    stable: bool
-    growth_rate_1_s: float
-    bha_energy_share: float
-    peak_depth_m: float
-    depth_m: np.ndarray
-    shape: np.ndarray
-    boundary_sensitive: bool = False
-    index: int = 0
-    peak_tvd_m: float | None = None  # None: a vertical well (TVD = MD)
-    family: str | None = None  # see mode_families: where the mode lives and what kind it is
-    component: str | None = None  # the component at the mode's energy peak
-    lives_m: tuple[float, float] | None = None  # depth range with 80 % of its kinetic energy
-    on_wall: bool = False  # its span lies on the wall in the contact state
-    trough_frequency_hz: float | None = None  # on the wall: (1/2π)√(N/(m c)) of its span
-
-    @property
-    def energy_share(self) -> dict[str, float]:
-        """Kinetic-energy share per DOF group (the blocks do not couple, MODEL.md §5.5)."""
-        return {t: (1.0 if t == self.type else 0.0) for t in ("axial", "torsional", "lateral")}
-
-    def to_dict(self) -> dict:
-        return {
-            "index": self.index,
-            "type": self.type,
-            "scope": self.scope,
-            "frequency_hz": self.frequency_hz,
-            "critical_rpm": list(self.critical_rpm),
-            "damping_ratio": self.damping_ratio,
-            "multiplicity": self.multiplicity,
-            "whirl": self.whirl,
-            "stable": self.stable,
-            "boundary_sensitive": self.boundary_sensitive,
-            "bha_energy_share": self.bha_energy_share,
-            "peak_depth_m": self.peak_depth_m,
-            "peak_tvd_m": self.peak_depth_m if self.peak_tvd_m is None else self.peak_tvd_m,
-            "energy_share": self.energy_share,
-            "family": self.family,
-            "component": self.component,
-            "lives_from_m": None if self.lives_m is None else self.lives_m[0],
-            "lives_to_m": None if self.lives_m is None else self.lives_m[1],
-            "on_wall": self.on_wall,
-            "trough_frequency_hz": self.trough_frequency_hz,
-        }
-
-
-@dataclass
-class ModalResult:
-    """Modes of a case with its static state; ``modes`` sorted by frequency."""
-
-    case_name: str
-    theory: str
-    rpm: float
-    statics: StaticsResult
-    modes: list[Mode]
-    warnings: list[str] = field(default_factory=list)
-    # about the contact state: the amplitude (m) at which a node's preload must hold the wall
-    reference_amplitude_m: float | None = None
-
-    def of_type(self, kind: str, scope: str | None = None) -> list[Mode]:
-        return [m for m in self.modes if m.type == kind and (scope is None or m.scope == scope)]
-
-    def frequencies(self, kind: str, scope: str | None = None) -> np.ndarray:
-        """Frequencies (Hz) of one mode type (and scope), ascending."""
-        return np.array([m.frequency_hz for m in self.of_type(kind, scope)])
-
-    def to_dict(self) -> dict:
-        """The JSON object of ``drillstem modal --json``."""
-        out = {
-            "case": self.case_name,
-            "theory": self.theory,
-            "support": self.statics.support,
-            "statics": self.statics.to_dict(),
-            "modes": [m.to_dict() for m in self.modes],
-        }
-        if self.statics.support == "contact":
-            out["contact_reference_amplitude_m"] = self.reference_amplitude_m
-        return out
-
-    def to_frame(self):
-        """One row per mode (pandas DataFrame); critical speeds joined as text."""
-        import pandas as pd
-
-        rows = []
-        for m in self.modes:
-            row = m.to_dict()
-            row.pop("energy_share")
-            row["critical_rpm"] = ", ".join(f"{r:.1f}" for r in m.critical_rpm)
-            rows.append(row)
-        return pd.DataFrame(rows)
-
-    def plot(self, path=None, kinds=("axial", "torsional", "lateral"), count: int = 4):
-        """Mode shapes against depth, one panel per mode type."""
-        from .plots import plot_mode_shapes
-
-        return plot_mode_shapes(self, path=path, kinds=kinds, count=count)
 
 
 # -- helpers ------------------------------------------------------------------------------------
@@ -234,13 +121,16 @@ def lateral_modes(
     scope: str,
     orders: list[float],
     solver=None,
+    describe: bool = True,
 ) -> list[Mode]:
     """Lateral modes of ``system`` at spin speed ``spin`` (rad/s): ``count`` frequencies.
 
     Without spin (or without gyroscopic terms) one plane is solved and each mode has
     multiplicity 2; with spin both planes are solved and forward/backward whirl is reported.
     ``solver`` (a :class:`~.reduced.ReducedLateral` of this system) solves the rotating problem
-    in its checked modal basis instead of the full sparse solve.
+    in its checked modal basis instead of the full sparse solve. ``describe=False`` leaves out
+    where each mode lives (family, component, span, trough frequency: None), which a Campbell
+    diagram does not use.
     """
     mesh = system.mesh
     gyro = solver.G if solver is not None else system.fe.lateral_gyroscopic()
@@ -262,7 +152,9 @@ def lateral_modes(
             shape[:, 2] = plane[1::2]
             shape = _normalise(shape, (1,))
             energy = 2 * _element_energy(np.ravel(shape[:, 1:3]), element_mass, 2)
-            modes.append(_lateral_mode(system, lam[j], shape, energy, 2, None, scope, orders))
+            modes.append(
+                _lateral_mode(system, lam[j], shape, energy, 2, None, scope, orders, describe)
+            )
             if spin != 0.0:
                 modes[-1].whirl = "planar"
         return modes
@@ -299,18 +191,21 @@ def lateral_modes(
         )
         energy = np.real(np.einsum("pei,eij,pej->e", local.conj(), element_mass, local))
         modes.append(
-            _lateral_mode(system, lam[j], shape, energy, multiplicity, whirl, scope, orders)
+            _lateral_mode(
+                system, lam[j], shape, energy, multiplicity, whirl, scope, orders, describe
+            )
         )
         j += multiplicity
     return modes
 
 
-def _lateral_mode(system, lam, shape, energy, multiplicity, whirl, scope, orders) -> Mode:
+def _lateral_mode(
+    system, lam, shape, energy, multiplicity, whirl, scope, orders, describe=True
+) -> Mode:
     freq, zeta, stable, sigma = _lambda_fields(lam)
     amplitude = np.sqrt(np.abs(shape[:, 1]) ** 2 + np.abs(shape[:, 3]) ** 2)
     share = _bha_share(system, energy)
-    where = lateral_location(system, energy, share)
-    return Mode(
+    mode = Mode(
         type="lateral",
         scope=scope,
         frequency_hz=float(freq),
@@ -325,12 +220,13 @@ def _lateral_mode(system, lam, shape, energy, multiplicity, whirl, scope, orders
         peak_tvd_m=float(system.mesh.node_tvd[np.argmax(amplitude)]),
         depth_m=system.mesh.x,
         shape=shape,
-        family=where.family,
-        component=where.component,
-        lives_m=(where.lives_from_m, where.lives_to_m),
-        on_wall=where.on_wall,
-        trough_frequency_hz=where.trough_frequency_hz,
     )
+    if describe:
+        where = lateral_location(system, energy, share)
+        mode.family, mode.component = where.family, where.component
+        mode.lives_m = (where.lives_from_m, where.lives_to_m)
+        mode.on_wall, mode.trough_frequency_hz = where.on_wall, where.trough_frequency_hz
+    return mode
 
 
 def _common_nodes(a_depth: np.ndarray, b_depth: np.ndarray, bha_top: float):
