@@ -18,6 +18,10 @@ EQUAL_FREQUENCY = 1e-6  # relative: two lateral modes closer than this are one, 
 WHIRL_EPSILON = 1e-3  # |whirl index| below this is planar
 UNSTABLE = 1e-8  # σ > UNSTABLE |λ| is an unstable mode
 BOUNDARY_SENSITIVE = 0.05  # a BHA mode moving more than this with twice the stub is sensitive
+#: the doubled-stub model's modes are solved up to this factor above the highest BHA mode: a
+#: partner further up would move the mode by more than twice BOUNDARY_SENSITIVE (on the bundled
+#: cases the partners lie within 8 % of it)
+PARTNER_COVER = 1 + 2 * BOUNDARY_SENSITIVE
 
 
 # -- helpers ------------------------------------------------------------------------------------
@@ -250,8 +254,18 @@ def bha_lateral_modes(case: Case, count: int, spin: float, refine: float = 1.0) 
     modes = lateral_modes(base, count, spin, "bha", orders)
     if base.top == 0.0:
         return modes  # the sub-model is the whole string: no pin to be sensitive to
+    if not modes:
+        return modes
     alternative = bha_system(case, pipe_length=2 * stub if stub > 0 else 28.0, refine=refine)
-    other = lateral_modes(alternative, 2 * count + 2, spin, "bha", orders)
+    # the candidates: the alternative's modes up to PARTNER_COVER above the highest base mode
+    top = max(m.frequency_hz for m in modes)
+    extra = 4
+    while True:
+        other = lateral_modes(alternative, count + extra, spin, "bha", orders)
+        reached = max((o.frequency_hz for o in other), default=0.0)
+        if reached >= PARTNER_COVER * top or len(other) < count + extra or extra >= 8 * count:
+            break
+        extra *= 2
     if not other:
         return modes
     # MAC over the common BHA nodes, the node indices found once for the two meshes
