@@ -39,22 +39,6 @@ def undamped_modes(K: sp.spmatrix, M: sp.spmatrix, count: int) -> tuple[np.ndarr
     return vals[order], vecs[:, order]
 
 
-def _shift_invert(K: sp.spmatrix, D: sp.spmatrix, M: sp.spmatrix) -> spla.LinearOperator:
-    """(A − σB)⁻¹ B of the first-order form A = [[0, I], [−K, −D]], B = [[I, 0], [0, M]] at
-    σ = ``SHIFT``, with one factorisation of the n × n K + σD + σ²M (not of the 2n × 2n pencil):
-    (A − σB) y = B x gives y₁ = −(K + σD + σ²M)⁻¹ (M x₂ + (D + σM) x₁), y₂ = x₁ + σ y₁."""
-    n = K.shape[0]
-    lu = spla.splu((K + SHIFT * D + SHIFT**2 * M).tocsc())
-    DM = (D + SHIFT * M).tocsr()
-    Mr = M.tocsr()
-
-    def product(x: np.ndarray) -> np.ndarray:
-        y1 = -lu.solve(Mr @ x[n:] + DM @ x[:n])
-        return np.concatenate([y1, x[:n] + SHIFT * y1])
-
-    return spla.LinearOperator((2 * n, 2 * n), matvec=product, dtype=float)
-
-
 def first_order_modes(
     K: sp.spmatrix, D: sp.spmatrix, M: sp.spmatrix, count: int
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -67,18 +51,19 @@ def first_order_modes(
     n = K.shape[0]
     if n == 0 or count <= 0:
         return np.zeros(0, complex), np.zeros((n, 0), complex)
+    eye = sp.identity(n, format="csr")
+    zero = sp.csr_matrix((n, n))
+    A = sp.bmat([[zero, eye], [-K, -D]], format="csc")
+    B = sp.bmat([[eye, zero], [zero, M]], format="csc")
     wanted = min(2 * count + 4, 2 * n)
     dense_limit = FIRST_ORDER_DENSE_LIMIT
-    op = _shift_invert(K, D, M) if 2 * n > dense_limit else None
+    lu = spla.splu((A - SHIFT * B).tocsc()) if 2 * n > dense_limit else None
     while True:
         if 2 * n <= dense_limit or wanted >= 2 * n - 2:
-            eye, zero = np.eye(n), np.zeros((n, n))
-            K_, D_, M_ = (np.asarray(a.todense()) for a in (K, D, M))
-            vals, vecs = la.eig(
-                np.block([[zero, eye], [-K_, -D_]]), np.block([[eye, zero], [zero, M_]])
-            )
+            vals, vecs = la.eig(A.toarray(), B.toarray())
             dense = True
         else:
+            op = spla.LinearOperator((2 * n, 2 * n), matvec=lambda x: lu.solve(B @ x), dtype=float)  # noqa: B023
             try:
                 mu, vecs = spla.eigs(op, k=wanted, which="LM", v0=_start_vector(2 * n))
             except (spla.ArpackNoConvergence, spla.ArpackError):
