@@ -1,5 +1,5 @@
 """Boundary sensitivity of the BHA's lateral modes (MODEL.md §6): the doubled-stub model solved
-up to 10 % above the highest BHA mode and matched in one product gives the flags of the former
+up to 5 % above the highest BHA mode and matched in one product gives the flags of the former
 route (2·count + 2 modes of the doubled stub, the MAC node by node per pair) — exact equality."""
 
 import numpy as np

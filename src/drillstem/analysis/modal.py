@@ -19,9 +19,9 @@ WHIRL_EPSILON = 1e-3  # |whirl index| below this is planar
 UNSTABLE = 1e-8  # σ > UNSTABLE |λ| is an unstable mode
 BOUNDARY_SENSITIVE = 0.05  # a BHA mode moving more than this with twice the stub is sensitive
 #: the doubled-stub model's modes are solved up to this factor above the highest BHA mode: a
-#: partner further up would move the mode by more than twice BOUNDARY_SENSITIVE (on the bundled
-#: cases the partners lie within 8 % of it)
-PARTNER_COVER = 1 + 2 * BOUNDARY_SENSITIVE
+#: partner further up moves every BHA mode by more than BOUNDARY_SENSITIVE, so it could only
+#: mark one sensitive (on the bundled cases the flags are those of 2·count + 2 modes)
+PARTNER_COVER = 1 + BOUNDARY_SENSITIVE
 
 
 # -- helpers ------------------------------------------------------------------------------------
@@ -259,13 +259,13 @@ def bha_lateral_modes(case: Case, count: int, spin: float, refine: float = 1.0) 
     alternative = bha_system(case, pipe_length=2 * stub if stub > 0 else 28.0, refine=refine)
     # the candidates: the alternative's modes up to PARTNER_COVER above the highest base mode
     top = max(m.frequency_hz for m in modes)
-    extra = 4
+    asked = count + 4
     while True:
-        other = lateral_modes(alternative, count + extra, spin, "bha", orders)
+        other = lateral_modes(alternative, asked, spin, "bha", orders)
         reached = max((o.frequency_hz for o in other), default=0.0)
-        if reached >= PARTNER_COVER * top or len(other) < count + extra or extra >= 8 * count:
+        if reached >= PARTNER_COVER * top or len(other) < asked or asked >= 8 * count:
             break
-        extra *= 2
+        asked = max(2 * count + 2, 2 * asked)  # the former fixed count first, then doubling
     if not other:
         return modes
     # MAC over the common BHA nodes, the node indices found once for the two meshes
