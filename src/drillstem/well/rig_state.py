@@ -1,0 +1,350 @@
+"""Rig-state detection: what the rig was doing on every row of a log.
+
+A function of a table: ``detect_rig_states(frame, index)`` takes the log's rows in SI
+(``DrillingLog.frame``: wob N, rpm_surface rpm, flow_rate m³/s, rop m/s, hook_load N, depth
+(hole depth) m, bit_depth m, block_position m; the index time in s or depth in m) and gives
+each row one of ``STATES``. The rules and thresholds are in docs/model.md ("Rig states"); the
+thresholds are ``RigStateThresholds`` and may be set in the map file's ``rig_state:`` block.
+
+With bit depth (a time log): on bottom when hole depth − bit depth ≤ ``on_bottom_m``; the bit
+moves when its speed (a centred difference over ``speed_window_s``) exceeds
+``bit_speed_m_per_s``. A depth log has no bit depth: its rows are records of new hole, so a row
+is drilling unless WOB or ROP say it was not, and the states that need the bit's movement
+(tripping, reaming, in slips) cannot be told apart from their stationary neighbours
+(``RigStates.indistinct`` says which).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import asdict, dataclass, field, fields
+
+import numpy as np
+import pandas as pd
+
+from ..case.errors import CaseError
+
+STATES = (
+    "rotary_drilling",
+    "slide_drilling",
+    "reaming",
+    "rotating_off_bottom",
+    "circulating",
+    "tripping_in",
+    "tripping_out",
+    "in_slips",
+    "unknown",
+)
+"""The rig states; ``reaming`` is reaming or back-reaming, ``in_slips`` is in slips /
+connection."""
+
+#: the code of each state in the labels' categorical (int8: 1 byte a row on a large log)
+_CODE = {state: np.int8(i) for i, state in enumerate(STATES)}
+
+#: the states a statistic, a fit, MSE or a severity class uses by default
+DRILLING_STATES = ("rotary_drilling", "slide_drilling")
+
+
+@dataclass(frozen=True)
+class RigStateThresholds:
+    """The thresholds of the rig-state rules, SI (see docs/model.md "Rig states")."""
+
+    wob_n: float = 5.0e3
+    """WOB above which the bit is on bottom with weight (5 kN ≈ 1.1 klbf)."""
+    rpm: float = 5.0
+    """Surface rpm above which the string rotates."""
+    flow_m3_per_s: float = 3.0e-3
+    """Flow in above which the pumps are on (3 L/s ≈ 48 gal/min)."""
+    rop_m_per_s: float = 0.1 / 3600.0
+    """ROP above which new hole is made (0.1 m/h)."""
+    on_bottom_m: float = 0.5
+    """The bit is on bottom when hole depth − bit depth is at most this."""
+    bit_speed_m_per_s: float = 0.02
+    """The bit (or block) moves when its speed exceeds this (0.02 m/s = 72 m/h)."""
+    speed_window_s: float = 10.0
+    """Span of the centred difference that gives the bit's speed."""
+    in_slips_hook_load_n: float | None = None
+    """Hook load below which the string is in slips (block weight and a margin); None: the
+    hook load is not used, and a still string with no rotation and no flow is in slips."""
+
+    @classmethod
+    def from_mapping(cls, data: Mapping | None) -> RigStateThresholds:
+        """Thresholds from a ``rig_state:`` block; each value a number in SI or a text with a
+        unit (``wob: 2 klbf``, ``flow: 50 gpm``, ``on_bottom: 1 ft``)."""
+        if data is None:
+            return cls()
+        if not isinstance(data, Mapping):
+            raise CaseError(f"rig_state: {data!r} — expected a mapping of thresholds")
+        values = {}
+        for key, value in data.items():
+            if key not in _KEYS:
+                raise CaseError(
+                    f"rig_state.{key}: not a threshold; expected one of {', '.join(_KEYS)}"
+                )
+            name, quantity = _KEYS[key]
+            values[name] = (
+                None
+                if value is None and name == "in_slips_hook_load_n"
+                else (_quantity(value, quantity, f"rig_state.{key}"))
+            )
+        return cls(**values)
+
+    def to_dict(self) -> dict:
+        """The thresholds as JSON data (SI, units in the names)."""
+        return asdict(self)
+
+
+#: key of a rig_state block → (field, quantity of its unit)
+_KEYS = {
+    "wob": ("wob_n", "force"),
+    "rpm": ("rpm", None),  # rpm, or a text with an angular speed unit
+    "flow": ("flow_m3_per_s", "flow_rate"),
+    "rop": ("rop_m_per_s", "velocity"),
+    "on_bottom": ("on_bottom_m", "length"),
+    "bit_speed": ("bit_speed_m_per_s", "velocity"),
+    "speed_window": ("speed_window_s", "time"),
+    "in_slips_hook_load": ("in_slips_hook_load_n", "force"),
+}
+for _f in fields(RigStateThresholds):  # the SI field names are accepted too
+    _KEYS.setdefault(_f.name, (_f.name, None))
+
+
+def _quantity(value, quantity: str | None, name: str) -> float:
+    """A threshold in SI from a number or a text with a unit; CaseError naming the key."""
+    if isinstance(value, bool):
+        raise CaseError(f"{name}: {value!r} — expected a number")
+    if isinstance(value, str):
+        from ..case.units import rpm_value, to_si
+
+        try:
+            number = float(to_si(value, quantity) if quantity else rpm_value(value))
+        except (CaseError, ValueError) as exc:
+            raise CaseError(f"{name}: {value!r} — {exc}") from None
+    else:
+        try:
+            number = float(value)
+        except (TypeError, ValueError):
+            raise CaseError(f"{name}: {value!r} — expected a number") from None
+    if not math.isfinite(number) or number < 0:
+        raise CaseError(f"{name}: {value!r} — expected a finite value ≥ 0")
+    return number
+
+
+@dataclass
+class RigStates:
+    """The state of every row (``labels``, categories ``STATES``), the curves that decided
+    (``source``), and the pairs of states this log cannot tell apart (``indistinct``)."""
+
+    labels: pd.Series
+    source: list[str]
+    indistinct: list[str] = field(default_factory=list)
+    thresholds: RigStateThresholds = field(default_factory=RigStateThresholds)
+
+    @property
+    def counts(self) -> dict[str, int]:
+        """Rows per state, every state listed (0 where none)."""
+        counts = self.labels.value_counts()
+        return {s: int(counts.get(s, 0)) for s in STATES}
+
+    def to_dict(self) -> dict:
+        """{"counts", "source", "indistinct", "thresholds"} as JSON data."""
+        return {
+            "counts": self.counts,
+            "source": list(self.source),
+            "indistinct": list(self.indistinct),
+            "thresholds": self.thresholds.to_dict(),
+        }
+
+
+def parse_states(text: str | None) -> tuple[str, ...]:
+    """``"rotary_drilling,slide_drilling"`` → the states; ``all`` → every state; None → the
+    drilling states. CaseError naming an unknown state."""
+    if text is None:
+        return DRILLING_STATES
+    names = [t.strip().lower().replace(" ", "_").replace("-", "_") for t in text.split(",")]
+    names = [n for n in names if n]
+    if names == ["all"]:
+        return STATES
+    aliases = {
+        "drilling": DRILLING_STATES,
+        "connection": ("in_slips",),
+        "back_reaming": ("reaming",),
+    }
+    result: list[str] = []
+    for name in names:
+        if name in aliases:
+            result += aliases[name]
+        elif name in STATES:
+            result.append(name)
+        else:
+            raise CaseError(
+                f"--states: {name!r} is not a rig state; expected some of {', '.join(STATES)}, "
+                "drilling or all"
+            )
+    if not result:
+        raise CaseError(f"--states: {text!r} — expected at least one rig state")
+    return tuple(dict.fromkeys(result))
+
+
+def state_labels(frame: pd.DataFrame, index: str = "depth", thresholds=None) -> pd.Series:
+    """The state of every row of ``frame`` (see ``detect_rig_states``)."""
+    return detect_rig_states(frame, index, thresholds).labels
+
+
+def detect_rig_states(
+    frame: pd.DataFrame,
+    index: str = "depth",
+    thresholds: RigStateThresholds | Mapping | None = None,
+) -> RigStates:
+    """The rig state of every row of ``frame`` (columns in SI, indexed by time in s when
+    ``index == "time"``, else by depth in m). Rules: docs/model.md "Rig states"."""
+    limits = (
+        thresholds
+        if isinstance(thresholds, RigStateThresholds)
+        else RigStateThresholds.from_mapping(thresholds)
+    )
+    n = len(frame)
+    col = {c: frame[c].to_numpy(dtype=float) for c in frame.columns if c in _USED}
+    with np.errstate(invalid="ignore"):
+        rotating = _above(col.get("rpm_surface"), limits.rpm, n)
+        pumping = _above(col.get("flow_rate"), limits.flow_m3_per_s, n)
+        weight = _above(col.get("wob"), limits.wob_n, n)
+        making_hole = _above(col.get("rop"), limits.rop_m_per_s, n)
+    if index == "time" and ("bit_depth" in col or "block_position" in col):
+        labels, source, indistinct = _time_states(frame, col, limits, rotating, pumping, weight)
+    else:
+        labels, source, indistinct = _depth_states(
+            col, rotating, pumping, weight, making_hole, n, index, frame, limits
+        )
+    codes = pd.Categorical.from_codes(labels, categories=list(STATES))
+    series = pd.Series(codes, index=frame.index, name="state")
+    return RigStates(series, source, indistinct, limits)
+
+
+#: the curves the rules read
+_USED = ("wob", "rpm_surface", "flow_rate", "rop", "hook_load", "depth", "bit_depth")
+_USED += ("block_position",)
+
+
+def _above(values: np.ndarray | None, limit: float, n: int) -> np.ndarray:
+    """1 where above ``limit``, 0 where at or below, NaN where unknown (no curve or a null)."""
+    if values is None:
+        return np.full(n, np.nan)
+    out = np.where(values > limit, 1.0, 0.0).astype(np.float32)  # 0, 1 or NaN
+    out[~np.isfinite(values)] = np.nan
+    return out
+
+
+def _speed(values: np.ndarray, time: np.ndarray, window_s: float) -> np.ndarray:
+    """Centred-difference speed (m/s) over about ``window_s``; NaN at nulls."""
+    n = len(values)
+    if n < 2:
+        return np.full(n, np.nan)
+    step = float(np.nanmedian(np.diff(time)))
+    k = max(1, int(round(window_s / 2 / step))) if step > 0 else 1
+    ahead = np.minimum(np.arange(n) + k, n - 1)
+    behind = np.maximum(np.arange(n) - k, 0)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return (values[ahead] - values[behind]) / (time[ahead] - time[behind])
+
+
+def _time_states(frame, col, limits, rotating, pumping, weight):
+    """The states of a time log with bit depth or block position."""
+    n = len(frame)
+    time = frame.index.to_numpy(dtype=float)
+    source = ["time"]
+    indistinct: list[str] = []
+    hook = col.get("hook_load")
+    slips = np.full(n, np.nan)
+    if hook is not None and limits.in_slips_hook_load_n is not None:
+        slips = np.where(hook < limits.in_slips_hook_load_n, 1.0, 0.0)
+        slips[~np.isfinite(hook)] = np.nan
+        source.append("hook_load")
+    if "bit_depth" in col:
+        bit = col["bit_depth"]
+        source.append("bit_depth")
+        speed = _speed(bit, time, limits.speed_window_s)
+        hole = col.get("depth")
+        if hole is None or np.array_equal(hole, bit, equal_nan=True):
+            hole = np.fmax.accumulate(np.where(np.isfinite(bit), bit, -np.inf))
+            hole[~np.isfinite(hole)] = np.nan
+            indistinct.append("hole depth taken as the deepest bit depth so far")
+        else:
+            source.append("depth")
+        with np.errstate(invalid="ignore"):
+            off = hole - bit
+            on_bottom = np.where(off <= limits.on_bottom_m, 1.0, 0.0)
+        on_bottom[~np.isfinite(off)] = np.nan
+    else:
+        block = col["block_position"]
+        source.append("block_position")
+        speed = -_speed(block, time, limits.speed_window_s)  # block down: bit down
+        speed[slips == 1.0] = 0.0  # in slips the block moves, the string does not
+        on_bottom = weight.copy()
+        indistinct.append("on bottom from WOB alone (no bit depth)")
+        if np.isnan(slips).all():
+            indistinct.append("tripping from moving the empty block (no hook load threshold given)")
+    for name in ("wob", "rpm_surface", "flow_rate"):
+        if name in col:
+            source.append(name)
+    moving = np.where(np.abs(speed) > limits.bit_speed_m_per_s, 1.0, 0.0)
+    moving[~np.isfinite(speed)] = np.nan
+    labels = np.full(n, _CODE["unknown"], dtype=np.int8)
+    rot, pump, still = rotating == 1.0, pumping == 1.0, moving == 0.0
+    drill = (on_bottom == 1.0) & (weight != 0.0)
+    labels[drill & (rotating != 0.0)] = _CODE["rotary_drilling"]
+    labels[drill & (rotating == 0.0) & (pumping != 0.0)] = _CODE["slide_drilling"]
+    # off bottom, or on bottom without weight (tagging, picking up): the off-bottom rules
+    off = (on_bottom == 0.0) | ((on_bottom == 1.0) & (weight == 0.0))
+    move = off & (moving == 1.0)
+    labels[move & rot] = _CODE["reaming"]
+    labels[move & (rotating == 0.0) & (speed > 0)] = _CODE["tripping_in"]  # pumps on: washing in
+    labels[move & (rotating == 0.0) & (speed < 0)] = _CODE["tripping_out"]
+    stay = off & still
+    labels[stay & rot] = _CODE["rotating_off_bottom"]
+    labels[stay & (rotating == 0.0) & pump] = _CODE["circulating"]
+    quiet = stay & (rotating == 0.0) & (pumping == 0.0)
+    labels[quiet & (slips != 0.0)] = _CODE["in_slips"]
+    return labels, list(dict.fromkeys(source)), indistinct
+
+
+def _depth_states(col, rotating, pumping, weight, making_hole, n, index, frame, limits):
+    """The states of a log without bit depth (depth log, or time log with hole depth only)."""
+    source: list[str] = []
+    advancing = making_hole.copy()
+    if index == "time" and "depth" in col:
+        time = frame.index.to_numpy(dtype=float)
+        advance = _speed(col["depth"], time, limits.speed_window_s)
+        advancing = np.where(advance > limits.rop_m_per_s, 1.0, 0.0)
+        advancing[~np.isfinite(advance)] = np.nan
+        source.append("depth")
+    elif "rop" in col:
+        source.append("rop")
+    for name in ("wob", "rpm_surface", "flow_rate"):
+        if name in col:
+            source.append(name)
+    indistinct = [
+        "reaming from rotating off bottom (no bit depth)",
+        "tripping in, tripping out and in slips from one another (no bit depth)",
+    ]
+    if "rpm_surface" not in col:
+        indistinct.append("rotary from slide drilling (no rpm): drilling rows taken as rotary")
+    if "flow_rate" not in col:
+        indistinct.append("circulating from in slips (no flow): such rows are unknown")
+    if index == "depth":
+        # a depth log records new hole: drilling unless WOB or ROP say not
+        drilling = (weight != 0.0) & (advancing != 0.0)
+    else:
+        drilling = (advancing == 1.0) & (weight != 0.0)
+    labels = np.full(n, _CODE["unknown"], dtype=np.int8)
+    labels[drilling & (rotating != 0.0)] = _CODE["rotary_drilling"]
+    labels[drilling & (rotating == 0.0) & (pumping != 0.0)] = _CODE["slide_drilling"]
+    rest = ~drilling
+    rot, pump = rotating == 1.0, pumping == 1.0
+    labels[rest & rot] = _CODE["rotating_off_bottom"]
+    labels[rest & (rotating == 0.0) & pump] = _CODE["circulating"]
+    labels[rest & (rotating == 0.0) & (pumping == 0.0)] = _CODE["in_slips"]
+    if not source:
+        source = ["depth index (no WOB, ROP, rpm or flow: every row taken as drilling)"]
+    return labels, source, indistinct
