@@ -88,7 +88,7 @@ def generate(path: Path, rows: int) -> None:
 MEASURE = """
 import resource, sys, time
 from drillstem.field_data.logs import read_log
-from drillstem.field_data.rig_state import detect_rig_states
+from drillstem.well.rig_state import detect_rig_states
 start = time.perf_counter()
 if sys.argv[2] != "none":
     log = read_log(sys.argv[1])

@@ -92,7 +92,7 @@ def coupled_rig_rows(
     mu_open: float,
     block_n: float,
     stations=(1900.0, 2700.0),
-    seed: int = 11,
+    seed: int = 12,
 ) -> list[dict]:
     """The rows (dicts in SI, each with its true ``state``) of the log; see the module doc."""
     data = portable_mapping(case)

@@ -71,7 +71,7 @@ def _agreement(found, truth) -> float:
 @pytest.mark.slow
 def test_field_rig_states_recover_the_activities(coupled_log):
     from drillstem.field_data.logs import read_log
-    from drillstem.field_data.rig_state import detect_rig_states
+    from drillstem.well.rig_state import detect_rig_states
 
     _, log, truth = coupled_log
     data = read_log(log)
@@ -89,7 +89,7 @@ def test_calibration_recovers_the_states_the_factors_and_the_block_weight(couple
     from drillstem.cli.friction_log import read_measurements, states_of
 
     case_file, log, truth = coupled_log
-    states, _ = states_of(read_measurements(log, None, None, None, None), None)
+    states, _, _ = states_of(read_measurements(log, None, None, None, None), None)
     assert _agreement(states, truth) >= AGREEMENT
     inner = _interior(truth)
     assert _agreement(states[inner], truth[inner]) == 1.0

@@ -194,9 +194,9 @@ def test_calibration_json_contract(jwell, rig_rows, tmp_path):
         "rotary_drilling",
     }
     assert fit["rows"]["in_slips"] == 8
-    assert fit["rig_state_source"] == (
-        "bit_depth, block_position, hook_load, wob, rpm, flow, the log's depth as hole depth"
-    )
+    # the curves the rig-state rules (those of ``field``) read: the time, the bit depth and the
+    # log's depth as hole depth, then WOB, rpm and flow
+    assert fit["rig_state_source"] == "time, bit_depth, depth, wob, rpm_surface, flow_rate"
     assert (tmp_path / "b.png").stat().st_size > 10_000
 
 

@@ -19,15 +19,15 @@ from drillstem.case.errors import CaseError
 from drillstem.cli.main import app
 from drillstem.field_data.field import analyse_field
 from drillstem.field_data.logs import read_log
-from drillstem.field_data.rig_state import (
+from drillstem.field_data.stands import stand_statistics
+from drillstem.field_data.tops import Formation
+from drillstem.well.rig_state import (
     DRILLING_STATES,
     STATES,
     RigStateThresholds,
     detect_rig_states,
     parse_states,
 )
-from drillstem.field_data.stands import stand_statistics
-from drillstem.field_data.tops import Formation
 
 runner = CliRunner()
 

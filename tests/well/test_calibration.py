@@ -38,7 +38,7 @@ def _arrays(rows):
 
 def _fit(case, rows, **kwargs):
     get, curves = _arrays(rows)
-    states = rig_states(curves, block_weight_n=kwargs.get("block_weight_n"))
+    states = rig_states(curves, block_weight_n=kwargs.get("block_weight_n"), time=get["time"])
     return calibrate_friction(
         case,
         get["bit"],
@@ -111,7 +111,7 @@ def test_no_casing_leaves_the_cased_factor_undetermined(jwell, tmp_path):
 def test_hook_loads_of_rotating_rows_alone_determine_no_factor(jwell):
     rows = [r for r in rig_log_rows(jwell, MU_CASED, MU_OPEN, BLOCK) if r["op"] == "drilling"]
     get, curves = _arrays(rows)
-    states = rig_states(curves)
+    states = rig_states(curves, time=get["time"])
     fit = calibrate_friction(
         jwell, get["bit"], get["hook"], None, None, states=states, wob=get["wob"]
     )
@@ -153,7 +153,9 @@ def test_rows_shallower_than_the_bha_are_skipped_with_a_count(jwell):
     md = np.concatenate([[100.0, 200.0], get["bit"]])
     hook = np.concatenate([[400e3, 410e3], get["hook"]])
     torque = np.concatenate([[1e3, 1e3], get["torque"]])
-    states = np.concatenate([["tripping_out"] * 2, rig_states(curves)]).astype(object)
+    states = np.concatenate([["tripping_out"] * 2, rig_states(curves, time=get["time"])]).astype(
+        object
+    )
     fit = calibrate_friction(jwell, md, hook, torque, None, states=states)
     assert fit.skipped == {"bit shallower than the BHA": 2}
 

@@ -165,8 +165,8 @@ def field_command(
     from ..field_data.field_report import analyse_sections, sections_to_dict, write_reports
     from ..field_data.log_join import read_logs
     from ..field_data.log_map import read_map_section
-    from ..field_data.rig_state import RigStateThresholds, parse_states
     from ..field_data.tops import read_tops
+    from ..well.rig_state import RigStateThresholds, parse_states
 
     if report is not None:
         from .outputs import folder_problem

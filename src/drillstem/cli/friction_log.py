@@ -69,8 +69,9 @@ def read_measurements(
     md_range: tuple[float, float] | None,
 ) -> dict:
     """The log's rows in SI: ``md_m`` (the bit depth where logged, else the log's depth), the
-    curves the calibration and the rig states use, ``ordered`` (rows in time order), notes."""
+    curves the calibration and the rig states use, ``time_s`` (a time log's times), notes."""
     from ..case.errors import CaseError
+    from ..field_data.log_map import read_map_section
     from ..field_data.logs import read_log
 
     data = read_log(log, map_file, bin_m=bin_m)
@@ -110,8 +111,11 @@ def read_measurements(
             "rpm": column("rpm_surface"),
             "flow": column("flow_rate"),
         },
-        "ordered": data.index == "time",
+        # the rows' times (s) for a time log: the rig states read the bit's movement from them
+        "time_s": frame.index.to_numpy(float) if data.index == "time" else None,
         "notes": list(data.warnings),
+        # the map's rig_state block: the thresholds of the rig states, as for ``field``
+        "thresholds": read_map_section(map_file, "rig_state"),
         # values the reader left out as no reading (infinite, or beyond the quantity's bound)
         "invalid": {q: n for q, n in data.invalid.items() if q in ("hook_load", "torque")},
     }
@@ -126,7 +130,8 @@ def read_measurements(
 
 
 def _subset(out: dict, keep: np.ndarray) -> None:
-    for key in ("md_m", "depth_m", "hook_load_n", "torque_nm", "wob_n", "bit_torque_nm"):
+    keys = ("md_m", "depth_m", "hook_load_n", "torque_nm", "wob_n", "bit_torque_nm", "time_s")
+    for key in keys:
         if out[key] is not None:
             out[key] = out[key][keep]
     for key, value in out["curves"].items():
@@ -134,18 +139,21 @@ def _subset(out: dict, keep: np.ndarray) -> None:
             out["curves"][key] = value[keep]
 
 
-def states_of(measured: dict, block_weight_n: float | None) -> tuple[np.ndarray | None, str]:
-    """(rig state per row, or None where the log cannot tell any, and which curves decided)."""
-    from ..well.log_states import rig_states, sources
+def states_of(measured: dict, block_weight_n: float | None) -> tuple:
+    """(rig state per row, or None where the log cannot tell any; which curves decided; per
+    row whether it is away from a change of state, or None): the rules of ``field``
+    (``well.rig_state``) on the rows' curves, with the map's ``rig_state`` thresholds."""
+    from ..well.log_states import classify
+    from ..well.rig_state import settled
 
     curves = dict(measured["curves"])
-    used = sources(curves)
     if curves["hole_depth"] is None:  # the log's own depth stands for the hole depth
         curves["hole_depth"] = measured["depth_m"]
-        if curves["bit_depth"] is not None:
-            used.append("the log's depth as hole depth")
-    telling = {"bit_depth", "block_position", "wob", "rpm"} & set(used)
-    if not telling:
-        return None, ", ".join(used)
-    states = rig_states(curves, block_weight_n=block_weight_n, ordered=measured["ordered"])
-    return states, ", ".join(used)
+    given = {k for k, v in curves.items() if v is not None}
+    if not {"bit_depth", "block_position", "wob", "rpm"} & given:
+        return None, ", ".join(k for k in curves if k in given), None
+    time = measured["time_s"]
+    rig = classify(curves, measured.get("thresholds"), block_weight_n=block_weight_n, time=time)
+    states = rig.labels.astype(object).to_numpy()
+    away = None if time is None else settled(states, time, rig.thresholds.speed_window_s)
+    return states, ", ".join(rig.source), away

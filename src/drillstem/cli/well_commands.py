@@ -256,8 +256,8 @@ def torque_drag_command(
         from ..well.calibration import calibrate_friction
 
         broom.notes.extend(measured["notes"])
-        states, source = (
-            (None, "") if log_operation is not None else states_of(measured, given_block)
+        states, source, away = (
+            (None, "", None) if log_operation is not None else states_of(measured, given_block)
         )
         operation = log_operation
         if log_operation is None and states is None:
@@ -280,6 +280,7 @@ def torque_drag_command(
                 block_weight_n=given_block,
                 fixed=fixed,
                 select=selected,
+                settled=away,
             )
         )
         fit.state_source = source if states is not None else f"--log-operation {operation}"

@@ -19,6 +19,7 @@ import numpy as np
 import pandas as pd
 
 from ..case.errors import CaseError
+from ..well.rig_state import DRILLING_STATES, STATES, RigStates, detect_rig_states
 from .field_plots import M_PER_H
 from .field_summary import (
     _columns,
@@ -30,7 +31,6 @@ from .field_summary import (
 )
 from .logs import DrillingLog, Formation
 from .quantities import QUANTITIES, SI_UNITS
-from .rig_state import DRILLING_STATES, STATES, RigStates, detect_rig_states
 from .severity import (
     _RPM,
     SEVERITY,

@@ -259,7 +259,7 @@ _STATE_COLOURS = {
 
 def _state_track(analysis: FieldAnalysis, ax, y: np.ndarray) -> None:
     """The rig state of every row: one column per state, a mark where the row is in it."""
-    from .rig_state import STATES
+    from ..well.rig_state import STATES
 
     labels = analysis.data["rig_state"].astype(object).to_numpy()
     for k, state in enumerate(STATES):

@@ -9,8 +9,8 @@ from collections.abc import Mapping
 import numpy as np
 import pandas as pd
 
+from ..well.rig_state import STATES
 from .logs import DrillingLog, Formation
-from .rig_state import STATES
 
 
 def _state_counts(data: pd.DataFrame, formation: Formation) -> dict[str, int]:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .rig_state import DRILLING_STATES
+from ..well.rig_state import DRILLING_STATES
 
 
 def stand_statistics(frame: pd.DataFrame, labels: pd.Series) -> list[dict]:

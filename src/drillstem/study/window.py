@@ -177,7 +177,7 @@ def _drilling_rows(log, states, mnemonic_map=None):
     """(the log's rows in ``states``, a note of the rows per state when some are left out);
     the thresholds from the map's ``rig_state`` block."""
     from ..field_data.log_map import read_map_section
-    from ..field_data.rig_state import DRILLING_STATES, detect_rig_states
+    from ..well.rig_state import DRILLING_STATES, detect_rig_states
 
     chosen = tuple(states or DRILLING_STATES)
     rig = detect_rig_states(log.frame, log.index, read_map_section(mnemonic_map, "rig_state"))
@@ -218,7 +218,7 @@ def operating_window(
     drilling data; or ``{ranges: [{top, bottom, ucs}]}``); ``mnemonic_map`` and ``bin_m``: as
     for ``read_log``; ``read_options``: further ``read_log`` keywords (``header_row``,
     ``depth_unit``); ``states``: the rig states of the log rows used (default the drilling
-    states, ``field_data.rig_state``), for the zone's data and the ROP calibration alike.
+    states, ``well.rig_state``), for the zone's data and the ROP calibration alike.
     """
     case = load_case(case)
     win = case.window
@@ -228,7 +228,12 @@ def operating_window(
         case, win, log, top, bottom, mnemonic_map, bin_m, read_options, states
     )
     planning = frame is None
-    model = window_model(case, win, full_log, frame, top, bottom, zone, rock_strength)
+    thresholds = None
+    if mnemonic_map is not None and full_log is not None:
+        from ..field_data.log_map import read_map_section
+
+        thresholds = read_map_section(mnemonic_map, "rig_state")
+    model = window_model(case, win, full_log, frame, top, bottom, zone, rock_strength, thresholds)
     notes = list(model.notes)
     if state_note:
         notes.insert(min(len(full_log.warnings), len(notes)), state_note)

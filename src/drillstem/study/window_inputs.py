@@ -45,9 +45,13 @@ def _rock(spec, columns, given, bit, wear, f_hyd):
     return rock_source(spec, columns, given, bit, wear, f_hyd)
 
 
-def window_model(case, win, full_log, frame, top, bottom, zone, rock_strength) -> WindowModel:
+def window_model(
+    case, win, full_log, frame, top, bottom, zone, rock_strength, thresholds=None
+) -> WindowModel:
     """The window's ROP model for the zone ``top``–``bottom`` (m); ``frame``: the zone's log rows
-    (None: planning mode); ``zone``: the zone given on the command line (calibrated on, too)."""
+    (None: planning mode); ``zone``: the zone given on the command line (calibrated on, too);
+    ``thresholds``: the rig-state thresholds (the map's ``rig_state`` block) for the drilling
+    rows of the ROP calibration."""
     planning = frame is None
     bit = case.bit.diameter or case.wellbore.diameter
     if bit is None:
@@ -88,7 +92,7 @@ def window_model(case, win, full_log, frame, top, bottom, zone, rock_strength) -
 
     def calibration_frame():
         cal_top, cal_bottom = calibration_interval(constants, top, bottom)
-        return drilling_rows(full_log.interval(cal_top, cal_bottom).frame, notes)
+        return drilling_rows(full_log.interval(cal_top, cal_bottom).frame, notes, thresholds)
 
     if model == "warren":
         rows, grid, calibration = _warren_model(

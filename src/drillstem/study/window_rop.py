@@ -43,31 +43,17 @@ def _quantity(constants: dict, key: str, default: float, dimension: str) -> floa
         raise CaseError(f"window.rop_constants.{key}: {exc}") from None
 
 
-#: the rig states whose rows the ROP models are fitted on
-DRILLING_STATES = ("rotary_drilling", "slide_drilling")
+def drilling_rows(frame, notes: list[str], thresholds=None):
+    """The rows of ``frame`` (a log's SI frame, indexed by ``time_s`` or by depth) that are
+    drilling by the rig-state rules of ``field`` (``well.rig_state``; ``thresholds`` as there,
+    None: the defaults), the others left out and counted per state in ``notes``."""
+    from ..well.log_states import counts
+    from ..well.rig_state import DRILLING_STATES, detect_rig_states
 
-
-def drilling_rows(frame, notes: list[str]):
-    """The rows of ``frame`` (a log's SI frame) that are drilling by ``log_states.rig_states``
-    (on bottom with WOB), the others left out and counted per state in ``notes``."""
-    from ..well.log_states import counts, rig_states
-
-    def col(name):
-        return frame[name].to_numpy(float) if name in frame.columns else None
-
-    depth = frame.index.to_numpy(dtype=float) if frame.index.name == "depth_m" else col("depth")
-    curves = {
-        "hole_depth": col("hole_depth") if "hole_depth" in frame.columns else depth,
-        "bit_depth": col("bit_depth"),
-        "block_position": col("block_position"),
-        "hook_load": col("hook_load"),
-        "wob": col("wob"),
-        "rpm": col("rpm_surface"),
-        "flow": col("flow_rate"),
-    }
-    if curves["wob"] is None:
+    if "wob" not in frame.columns:
         return frame
-    states = rig_states(curves, ordered=frame.index.name == "time_s")
+    index = "time" if frame.index.name == "time_s" else "depth"
+    states = detect_rig_states(frame, index, thresholds).labels.astype(object).to_numpy()
     keep = np.isin(states, DRILLING_STATES)
     if not keep.all():
         dropped = counts(states[~keep])

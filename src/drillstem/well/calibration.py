@@ -90,6 +90,7 @@ def calibrate_friction(
     fixed: dict[str, float] | None = None,
     select: set[str] | None = None,
     max_points: int = MAX_POINTS,
+    settled=None,
 ) -> FrictionFit:
     """Cased and open-hole friction factors fitted to logged hook loads (N) and/or surface
     torques (N·m) against bit MD (m).
@@ -101,6 +102,8 @@ def calibrate_friction(
     WOB, with a warning). ``block_weight_n``: the travelling equipment's weight, N (None: from
     the in-slips rows, else fitted). ``fixed``: factors held at a value, e.g. ``{"cased": 0.25}``.
     ``select``: fit only the rows of these states (None: every state with an operation).
+    ``settled``: per row, whether it is away from a change of rig state (``rig_state.settled``);
+    rows that are not are skipped and counted (None: every row).
     Rows shallower than the BHA or below the survey are skipped and counted.
     """
     md = np.asarray(md, float)
@@ -154,6 +157,14 @@ def calibrate_friction(
     deep = have & ~shallow & (md > path.last_md + 1e-6) if path is not None else np.zeros(n, bool)
     skip("bit below the survey's last station", int(deep.sum()))
     usable = have & ~shallow & ~deep
+    if settled is not None and operation is None:
+        mixed = usable & ~np.asarray(settled, bool) & np.isin(labels, list(STATE_OPERATION))
+        skip(
+            "within half the speed window of a change of rig state (its bit speed mixes two "
+            "states)",
+            int(mixed.sum()),
+        )
+        usable &= ~mixed
     block, block_source = block_weight_of(block_weight_n, hook, labels, usable, notes)
     if wob is None and np.any(usable & (labels == "rotary_drilling")):
         warnings.append(

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import asdict, dataclass, field, fields
+from dataclasses import asdict, dataclass, field, fields, replace
 
 import numpy as np
 import pandas as pd
@@ -44,6 +44,11 @@ _CODE = {state: np.int8(i) for i, state in enumerate(STATES)}
 
 #: the states a statistic, a fit, MSE or a severity class uses by default
 DRILLING_STATES = ("rotary_drilling", "slide_drilling")
+
+#: with a known block weight and no ``in_slips_hook_load`` threshold: in slips at most this
+#: many times the block weight (the string's own weight lifts the hook load far above it off
+#: slips; 20 % above leaves room for the hook-load sensor's offset and noise)
+SLIPS_BLOCK_FACTOR = 1.2
 
 
 @dataclass(frozen=True)
@@ -187,6 +192,27 @@ def parse_states(text: str | None) -> tuple[str, ...]:
     return tuple(dict.fromkeys(result))
 
 
+def settled(labels, time, window_s: float = RigStateThresholds.speed_window_s) -> np.ndarray:
+    """Rows whose state is that of every row within half ``window_s`` (s) of them in ``time``
+    (s): rows away from a change of state. A row nearer a change has a bit speed that mixes the
+    two states' motion (the centred difference spans both), so a fit of one state's loads
+    leaves it out. Rows farther apart than half the window are each settled."""
+    labels = np.asarray(labels, dtype=object)
+    time = np.asarray(time, float)
+    n = len(labels)
+    out = np.ones(n, bool)
+    if n < 2:
+        return out
+    half = window_s / 2.0
+    change = np.flatnonzero(labels[1:] != labels[:-1])  # a change between rows c and c + 1
+    for c in change:
+        # the rows on either side of the change within half the window of the other side
+        before = (time >= time[c + 1] - half) & (np.arange(n) <= c)
+        after = (time <= time[c] + half) & (np.arange(n) > c)
+        out[before | after] = False
+    return out
+
+
 def state_labels(frame: pd.DataFrame, index: str = "depth", thresholds=None) -> pd.Series:
     """The state of every row of ``frame`` (see ``detect_rig_states``)."""
     return detect_rig_states(frame, index, thresholds).labels
@@ -196,16 +222,23 @@ def detect_rig_states(
     frame: pd.DataFrame,
     index: str = "depth",
     thresholds: RigStateThresholds | Mapping | None = None,
+    block_weight_n: float | None = None,
 ) -> RigStates:
     """The rig state of every row of ``frame`` (columns in SI, indexed by time in s when
-    ``index == "time"``, else by depth in m). Rules: docs/model.md "Rig states"."""
+    ``index == "time"``, else by depth in m). ``block_weight_n``: the travelling equipment's
+    weight (N) when known; without an ``in_slips_hook_load`` threshold it sets one at
+    ``SLIPS_BLOCK_FACTOR`` × the block weight. Rules: docs/model.md "Rig states"."""
     limits = (
         thresholds
         if isinstance(thresholds, RigStateThresholds)
         else RigStateThresholds.from_mapping(thresholds)
     )
+    if block_weight_n is not None and limits.in_slips_hook_load_n is None:
+        limits = replace(limits, in_slips_hook_load_n=SLIPS_BLOCK_FACTOR * float(block_weight_n))
     n = len(frame)
     col = {c: frame[c].to_numpy(dtype=float) for c in frame.columns if c in _USED}
+    if "hole_depth" in col:  # a hole-depth curve beside the log's depth: the hole depth
+        col["depth"] = col.pop("hole_depth")
     with np.errstate(invalid="ignore"):
         rotating = _above(col.get("rpm_surface"), limits.rpm, n)
         pumping = _above(col.get("flow_rate"), limits.flow_m3_per_s, n)
@@ -224,7 +257,7 @@ def detect_rig_states(
 
 #: the curves the rules read
 _USED = ("wob", "rpm_surface", "flow_rate", "rop", "hook_load", "depth", "bit_depth")
-_USED += ("block_position",)
+_USED += ("block_position", "hole_depth")
 
 
 def _above(values: np.ndarray | None, limit: float, n: int) -> np.ndarray:
@@ -237,11 +270,18 @@ def _above(values: np.ndarray | None, limit: float, n: int) -> np.ndarray:
 
 
 def _speed(values: np.ndarray, time: np.ndarray, window_s: float) -> np.ndarray:
-    """Centred-difference speed (m/s) over about ``window_s``; NaN at nulls."""
+    """Centred-difference speed (m/s) over about ``window_s``; NaN at nulls. Rows farther
+    apart than half the window (a log of one row every 10 s or more with the default 10 s): the
+    change since the previous row over its time step (a centred difference would span two
+    steps, more than the window, and miss a one-row move)."""
     n = len(values)
     if n < 2:
         return np.full(n, np.nan)
     step = float(np.nanmedian(np.diff(time)))
+    if step > 0 and int(round(window_s / 2 / step)) < 1:
+        with np.errstate(invalid="ignore", divide="ignore"):
+            out = np.diff(values) / np.diff(time)
+        return np.concatenate([[np.nan], out])
     k = max(1, int(round(window_s / 2 / step))) if step > 0 else 1
     ahead = np.minimum(np.arange(n) + k, n - 1)
     behind = np.maximum(np.arange(n) - k, 0)
