@@ -22,9 +22,8 @@ may be elapsed or epoch seconds, ISO 8601 stamps or a date column and a time col
 
 from __future__ import annotations
 
-import math
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -41,162 +40,28 @@ from ..case.file_limits import (
 )
 from .align import bin_rows, check_bin
 from .depth_index import DEPTH_TOLERANCE_M, depth_order
+from .drilling_log import DrillingLog, Formation, _missing_counts
 from .large_csv import LARGE_CSV_BYTES, wanted_columns
-from .log_columns import Column, column_rows, describe, match_columns
+from .log_columns import describe, match_columns
+from .log_curve_unit import _conversion, _unit
 from .log_depth import depth_unit_of, dropped_reason, dropped_warning, given_unit
 from .log_files import _Curve
+from .log_index import _check_time, _index_curve, _index_values
 from .log_invalid import set_invalid
 from .log_map import read_curve_map, read_mnemonic_map
-from .log_units import is_unitless, unit_conversion, unit_factor
-from .quantities import DEFAULT_MNEMONICS, PLAUSIBLE_MAX, QUANTITIES, SI_UNITS, TIME_MNEMONICS
+from .log_units import unit_factor
+from .quantities import QUANTITIES
 from .time_index import (
-    EPOCH_FLOOR_S,
-    is_date_name,
-    is_time_name,
-    join_date_time,
     parse_time_zone,
-    stamps_to_seconds,
 )
 
 __all__ = ["DrillingLog", "Formation", "read_log", "read_mnemonic_map"]
-
-#: quantities whose log unit has no common rival: a blank unit is taken as SI_UNITS quietly
-_UNIT_OBVIOUS = ("rpm_surface", "rpm_downhole_min", "rpm_downhole_max", "rpm_downhole")
-_UNIT_OBVIOUS += ("gamma_ray",)
 
 #: formats whose files are read whole (the size limit of a log read whole applies)
 _READ_WHOLE = ("las3", "witsml")
 
 #: share of rows missing a curve above which a log without bins is suspected to be interleaved
 _INTERLEAVED_SHARE = 0.5
-
-
-@dataclass
-class DrillingLog:
-    """A log in SI: ``frame`` is indexed by depth in m (``depth_m``) or time in s (``time_s``);
-    its columns are the quantities present, in ``SI_UNITS``; ``missing`` counts the nulls of
-    each quantity; ``index`` is ``"depth"`` or ``"time"``. ``units``: each quantity's unit as
-    read ("" where none was given); ``labels``: the text columns, same index; ``sections``: the
-    section number (1, 2, …) of every row; ``warnings`` and ``notes``: what the reader assumed
-    or changed (units taken as SI, rows sorted, sections found, bins); ``columns``: the column
-    taken for each quantity (``column_table``); ``dropped_rows``: the rows left out, each with
-    its file line, depth as written, reason and section; ``format``: the file's format;
-    ``time_origin``: ``"epoch"`` (seconds since 1970-01-01T00:00:00Z) or ``"elapsed"`` for a
-    time log, None for a depth log."""
-
-    frame: pd.DataFrame
-    missing: dict[str, int]
-    source: str
-    index: str
-    units: dict[str, str] = field(default_factory=dict)
-    labels: pd.DataFrame | None = None
-    sections: np.ndarray | None = None
-    warnings: list[str] = field(default_factory=list)
-    notes: list[str] = field(default_factory=list)
-    bin_m: float | None = None
-    columns: list[Column] = field(default_factory=list)
-    dropped_rows: list[dict] = field(default_factory=list)
-    format: str = ""
-    #: values per quantity that were numbers but invalid (infinite, overflowing or beyond the
-    #: physical bound ``PLAUSIBLE_MAX``), read as missing: counted over the whole file
-    invalid: dict[str, int] = field(default_factory=dict)
-    time_origin: str | None = None
-
-    def column_table(self) -> list[dict]:
-        """Column → quantity → unit → rows used (``log_columns.column_rows``) of these rows."""
-        return column_rows(self.columns, self.frame, self.frame.index.name)
-
-    def dropped_table(self) -> list[dict]:
-        """The dropped rows: {line, depth (as written, in the file's unit ``depth_unit``),
-        depth_unit, reason, source}."""
-        keys = ("line", "depth", "depth_unit", "reason", "source")
-        return [{k: d[k] for k in keys} for d in self.dropped_rows]
-
-    def depths(self) -> np.ndarray:
-        """Measured depth of every row, m (the index, or the depth curve of a time log)."""
-        if self.index == "depth":
-            return self.frame.index.to_numpy(dtype=float)
-        if "depth" not in self.frame.columns:
-            raise CaseError(
-                f"{self.source}: the log is indexed by time and has no depth curve "
-                f"(tried {', '.join(DEFAULT_MNEMONICS['depth'])}); a depth interval needs one"
-            )
-        return self.frame["depth"].to_numpy(dtype=float)
-
-    @property
-    def section_numbers(self) -> list[int]:
-        """The sections of the log, 1, 2, … (one section: [1])."""
-        if self.sections is None or not len(self.sections):
-            return [1]
-        return sorted({int(s) for s in self.sections})
-
-    def section(self, number: int) -> DrillingLog:
-        """The rows of section ``number`` (1-based); CaseError naming the sections there are."""
-        numbers = self.section_numbers
-        if number not in numbers:
-            raise CaseError(
-                f"section {number}: {self.source} has section(s) {', '.join(map(str, numbers))}"
-            )
-        if self.sections is None:
-            return self
-        dropped = [d for d in self.dropped_rows if d.get("section", 1) == number]
-        return self._subset(self.sections == number, dropped)
-
-    def interval(self, top_m: float, bottom_m: float) -> DrillingLog:
-        """The rows with ``top_m ≤ depth ≤ bottom_m`` (m); CaseError if there are none."""
-        top, bottom = float(top_m), float(bottom_m)
-        if not (math.isfinite(top) and not math.isnan(bottom) and bottom >= top):
-            raise CaseError(
-                f"interval {top_m}–{bottom_m} m: expected a finite top above a bottom ≥ top"
-            )
-        depth = self.depths()
-        mask = (depth >= top) & (depth <= bottom)
-        if not mask.any():
-            span = _span(depth)
-            raise CaseError(
-                f"{self.source}: interval {top:g}–{bottom:g} m has no rows of the log "
-                f"(its depths span {span})"
-            )
-        dropped = [d for d in self.dropped_rows if top <= d.get("depth_m", top) <= bottom]
-        return self._subset(mask, dropped)
-
-    def _subset(self, mask: np.ndarray, dropped: list[dict] | None = None) -> DrillingLog:
-        frame = self.frame.loc[mask].copy()
-        labels = None if self.labels is None else self.labels.loc[mask].copy()
-        sections = None if self.sections is None else self.sections[mask]
-        return DrillingLog(
-            frame,
-            _missing_counts(frame),
-            self.source,
-            self.index,
-            dict(self.units),
-            labels,
-            sections,
-            list(self.warnings),
-            list(self.notes),
-            self.bin_m,
-            list(self.columns),
-            list(self.dropped_rows if dropped is None else dropped),
-            self.format,
-            invalid=dict(self.invalid),
-            time_origin=self.time_origin,
-        )
-
-
-@dataclass(frozen=True)
-class Formation:
-    """A formation between its top and its bottom, measured depth in m."""
-
-    name: str
-    top_m: float
-    bottom_m: float
-
-
-def _span(depth: np.ndarray) -> str:
-    finite = depth[np.isfinite(depth)]
-    if finite.size == 0:
-        return "no depths"
-    return f"{finite.min():g}–{finite.max():g} m"
 
 
 # ---------------------------------------------------------------- read_log
@@ -363,34 +228,6 @@ def _no_rows(file: Path, curves: list[_Curve]) -> None:
     )
 
 
-def _unit(quantity: str, curve: _Curve, mapping, warnings: list[str], file: Path) -> str:
-    """The unit of a curve: the map's, else the file's; a warning where there is none."""
-    given = mapping.get(quantity, (None, None))[1]
-    written = "" if is_unitless(curve.unit) else curve.unit.strip()
-    if given is not None:
-        if written and written.replace(" ", "").upper() != given.replace(" ", "").upper():
-            warnings.append(
-                f"{file}: curve {curve.mnemonic} ({quantity}): the map's unit {given!r} is used "
-                f"instead of the file's {written!r}"
-            )
-        return given
-    if not written and quantity not in _UNIT_OBVIOUS:
-        warnings.append(
-            f"{file}: curve {curve.mnemonic} ({quantity}) has no unit in the file or the map; "
-            f"taken as {SI_UNITS.get(quantity, 's')} — give it in the map "
-            f"({quantity}: {{curve: {curve.mnemonic}, unit: …}}) if not"
-        )
-    return written
-
-
-def _conversion(quantity: str, unit: str, curve: _Curve, file: Path) -> tuple[float, float]:
-    """``unit_conversion`` with the file named in its error."""
-    try:
-        return unit_conversion(quantity, unit, curve.mnemonic)
-    except CaseError as exc:
-        raise CaseError(f"{file}: {exc}") from None
-
-
 def _warn_interleaved(log: DrillingLog) -> None:
     frame = log.frame
     if log.bin_m is not None or log.index != "depth" or frame.shape[1] < 2 or not len(frame):
@@ -402,109 +239,3 @@ def _warn_interleaved(log: DrillingLog) -> None:
             "least one curve — the sources may be on different rows (surface and MWD); give a "
             "depth bin (--bin 1 m) to align them"
         )
-
-
-def _index_curve(
-    curves: list[_Curve],
-    found: dict[str, _Curve],
-    mapping: dict[str, str],
-    file: Path,
-    stated: str | None = None,
-) -> tuple[str, _Curve, _Curve | None]:
-    """("time", time curve, date curve or None) when the map names a time curve, the file
-    says so (``stated``) or the first curve is a time (or a date followed by a time), else
-    ("depth", depth curve, None); a file stating a depth index has it first."""
-    time_names = (mapping["time"],) if "time" in mapping else TIME_MNEMONICS
-    first = curves[0]
-    if "time" in mapping:
-        time_curve = _find(curves, mapping["time"])
-        if time_curve is None:
-            raise CaseError(f"{file}: curve {mapping['time']!r} mapped to time is not in the log")
-        date_curve = _find(curves, mapping["date"]) if "date" in mapping else None
-        if "date" in mapping and date_curve is None:
-            raise CaseError(f"{file}: curve {mapping['date']!r} mapped to date is not in the log")
-        return "time", time_curve, date_curve
-    if stated == "time" or (stated is None and is_time_name(first.names)):
-        return "time", first, None
-    if (
-        stated is None
-        and is_date_name(first.names)
-        and len(curves) > 1
-        and is_time_name(curves[1].names)
-    ):
-        return "time", curves[1], first
-    if stated == "depth" and "depth" not in mapping:
-        found["depth"] = first
-        return "depth", first, None
-    if "depth" not in found:
-        tried = (mapping["depth"],) if "depth" in mapping else DEFAULT_MNEMONICS["depth"]
-        raise CaseError(
-            f"{file}: no depth curve (tried {', '.join(tried)}) and the first curve "
-            f"{first.mnemonic!r} is not a time index ({', '.join(time_names)})"
-        )
-    return "depth", found["depth"], None
-
-
-def _find(curves: list[_Curve], name: str) -> _Curve | None:
-    """The first curve answering to ``name`` (mnemonic or header, case-insensitive)."""
-    wanted = name.strip().upper()
-    return next((c for c in curves if wanted in c.names), None)
-
-
-def _index_values(
-    kind: str,
-    curve: _Curve,
-    file: Path,
-    mapping,
-    warnings,
-    date: _Curve | None = None,
-    zone=None,
-    notes: list[str] | None = None,
-) -> tuple[np.ndarray, str | None]:
-    """(the index in m or s, the time origin: "epoch", "elapsed" or None for depth). Time
-    stamps (text, or a date and a time column) are read as epoch seconds (``time_index``);
-    CaseError naming the curve and row of a null or of a value beyond the physical bound
-    (``PLAUSIBLE_MAX``: 100 km of depth)."""
-    if kind == "time" and (curve.is_text or date is not None):
-        cells = curve.labels() if date is None else join_date_time(date.labels(), curve.labels())
-        name = curve.mnemonic if date is None else f"{date.mnemonic} + {curve.mnemonic}"
-        return stamps_to_seconds(cells, name, str(file), zone, notes), "epoch"
-    unit = _unit(kind, curve, mapping, warnings, file)
-    factor, _ = _conversion(kind, unit, curve, file)
-    with np.errstate(over="ignore", invalid="ignore"):
-        values = curve.numbers() * factor
-    infinite = curve.infinite if curve.infinite is not None else np.zeros(len(values), bool)
-    bad = np.flatnonzero(np.isnan(values) & ~infinite)
-    if bad.size:
-        raise CaseError(
-            f"{file}: {kind} curve {curve.mnemonic}, row {bad[0] + 1}: null — expected a value"
-        )
-    limit = PLAUSIBLE_MAX[kind]
-    with np.errstate(invalid="ignore"):
-        bad = np.flatnonzero(infinite | ~(np.abs(values) <= limit))
-    if bad.size:
-        raise CaseError(
-            f"{file}: {kind} curve {curve.mnemonic}, row {bad[0] + 1}: "
-            f"{curve.numbers()[bad[0]]:.6g} — beyond {limit:g} {'m' if kind == 'depth' else 's'}"
-            ", the physical bound of an index"
-        )
-    origin = None
-    if kind == "time":
-        origin = "epoch" if values.size and values.min() > EPOCH_FLOOR_S else "elapsed"
-        if origin == "epoch" and notes is not None:
-            notes.append(f"{file}: time curve {curve.mnemonic} read as epoch seconds (UTC)")
-    return values, origin
-
-
-def _check_time(values: np.ndarray, curve: _Curve, file: Path) -> None:
-    bad = np.flatnonzero(np.diff(values) <= 0)
-    if bad.size:
-        r = bad[0] + 1
-        raise CaseError(
-            f"{file}: time curve {curve.mnemonic}, row {r + 1}: {values[r]:g} s after "
-            f"{values[r - 1]:g} s — expected strictly increasing time"
-        )
-
-
-def _missing_counts(frame: pd.DataFrame) -> dict[str, int]:
-    return {str(q): int(frame[q].isna().sum()) for q in frame.columns}
