@@ -12,8 +12,9 @@ from scipy import stats
 
 from drillstem.case.errors import CaseError
 from drillstem.examples import make_c7_logs
+from drillstem.field_data.drilling_log import DrillingLog, Formation
 from drillstem.field_data.field import analyse_field
-from drillstem.field_data.logs import DrillingLog, Formation, read_log
+from drillstem.field_data.logs import read_log
 from drillstem.field_data.severity import (
     SEVERITY,
     classify_series,

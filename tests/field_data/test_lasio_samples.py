@@ -21,7 +21,8 @@ import numpy as np
 import pytest
 
 from drillstem.case.errors import CaseError
-from drillstem.field_data.logs import DrillingLog, read_log
+from drillstem.field_data.drilling_log import DrillingLog
+from drillstem.field_data.logs import read_log
 
 SECONDS_PER_FILE = 10.0
 

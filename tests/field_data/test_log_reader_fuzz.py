@@ -19,7 +19,8 @@ from typer.testing import CliRunner
 
 from drillstem.case.errors import CaseError
 from drillstem.cli.main import app
-from drillstem.field_data.logs import DrillingLog, read_log
+from drillstem.field_data.drilling_log import DrillingLog
+from drillstem.field_data.logs import read_log
 
 LIMIT_S = 10.0
 SETTINGS = settings(

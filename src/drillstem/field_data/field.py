@@ -15,8 +15,9 @@ from pathlib import Path
 
 from ..case.errors import CaseError
 from ..well.rig_state import DRILLING_STATES, STATES, detect_rig_states
-from .field_result import FieldAnalysis, _plain  # noqa: F401 - re-exported while importers move
-from .field_stats import (  # noqa: F401 - re-exported while importers move
+from .drilling_log import DrillingLog, Formation
+from .field_result import FieldAnalysis
+from .field_stats import (
     _build_data,
     _formation_stats,
     _interval_pair,
@@ -32,7 +33,6 @@ from .field_summary import (
     _state_counts,
     _time_summary,
 )
-from .logs import DrillingLog, Formation
 from .quantities import QUANTITIES
 from .severity import (
     _RPM,

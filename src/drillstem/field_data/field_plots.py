@@ -12,11 +12,11 @@ import pandas as pd
 from .._plotting import new_figure, save_figure
 from ..case.errors import CaseError
 from ..case.output_units import active_units
-from .logs import Formation
+from .drilling_log import Formation
 from .quantities import SI_UNITS
 
 if TYPE_CHECKING:
-    from .field import FieldAnalysis
+    from .field_result import FieldAnalysis
 
 M_PER_H = 1.0 / 3600.0  # m/s in one m/h
 

@@ -21,8 +21,9 @@ from .._atomic import (
 )
 from ..case.errors import CaseError
 from ..case.output_units import active_units
-from .field import FieldAnalysis, _plain, analyse_field
-from .logs import DrillingLog
+from .drilling_log import DrillingLog
+from .field import analyse_field
+from .field_result import FieldAnalysis, _plain
 
 
 def analyse_sections(

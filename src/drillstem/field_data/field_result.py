@@ -11,7 +11,7 @@ import numpy as np
 import pandas as pd
 
 from ..well.rig_state import DRILLING_STATES, RigStates
-from .logs import Formation
+from .drilling_log import Formation
 from .quantities import QUANTITIES, SI_UNITS
 from .severity import (
     SEVERITY,

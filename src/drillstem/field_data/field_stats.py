@@ -9,9 +9,9 @@ import numpy as np
 import pandas as pd
 
 from ..case.errors import CaseError
+from .drilling_log import DrillingLog, Formation
 from .field_plots import M_PER_H
 from .field_result import _STAT_QUANTITIES, _number
-from .logs import DrillingLog, Formation
 from .severity import (
     _RPM,
     Classes,

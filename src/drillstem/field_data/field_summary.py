@@ -10,7 +10,7 @@ import numpy as np
 import pandas as pd
 
 from ..well.rig_state import STATES
-from .logs import DrillingLog, Formation
+from .drilling_log import DrillingLog, Formation
 
 
 def _state_counts(data: pd.DataFrame, formation: Formation) -> dict[str, int]:

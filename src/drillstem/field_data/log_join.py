@@ -18,7 +18,8 @@ import numpy as np
 import pandas as pd
 
 from ..case.errors import CaseError
-from .logs import DrillingLog, _missing_counts, read_log
+from .drilling_log import DrillingLog, _missing_counts
+from .logs import read_log
 from .quantities import QUANTITIES
 
 

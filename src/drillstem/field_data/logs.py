@@ -40,7 +40,7 @@ from ..case.file_limits import (
 )
 from .align import bin_rows, check_bin
 from .depth_index import DEPTH_TOLERANCE_M, depth_order
-from .drilling_log import DrillingLog, Formation, _missing_counts
+from .drilling_log import DrillingLog, _missing_counts
 from .large_csv import LARGE_CSV_BYTES, wanted_columns
 from .log_columns import describe, match_columns
 from .log_curve_unit import _conversion, _unit
@@ -55,7 +55,7 @@ from .time_index import (
     parse_time_zone,
 )
 
-__all__ = ["DrillingLog", "Formation", "read_log", "read_mnemonic_map"]
+__all__ = ["read_log", "read_mnemonic_map"]
 
 #: formats whose files are read whole (the size limit of a log read whole applies)
 _READ_WHOLE = ("las3", "witsml")

@@ -10,7 +10,7 @@ import numpy as np
 import pandas as pd
 
 from ..case.errors import CaseError
-from .logs import DrillingLog
+from .drilling_log import DrillingLog
 
 Classes = tuple[tuple[float, str], ...]
 

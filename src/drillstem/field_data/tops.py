@@ -7,9 +7,9 @@ import math
 from pathlib import Path
 
 from ..case.errors import CaseError
+from .drilling_log import Formation
 from .log_files import _split_header
 from .log_units import unit_factor
-from .logs import Formation
 
 
 def read_tops(path: str | Path) -> list[Formation]:
