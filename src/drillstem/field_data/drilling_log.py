@@ -103,9 +103,13 @@ class DrillingLog:
         dropped = [d for d in self.dropped_rows if top <= d.get("depth_m", top) <= bottom]
         return self._subset(mask, dropped)
 
-    def _subset(self, mask: np.ndarray, dropped: list[dict] | None = None) -> DrillingLog:
-        frame = self.frame.loc[mask].copy()
-        labels = None if self.labels is None else self.labels.loc[mask].copy()
+    def _subset(
+        self, mask: np.ndarray, dropped: list[dict] | None = None, frame=None
+    ) -> DrillingLog:
+        """The rows of ``mask``; ``frame``: those rows of ``self.frame`` already selected (the
+        caller's, not copied again). A boolean selection is a new frame: no further copy."""
+        frame = self.frame.loc[mask] if frame is None else frame
+        labels = None if self.labels is None else self.labels.loc[mask]
         sections = None if self.sections is None else self.sections[mask]
         return DrillingLog(
             frame,

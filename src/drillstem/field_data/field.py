@@ -74,16 +74,15 @@ def analyse_field(
     rig = detect_rig_states(log.frame, log.index, rig_state)
     mask = rig.labels.isin(selected).to_numpy()
     full = log
-    log = log if mask.all() else log._subset(mask)  # no copy when every row is analysed
     classes = resolve_thresholds(thresholds)
     formations = read_tops(tops) if isinstance(tops, str | Path) else list(tops or [])
-    present = set(log.frame.columns)
+    present = set(full.frame.columns)
     if not present:
         raise CaseError(
             f"{log.source}: no curve of the log is a known quantity; map them (--map) to "
             f"{', '.join(q for q in QUANTITIES if q != 'depth')}"
         )
-    warnings, notes = list(getattr(log, "warnings", [])), list(getattr(log, "notes", []))
+    warnings, notes = list(getattr(full, "warnings", [])), list(getattr(full, "notes", []))
     vibration = set(_RPM) <= present or bool({"lateral_rms", "lateral_peak"} & present)
     vibration = vibration or {"rpm_downhole_p2p", "rpm_surface"} <= present
     vibration = vibration or "stick_slip_index" in present
@@ -100,7 +99,10 @@ def analyse_field(
     if mse is not None:
         data["mse"] = mse.to_numpy()
         mse_summary = _mse_summary(data.loc[mask, "mse"].to_numpy(float), mse_summary)
-    used_data = data[mask]
+    # the analysed rows: one copy (none when every row is analysed), shared by the statistics
+    # and the analysed log (its columns a lazy selection of it)
+    used_data = data if mask.all() else data[mask]
+    log = full if mask.all() else full._subset(mask, frame=used_data[list(full.frame.columns)])
     if mse_note and (not vibration or bit_diameter is not None):
         notes.append(mse_note)
     if (formations or compare is not None or rop_interval is not None) and (

@@ -46,8 +46,9 @@ def _measure(
 
 
 def _build_data(log: DrillingLog, classes: dict[str, Classes]) -> pd.DataFrame:
-    """The log's rows with depth_m, stick_slip, delta_rpm and the <measure>_class columns."""
-    data = log.frame.copy()
+    """The log's rows with depth_m, stick_slip, delta_rpm and the <measure>_class columns. The
+    log's columns are shared, not copied (a shallow copy: only columns are added to it)."""
+    data = log.frame.copy(deep=False)
     if log.index == "depth":
         data["depth_m"] = data.index.to_numpy(dtype=float)
     elif "depth" in data.columns:
