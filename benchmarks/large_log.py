@@ -87,6 +87,9 @@ def generate(path: Path, rows: int) -> None:
 
 MEASURE = """
 import resource, sys, time
+import drillstem.field_data.logs as logs
+# the measure lifts the 256 MiB limit of a log file (case/file_limits.py): 5 M rows are 1 GB
+logs.MAX_LOG_FILE_BYTES = 4 * 1024**3
 from drillstem.field_data.logs import read_log
 from drillstem.well.rig_state import detect_rig_states
 start = time.perf_counter()

@@ -44,8 +44,7 @@ def _columns(log: DrillingLog, mask: np.ndarray) -> list[dict]:
     from .log_columns import column_rows
 
     columns = getattr(log, "columns", None) or []
-    frame = log.frame if mask.all() else log.frame[mask]
-    return column_rows(list(columns), frame, log.frame.index.name)
+    return column_rows(list(columns), log.frame, log.frame.index.name, np.asarray(mask, bool))
 
 
 def _dropped(log: DrillingLog) -> list[dict]:

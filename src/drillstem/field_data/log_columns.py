@@ -178,16 +178,20 @@ def describe(quantity: str, curve: _Curve, unit: str, source: str) -> Column:
     )
 
 
-def column_rows(columns: list[Column], frame: pd.DataFrame, index_name: str) -> list[dict]:
+def column_rows(
+    columns: list[Column], frame: pd.DataFrame, index_name: str, mask: np.ndarray | None = None
+) -> list[dict]:
     """The column table: {column, quantity, unit, unit_si, rows_used, source, label,
-    conversion} per column taken; ``rows_used``: rows of ``frame`` (bins when binned) with a
-    value (the index column: every row)."""
+    conversion} per column taken; ``rows_used``: rows of ``frame`` (bins when binned; only
+    those of ``mask`` when given, counted in place, not copied) with a value (the index
+    column: every row)."""
     rows = []
     for c in columns:
         if c.quantity in frame.columns:
-            used = int(np.isfinite(frame[c.quantity].to_numpy(dtype=float)).sum())
+            finite = np.isfinite(frame[c.quantity].to_numpy(dtype=float))
+            used = int(np.count_nonzero(finite if mask is None else finite & mask))
         elif c.quantity in ("depth", "time") and frame.index.name == index_name:
-            used = len(frame)
+            used = len(frame) if mask is None else int(np.count_nonzero(mask))
         else:
             used = 0
         record = {
