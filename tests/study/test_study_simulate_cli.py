@@ -118,6 +118,13 @@ def test_a_case_without_a_simulation_section_exits_2():
     assert result.exit_code == 2 and "no simulation section" in result.output
 
 
+def _without_timings(path):
+    """The CSV's text with the wall-clock timing columns removed (every other byte kept)."""
+    rows = list(csv.reader(path.open(newline="")))
+    keep = [i for i, name in enumerate(rows[0]) if not name.endswith("wall_time_s")]
+    return [[row[i] for i in keep] for row in rows]
+
+
 def test_serial_and_two_workers_write_the_same_csv_bytes(tmp_path, short_case_file):
     serial, parallel = tmp_path / "serial.csv", tmp_path / "workers.csv"
     first = _cli("study", short_case_file, *VARY, "--simulate", "--out", serial)
@@ -125,7 +132,10 @@ def test_serial_and_two_workers_write_the_same_csv_bytes(tmp_path, short_case_fi
         "study", short_case_file, *VARY, "--simulate", "--out", parallel, "--workers", "2"
     )
     assert first.returncode == 0 and second.returncode == 0, first.stderr + second.stderr
-    assert serial.read_bytes() == parallel.read_bytes()  # no timing column today
+    # the same bytes except the machine timings (columns ending in wall_time_s differ run to run)
+    assert _without_timings(serial) == _without_timings(parallel)
+    header = serial.read_text().splitlines()[0].split(",")
+    assert any(name.endswith("wall_time_s") for name in header)
     assert len(serial.read_bytes().splitlines()) == 5
 
 

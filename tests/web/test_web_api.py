@@ -141,6 +141,15 @@ def test_statics_job_gives_the_cli_json_with_its_profile(client):
     assert "profile" in done["result"]
 
 
+def _without_timings(value):
+    """The result with its wall-clock timings removed (they differ run to run)."""
+    if isinstance(value, dict):
+        return {k: _without_timings(v) for k, v in value.items() if not k.endswith("wall_time_s")}
+    if isinstance(value, list):
+        return [_without_timings(v) for v in value]
+    return value
+
+
 @pytest.mark.parametrize(
     ("analysis", "example", "options"),
     [
@@ -158,7 +167,7 @@ def test_every_analysis_as_in_python(client, analysis, example, options):
     expected = analysis_json(
         analysis, run_analysis(analysis, load_case(example_path(example)), options)
     )
-    assert done["result"] == json.loads(json.dumps(expected))
+    assert _without_timings(done["result"]) == _without_timings(json.loads(json.dumps(expected)))
     assert "figure.json" in done["files"]
     assert ("series.csv" if analysis == "simulate" else "table.csv") in done["files"]
 
