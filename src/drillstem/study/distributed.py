@@ -29,6 +29,7 @@ def connect(workers: int | None, scheduler: str | None, threads: bool, timeout: 
     Raises ``CaseError`` when the scheduler does not answer within ``timeout`` s or the local
     cluster cannot start.
     """
+    import dask
     from dask.distributed import Client, LocalCluster
 
     if not 0 < timeout <= MAX_CONNECT_TIMEOUT_S:
@@ -51,12 +52,13 @@ def connect(workers: int | None, scheduler: str | None, threads: bool, timeout: 
             ) from None
     cluster = None
     try:
-        cluster = LocalCluster(
-            n_workers=workers,
-            threads_per_worker=1,
-            processes=not threads,
-            dashboard_address=":0",  # a free port (the default 8787 may be taken)
-        )
+        with dask.config.set({"distributed.worker.multiprocessing-method": start_method()}):
+            cluster = LocalCluster(
+                n_workers=workers,
+                threads_per_worker=1,
+                processes=not threads,
+                dashboard_address=":0",  # a free port (the default 8787 may be taken)
+            )
         return Client(cluster, timeout=timeout), cluster
     except (Exception, MemoryError) as exc:
         if cluster is not None:
@@ -65,6 +67,17 @@ def connect(workers: int | None, scheduler: str | None, threads: bool, timeout: 
         raise CaseError(
             f"--workers: could not start a local Dask cluster of {workers} workers ({reason})"
         ) from None
+
+
+def start_method() -> str:
+    """How the local cluster starts its worker processes: ``fork`` on Linux (a worker starts as a
+    copy of this process, with numpy, scipy and drillstem already imported: under a second for
+    two workers, against 3–6 s for ``spawn``, which starts fresh interpreters that import them
+    again), ``spawn`` elsewhere (macOS and Windows, where forking a process with threads is not
+    safe). The command's process runs no threads of its own before the cluster starts."""
+    import sys
+
+    return "fork" if sys.platform.startswith("linux") else "spawn"
 
 
 def _probe(address: str, timeout: float) -> None:

@@ -8,8 +8,9 @@ workers that can run at once (no more than the cores of this machine that its lo
 leaves free, for a local cluster).
 The sweep goes to the cluster only where that is estimated to take at most ``WIN`` of the
 serial time left; otherwise it runs on serially and says so. The start-up costs are measured
-figures (a 2-worker local cluster of processes starts in 3–6 s on a 2-core machine: the
-spawned interpreters import distributed, numpy, scipy and drillstem), taken on the high side
+figures (on Linux a 2-worker local cluster of forked processes starts in 0.9 s on a loaded
+2-core machine, its workers with drillstem already imported; spawned interpreters, elsewhere,
+take 3–6 s, as they import distributed, numpy, scipy and drillstem again), taken on the high side
 so that a sweep run serially by mistake loses little, and one sent to a cluster by mistake
 loses at most the start-up.
 """
@@ -17,11 +18,12 @@ loses at most the start-up.
 from __future__ import annotations
 
 import os
+import sys
 from dataclasses import dataclass
 
-#: s: starting a local cluster of worker processes and warming its workers (their first task
-#: imports drillstem and loads the case)
-PROCESS_START_S = 5.0
+#: s: starting a local cluster of worker processes and warming its workers (forked on Linux:
+#: their first task only loads the case; spawned elsewhere: it imports drillstem too)
+PROCESS_START_S = 2.0 if sys.platform.startswith("linux") else 5.0
 #: s: a local cluster of threads in this process (no interpreters to start)
 THREAD_START_S = 0.5
 #: s: a scheduler given by address: connecting, shipping the case, warming its workers
