@@ -1,4 +1,5 @@
-"""The whole-string system on the six DOFs per node (MODEL.md §1), for users' own solvers."""
+"""The whole-string system on the six DOFs per node, for users' own solvers (the DOFs of
+docs/theory/model.md, The string and its mesh)."""
 
 from __future__ import annotations
 

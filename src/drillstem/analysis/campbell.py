@@ -1,4 +1,5 @@
-"""Campbell diagram (MODEL.md §6): BHA lateral frequencies against rotary speed, tracked by MAC."""
+"""Campbell diagram (docs/theory/model.md, Critical speeds): BHA lateral frequencies against
+rotary speed, tracked by MAC."""
 
 from __future__ import annotations
 

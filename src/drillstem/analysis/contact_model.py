@@ -1,4 +1,5 @@
-"""The stiff-string contact problem of a string in its hole (WELLBORE.md §4).
+"""The stiff-string contact problem of a string in its hole (docs/theory/wellbore.md, The BHA
+on the wall).
 
 Lateral displacements are measured from the hole axis in the hole's frame at each element: plane
 ``v`` along the high side (+ up, toward the high side; the azimuth's horizontal direction where

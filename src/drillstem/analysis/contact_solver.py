@@ -1,4 +1,5 @@
-"""Newton solver of the stiff-string contact problem (WELLBORE.md §4), with load stepping.
+"""Newton solver of the stiff-string contact problem, with load stepping (docs/theory/wellbore.md,
+The BHA on the wall).
 
 The static state minimises Π(u) = ½ uᵀ K(λ) u − λ fᵀ u + Σ ½ k ⟨|u_i| − c_i⟩₊² (penalty wall).
 Newton steps on the banded tangent (bandwidth 7 of the two-plane DOFs) with an Armijo line search

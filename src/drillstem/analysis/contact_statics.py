@@ -1,4 +1,5 @@
-"""Contact statics of the BHA against the wall (WELLBORE.md §4): side forces, tangency, bit tilt.
+"""Contact statics of the BHA against the wall: side forces, tangency, bit tilt
+(docs/theory/wellbore.md, The BHA on the wall).
 
 Signs: lateral displacements from the hole axis, ``high_side`` + toward the high side, ``right``
 + to the right looking down hole. The bit side force is the force of the bit on the formation:
@@ -70,7 +71,8 @@ class ContactState:
     def wall_buckling_wob_n(self) -> float | None:
         """Eigen-buckling WOB of the tangent stiffness at the contact state (N): the WOB at
         which K_t − ΔW K_G(1 N) loses definiteness, contacts frozen with their normal and trough
-        stiffness (WELLBORE.md §3); None when not stable or no WOB buckles it."""
+        stiffness (docs/theory/wellbore.md, Buckling in the hole); None when not stable or no WOB
+        buckles it."""
         if not self.stable or self._problem is None:
             return None
         if "wall_buckling" not in self.__dict__:

@@ -1,4 +1,5 @@
-"""Lateral supports linearised about the contact state (WELLBORE.md §4), for modes and speeds.
+"""Lateral supports linearised about the contact state, for modes and speeds
+(docs/theory/wellbore.md, The BHA on the wall).
 
 A node lying on the wall supports its normal direction with the wall's contact stiffness (a rigid
 wall: the penalty that held it within the penetration tolerance) and the direction across it with

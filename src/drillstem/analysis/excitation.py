@@ -1,5 +1,6 @@
-"""Excitation sources (MODEL.md §9–11): unbalance of IVS and eccentric components, bit axial
-excitation, harmonic torque on bit — as load vectors on the blocks of a ``StringSystem``."""
+"""Excitation sources (docs/theory/model.md, Tools and excitation, and Forced response): unbalance
+of IVS and eccentric components, bit axial excitation, harmonic torque on bit — as load vectors
+on the blocks of a ``StringSystem``."""
 
 from __future__ import annotations
 
@@ -34,7 +35,8 @@ def unbalance_sources(system: StringSystem) -> tuple[np.ndarray, np.ndarray, np.
 
 def unbalance_amplitude(system: StringSystem, spin: float) -> np.ndarray:
     """Complex load on the two-plane lateral DOFs (4 per node) of the synchronous unbalance at
-    spin ``spin`` (rad/s): F_v = m e Ω² e^{iα}, F_w = −i m e Ω² e^{iα} (MODEL.md §11), N."""
+    spin ``spin`` (rad/s): F_v = m e Ω² e^{iα}, F_w = −i m e Ω² e^{iα} (docs/theory/model.md,
+    Forced response), N."""
     me_elem, phase, node = unbalance_sources(system)
     n = system.mesh.n_nodes
     plane = np.zeros(2 * n, complex)

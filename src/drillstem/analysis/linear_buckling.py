@@ -1,4 +1,5 @@
-"""Linear buckling of the full string's lateral block (one plane, MODEL.md §4).
+"""Linear buckling of the full string's lateral block (one plane; docs/theory/model.md, Static
+state).
 
 The stiffness of one lateral plane at a WOB W is affine in W: the effective tension is
 N(x) = N₀(x) − W (self-weight, buoyancy, flow drag and the dissertation's end loads do not

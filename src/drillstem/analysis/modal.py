@@ -1,4 +1,5 @@
-"""Modal analysis (MODEL.md §5–6): axial, torsional and lateral blocks solved separately."""
+"""Modal analysis (docs/theory/model.md, Modes and Critical speeds): axial, torsional and lateral
+blocks solved separately."""
 
 from __future__ import annotations
 
@@ -139,7 +140,7 @@ def lateral_modes(
     mesh = system.mesh
     gyro = solver.G if solver is not None else system.fe.lateral_gyroscopic()
     rotating = spin != 0.0 and not _is_zero(gyro)
-    support = system.support  # wall contact: the two planes differ (WELLBORE.md §4)
+    support = system.support  # wall contact: the two planes differ (docs/theory/wellbore.md)
     element_mass = (
         system.fe.bending.mass
         + system.fe.bending.translational_mass * (system.fluid.added_mass[:, None, None])

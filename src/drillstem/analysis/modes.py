@@ -42,7 +42,8 @@ class Mode:
 
     @property
     def energy_share(self) -> dict[str, float]:
-        """Kinetic-energy share per DOF group (the blocks do not couple, MODEL.md §5.5)."""
+        """Kinetic-energy share per DOF group (the blocks do not couple: docs/theory/model.md,
+        Modes)."""
         return {t: (1.0 if t == self.type else 0.0) for t in ("axial", "torsional", "lateral")}
 
     def to_dict(self) -> dict:

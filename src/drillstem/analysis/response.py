@@ -1,4 +1,4 @@
-"""Forced (harmonic) response against rotary speed (MODEL.md §11)."""
+"""Forced (harmonic) response against rotary speed (docs/theory/model.md, Forced response)."""
 
 from __future__ import annotations
 
@@ -148,7 +148,7 @@ def harmonic_response(case: Case | dict | str, rpm, probes=None) -> ResponseResu
                 continue
             cons = system.lateral_constraints(planes=2)
             K, M, C = system.lateral_block(system.axial_force(), 0.0)
-            if system.support is not None:  # about the wall-contact state (issue 11)
+            if system.support is not None:  # about the wall-contact state
                 K, cons = K + system.support.stiffness, system.support.constraints
             G1 = system.fe.lateral_gyroscopic()
             Kr, Mr, Cr, Gr = (cons.reduce(a) for a in (K, M, C, G1))

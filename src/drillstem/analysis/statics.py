@@ -1,4 +1,5 @@
-"""The static state (MODEL.md §4): effective axial force, neutral point, hook load, buckling."""
+"""The static state (docs/theory/model.md, Static state): effective axial force, neutral point,
+hook load, buckling."""
 
 from __future__ import annotations
 
@@ -59,7 +60,8 @@ class StaticsResult:
 
     def hole_buckling_wob_n(self) -> float | None:
         """The lowest WOB (N) at which a section's compression reaches its sinusoidal limit in
-        the hole (WELLBORE.md §3), over the sections where the limit applies; None without any.
+        the hole (docs/theory/wellbore.md, Buckling in the hole), over the sections where the limit
+        applies; None without any.
 
         The effective tension is linear in WOB (T = T₀ − WOB), so no further solve is needed.
         """
@@ -237,7 +239,8 @@ def static_state(
 
 
 def _contact(system: StringSystem, warnings: list[str]):
-    """The string's contact state with the wall (WELLBORE.md §4), None for today's pins."""
+    """The string's contact state with the wall (docs/theory/wellbore.md, The BHA on the wall),
+    None for today's pins."""
     from .contact_model import missing_hole, uses_contact
     from .contact_statics import contact_state
 
@@ -259,7 +262,8 @@ def _contact(system: StringSystem, warnings: list[str]):
 
 
 def _sections(system: StringSystem, depth, tension, warnings: list[str]) -> list:
-    """Per-section buckling limits in the hole (WELLBORE.md §3) against the effective tension."""
+    """Per-section buckling limits in the hole (docs/theory/wellbore.md, Buckling in the hole)
+    against the effective tension."""
     from ..well.buckling import buckling_sections
     from ..well.grid import string_grid
 

@@ -91,7 +91,8 @@ class StringSystem:
         """The axial force of the geometric stiffness, per element (N).
 
         The effective tension N; with ``fluid.bit_pressure_load: dissertation`` it is N_diss, N
-        less the non-hydrostatic pressures applied as end loads (MODEL.md §7).
+        less the non-hydrostatic pressures applied as end loads (docs/theory/model.md, Drilling
+        fluid).
         """
         force = self.effective_tension(wob)
         if not self.fluid.dissertation_load:
@@ -100,7 +101,8 @@ class StringSystem:
         return AxialForce(force.top - load_top, force.bottom - load_bottom)
 
     def effective_tension(self, wob: float | None = None) -> AxialForce:
-        """Effective axial force N(x) = −WOB + ∫ₓᴸ q ds (MODEL.md §4), per element."""
+        """Effective axial force N(x) = −WOB + ∫ₓᴸ q ds (docs/theory/model.md, Static state), per
+        element."""
         case, mesh, fluid = self.case, self.mesh, self.fluid
         wob = case.operation.wob if wob is None else wob
         rho_f = fluid.density
@@ -259,7 +261,8 @@ def full_system(case: Case, refine: float = 1.0) -> StringSystem:
 
 
 def bha_system(case: Case, pipe_length: float | None = None, refine: float = 1.0) -> StringSystem:
-    """The lateral BHA sub-model of MODEL.md §6: BHA plus a drill-pipe stub, top pinned."""
+    """The lateral BHA sub-model (docs/theory/model.md, Critical speeds): BHA plus a drill-pipe
+    stub, top pinned."""
     stub = case.analysis.bha_model.pipe_length if pipe_length is None else pipe_length
     if not case.has_drill_pipe:
         return StringSystem(case, refine=refine)

@@ -24,7 +24,8 @@ def case_at_depth(data: dict, depth: float, wob: float, rpm: float) -> dict:
                 f"be {length:g} m)"
             )
         # stabilizers below the top-most drill pipe belong to the deeper string: they keep their
-        # distance from the bit (MODEL.md §1); those given in the drill pipe keep their depth
+        # distance from the bit (docs/theory/model.md, The string and its mesh); those given in
+        # the drill pipe keep their depth
         top_pipe_end = float(data["string"][first]["length"]) + sum(
             float(c["length"]) for c in data["string"][:first]
         )

@@ -1,4 +1,5 @@
-"""The case-file schema (CASEFILE.md) as pydantic models; every number is SI after validation."""
+"""The case-file schema (docs/casefile.md) as pydantic models; every number is SI after
+validation."""
 
 from __future__ import annotations
 

@@ -74,7 +74,8 @@ class TorqueOnBit(Strict):
 
 
 class RGDBitRock(Strict):
-    """Richard–Germay–Detournay bit–rock law (WELLBORE.md §6; symbols in docs/model.md)."""
+    """Richard–Germay–Detournay bit–rock law (docs/theory/wellbore.md, The bit–rock law; symbols
+    in docs/model.md)."""
 
     model: Literal["rgd"]
     blades: Annotated[int, Field(ge=1, le=64)]  # n
@@ -135,7 +136,7 @@ class Sensor(Strict):
 
 class Simulation(Strict):
     # linear: the one-way coupled blocks about the static state; coupled: all DOFs together with
-    # wall contact, friction and the bit–rock law (issue 12)
+    # wall contact, friction and the bit–rock law (docs/model.md, The coupled time run)
     model: Literal["linear", "coupled"] = "linear"
     duration: Annotated[Time, Field(gt=0, le=MAX_DURATION_S)] = 10.0
     dt: Annotated[Time, Field(gt=0, le=MAX_DURATION_S)] | Literal["auto"] = "auto"

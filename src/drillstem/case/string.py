@@ -93,7 +93,7 @@ class Component(Strict):
     linear_weight: Annotated[ForcePerLength, Field(gt=0, le=1e7)] | None = None
     eccentricity: Offset = 0.0
     eccentricity_phase: Angle = 0.0
-    # tools (MODEL.md §9)
+    # tools (docs/theory/model.md, Tools and excitation)
     torsional_stiffness: TorsionalSpring | None = None
     torsional_damping: TorsionalDashpot = 0.0
     axial_stiffness: SpringStiffness | None = None

@@ -102,7 +102,7 @@ class Contact(Strict):
     stiffness: SpringStiffness | Literal["rigid"] = 1.0e8
     damping_ratio: Annotated[Number, Field(ge=0, lt=1)] = 0.1
     friction_regularisation: Annotated[Velocity, Field(gt=0, le=10)] = 0.01
-    support: Literal["contact", "pinned"] = "contact"  # pinned: today's pins, no wall (issue 11)
+    support: Literal["contact", "pinned"] = "contact"  # pinned: stabilizers pinned, no wall
     # normal law of the time run: linear k δ (stiffness in N/m) or Hertz-type k δ^1.5 (N/m^1.5);
     # statics and modes use the linear law with the same number
     law: Literal["linear", "hertz"] = "linear"

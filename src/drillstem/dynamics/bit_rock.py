@@ -1,5 +1,5 @@
 """Bit–rock laws of the coupled run: Richard–Germay–Detournay (RGD) and the velocity-weakening
-torque (WELLBORE.md §6, MODEL.md §10).
+torque (docs/theory/wellbore.md, The bit–rock law; docs/theory/model.md, Time integration).
 
 RGD (Detournay and Defourny 1992; Richard, Germay and Detournay 2007), bit radius a, n blades,
 depth of cut d (m per revolution, n × the depth per blade):

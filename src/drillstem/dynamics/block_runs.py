@@ -1,8 +1,10 @@
-"""The linear run's lateral and axial blocks over the steps of a time run (MODEL.md §10).
+"""The linear run's lateral and axial blocks over the steps of a time run (docs/theory/model.md,
+Time integration).
 
 Loads known in advance (the unbalance from the torsional history, the bit's axial excitation) go
 through :func:`.integrators.integrate` in the two-step form; the lateral block refactorises its
-gyroscopic matrix during the spin-up (the model specification's 10 % rule).
+gyroscopic matrix during the spin-up whenever Ω moves by 10 % of the final speed (docs/model.md,
+Tools, forced response and time runs).
 """
 
 from __future__ import annotations
@@ -82,9 +84,10 @@ def _lateral_run(
     until=None,
 ):
     """The lateral block: during the ramp G is refactorised whenever Ω moves by 10 % of Ω_f and
-    the difference −(Ω(t) − Ω_seg) G₁ ẋ goes on the right-hand side (MODEL.md §10); at the final
-    speed the loads are known in advance and the block goes as a linear run. ``stop()`` true
-    ends it early: (x, a) then hold the samples done (fewer than ``until // every + 1``).
+    the difference −(Ω(t) − Ω_seg) G₁ ẋ goes on the right-hand side (docs/theory/model.md, Time
+    integration); at the final speed the loads are known in advance and the block goes as a
+    linear run. ``stop()`` true ends it early: (x, a) then hold the samples done (fewer than
+    ``until // every + 1``).
     ``until`` (a whole number of output intervals, default ``total_steps``): the block is run
     up to that step only, with the pieces of the whole run, so its rows are the whole run's."""
     until = total_steps if until is None else until

@@ -1,8 +1,9 @@
 """Whether a linear time run left the hole: lateral displacement against the radial clearance.
 
-The time model is linear about the static state and knows no wall (MODEL.md §10); once the
-lateral displacement of a node exceeds its radial clearance ``(D_hole − OD)/2`` the result is
-not physical, and the run says so (the first time and depth where it happens, and the worst).
+The time model is linear about the static state and knows no wall (docs/theory/model.md, Time
+integration); once the lateral displacement of a node exceeds its radial clearance
+``(D_hole − OD)/2`` the result is not physical, and the run says so (the first time and depth where
+it happens, and the worst).
 """
 
 from __future__ import annotations

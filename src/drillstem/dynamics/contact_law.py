@@ -1,9 +1,10 @@
 """The wall's force on one node in a time run: penetration law and regularised Coulomb friction.
 
-WELLBORE.md §5. The node sits at ``(y, z)`` from the hole axis (m), moves at ``(ẏ, ż)`` (m/s)
-and axially at ``ẋ`` (m/s), and turns at ``Ω_node`` (rad/s); its penetration grows at δ̇ (m/s, the
-caller's estimate: :func:`.coupled_forces.wall_forces`). With r = |(y, z)|, the penetration
-δ = r − c (c the radial clearance, m), ê_n = (y, z)/r toward the wall and ê_t = ê_x × ê_n:
+docs/theory/wellbore.md, Contact dynamics. The node sits at ``(y, z)`` from the hole axis (m),
+moves at ``(ẏ, ż)`` (m/s) and axially at ``ẋ`` (m/s), and turns at ``Ω_node`` (rad/s); its
+penetration grows at δ̇ (m/s, the caller's estimate: :func:`.coupled_forces.wall_forces`). With
+r = |(y, z)|, the penetration δ = r − c (c the radial clearance, m), ê_n = (y, z)/r toward the
+wall and ê_t = ê_x × ê_n:
 
 - normal force F_n = k δ + c_d δ̇ (linear) or k δ^1.5 + c_d δ^¼ δ̇ (Hertz-type), clamped F_n ≥ 0;
 - slip velocity v_s = (u̇·ê_t + r_out Ω_node) ê_t + ẋ ê_x;

@@ -1,12 +1,12 @@
 """The arrays of a coupled run: blocks and their Newmark factorisations, laws, loads, elements.
 
 Everything the compiled loop of :mod:`.coupled_kernel` reads, built once from the case (SI).
-The blocks are the linear ones of the static state (MODEL.md §5.5): torsion with the top drive
-(its inertia, and the PI loop as a spring ki and a dashpot kp to the set angle), axial with a
-free bit under the RGD law (the hook's motion as a rigid-body shift s(t) of the whole string, so
-that the top stays a fixed DOF), both lateral planes with the gyroscopic matrix at the final
-speed. Reference speeds: the top is set to Ω(t) (a ramp over spin_up), the twist is relative to
-∫Ω dt.
+The blocks are the linear ones of the static state (docs/theory/model.md, Modes): torsion with
+the top drive (its inertia, and the PI loop as a spring ki and a dashpot kp to the set angle),
+axial with a free bit under the RGD law (the hook's motion as a rigid-body shift s(t) of the whole
+string, so that the top stays a fixed DOF), both lateral planes with the gyroscopic matrix at the
+final speed. Reference speeds: the top is set to Ω(t) (a ramp over spin_up), the twist is relative
+to ∫Ω dt.
 """
 
 from __future__ import annotations
@@ -356,8 +356,9 @@ def contact_damping(wall: Wall, blocks: Blocks) -> None:
     """Set the wall's impact masses and dashpots: ζ (``wellbore.contact.damping_ratio``) is
     defined on the mass the wall meets, m_i = 1/(M⁻¹)_ii of the run's reduced lateral mass matrix
     at the node's translation (kg), not its lumped mass (1.3–1.7× larger for beam elements), so
-    that a lone impact rebounds at the ratio ζ gives (WELLBORE.md §5). c_d = 2ζ√(k m_i) (linear,
-    N·s/m), 2ζ√(1.5 k m_i) (Hertz, N·s/m^1.25: c_d δ^¼ is ζ of the tangent stiffness)."""
+    that a lone impact rebounds at the ratio ζ gives (docs/theory/wellbore.md, Contact dynamics).
+    c_d = 2ζ√(k m_i) (linear, N·s/m), 2ζ√(1.5 k m_i) (Hertz, N·s/m^1.25: c_d δ^¼ is ζ of the
+    tangent stiffness)."""
     jy = blocks.pos_l[4 * wall.nodes]
     mass = wall.mass.astype(float).copy()
     if np.any(jy >= 0):

@@ -1,5 +1,6 @@
 """The wall of a coupled run: which nodes may touch it, their clearance, stiffness, friction and
-the static contact state the run starts from (WELLBORE.md §4–5).
+the static contact state the run starts from (docs/theory/wellbore.md, The BHA on the wall, and
+Contact dynamics).
 
 Every free node with a known hole is a contact node: the string's nodes with their contact
 radius (tool-joint or component OD / 2) and the under-gauge stabilizers with their blade

@@ -1,4 +1,5 @@
-"""Time integration of the sparse second-order system M ẍ + D ẋ + K x = f(t, x, ẋ) (MODEL.md §10).
+"""Time integration of the sparse second-order system M ẍ + D ẋ + K x = f(t, x, ẋ)
+(docs/theory/model.md, Time integration).
 
 Generic integrators that know nothing about drill strings: M, D and K are scipy.sparse matrices of
 one consistent unit system (SI throughout the package: kg, N·s/m, N/m and their rotational
@@ -28,7 +29,7 @@ Loads and their lag
 state is explicit, i.e. lagged by one step: central difference evaluates ``f_n`` at ``t_n`` with
 ``x_n`` and the backward-difference velocity ``(x_n − x_{n−1})/Δt``; Newmark evaluates
 ``f_{n+1}`` at ``t_{n+1}`` with ``x_n, v_n`` (the state at the start of the step). That is the
-one-step lag MODEL.md accepts for the bit rotation angle. Runge–Kutta evaluates it at the true
+one-step lag accepted for the bit rotation angle. Runge–Kutta evaluates it at the true
 state (its Jacobian is not passed to the implicit methods). The x and v handed to ``force`` are
 the integrator's work arrays: read them, copy them if they are to be kept, never modify them.
 

@@ -2,8 +2,9 @@
 
 Inputs per probe: the axis's lateral displacement from the hole axis (y, z in m; the linear run
 has only the radius r, given as y = r, z = 0) on the summary window's uniform times, the axis's
-lateral acceleration peak / RMS (g) with their classes (MODEL.md §12), and for a coupled run the
-probe's whirl, wall contact and shock counts. docs/model.md states the rules; in short:
+lateral acceleration peak / RMS (g) with their classes (docs/analyses/field.md), and for a
+coupled run the probe's whirl, wall contact and shock counts. docs/model.md states the rules; in
+short:
 
 - **Settled**: the RMS of the orbit's fluctuation |w − w̄| (w = y + i z, w̄ its window mean) over
   the third and the fourth quarter of the window differ by at most ``SETTLED_QUARTER_RATIO``

@@ -2,7 +2,7 @@
 
 ``SimulationResult`` (the linear run's; the coupled run extends it) with ``to_dict`` (the JSON of
 ``drillstem simulate --json``), ``to_frame``, ``write`` and ``plot``; ``ProbeSeries`` one
-depth's series; the severity classes of MODEL.md §12.
+depth's series; the severity classes of docs/analyses/field.md.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ from ..case.errors import CaseError
 from ..case.units import GRAVITY
 
 G0 = GRAVITY  # m/s² per g (standard gravity)
-#: severity thresholds of MODEL.md §12 (a value equal to a threshold is in the higher class)
+#: severity thresholds (docs/analyses/field.md; a value equal to a threshold is in the higher class)
 LATERAL_PEAK_CLASSES = ((15.0, "normal"), (35.0, "moderate"), (math.inf, "severe"))
 LATERAL_RMS_CLASSES = ((2.5, "normal"), (math.inf, "severe"))
 STICK_SLIP_CLASSES = ((0.5, "low"), (1.0, "moderate"), (math.inf, "severe"))

@@ -5,9 +5,10 @@ to agree with them.
 The torsional verdict of the run is the bit's (the deepest probe: the bit is always one), from
 its speed over the summary window (``verdicts.torsional_verdict``); the lateral one the most
 severe probe's (``lateral_verdicts``), from the string axis's motion, with a sensor's reading and
-its centripetal part beside it. A field stick-slip class (MODEL.md §12: low / moderate / severe of
-SS = (max − min) / set rpm) is shown only for a run whose verdict is stick-slip; any other run's
-class is "none" (a run that never stalls is not "severe stick-slip", whatever its speed spread).
+its centripetal part beside it. A field stick-slip class (docs/analyses/field.md: low / moderate /
+severe of SS = (max − min) / set rpm) is shown only for a run whose verdict is stick-slip; any
+other run's class is "none" (a run that never stalls is not "severe stick-slip", whatever its speed
+spread).
 """
 
 from __future__ import annotations

@@ -1,8 +1,9 @@
 """Acceleration as a downhole sensor rotating with the string records it.
 
 A sensor sits at radius r_s from the string's axis on a node whose centre has the lateral
-displacement u = (y, z) from the hole axis and the rotation angle ψ (MODEL.md §1: ψ about +x,
-turning y toward z). Its position is p = u + r_s e_r with e_r = (cos ψ, sin ψ), and since
+displacement u = (y, z) from the hole axis and the rotation angle ψ (ψ about +x, turning y toward
+z; docs/theory/model.md, The string and its mesh). Its position is p = u + r_s e_r with
+e_r = (cos ψ, sin ψ), and since
 ė_r = ψ̇ e_t, ė_t = −ψ̇ e_r with e_t = (−sin ψ, cos ψ),
 
     p̈ = ü + r_s (−ψ̇² e_r + ψ̈ e_t).

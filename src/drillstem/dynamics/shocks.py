@@ -9,12 +9,13 @@ so a swing to −40 g is a shock like +40 g.
 - ``shocks_over_15g``, ``shocks_over_35g``: the number of distinct events, counted as upward
   crossings of the threshold by |a|: sample i starts an event when |a_i| ≥ threshold and
   |a_{i−1}| < threshold (a value equal to the threshold counts, as a value on a threshold belongs
-  to the higher class, MODEL.md §12); a series that starts at or above it starts with one event.
+  to the higher class, docs/analyses/field.md); a series that starts at or above it starts with
+  one event.
   A burst that stays above the threshold for many samples is one event; one that dips below and
   comes back is two. The thresholds are the limits of the lateral-peak classes
   (``LATERAL_PEAK_CLASSES`` of the time run), not copies of them.
-- ``lateral_peak_class``, ``lateral_rms_class``: the classes of MODEL.md §12 by the time run's
-  ``classify`` and tables.
+- ``lateral_peak_class``, ``lateral_rms_class``: the classes of docs/analyses/field.md by the time
+  run's ``classify`` and tables.
 """
 
 from __future__ import annotations

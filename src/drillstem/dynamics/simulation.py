@@ -1,7 +1,7 @@
-"""Time-domain simulation about the static state (MODEL.md §10).
+"""Time-domain simulation about the static state (docs/theory/model.md, Time integration).
 
-The linearised blocks do not couple (MODEL.md §5.5), but the forcing does, one way: the
-unbalance and the bit's axial excitation follow each node's own rotation angle
+The linearised blocks do not couple (docs/theory/model.md, Modes), but the forcing does, one way:
+the unbalance and the bit's axial excitation follow each node's own rotation angle
 ψ = ∫Ω dt + θ + α. So the torsional block (with the non-linear torque on bit) is integrated
 first, then the lateral block (both planes, gyroscopic) and the axial block with forces built
 from the torsional history, on the same time grid.
@@ -128,7 +128,7 @@ def _linear_simulate(case: Case, progress, allow_long: bool, stop) -> Simulation
     Kt, Mt, Ct = (ct_cons.reduce(a) for a in (kt, mt, ct))
     kl, ml, dl = system.lateral_block(force, 0.0)
     cl_cons = system.lateral_constraints(planes=2)
-    if system.support is not None:  # linear about the wall-contact state (issue 11)
+    if system.support is not None:  # linear about the wall-contact state
         kl, cl_cons = kl + system.support.stiffness, system.support.constraints
         warnings.append("lateral run linearised about the contact state with the wall")
     G1 = cl_cons.reduce(system.fe.lateral_gyroscopic())

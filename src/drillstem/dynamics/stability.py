@@ -1,4 +1,5 @@
-"""The central-difference stability limit Δt ≤ 2/ω_max of a sparse system (MODEL.md §10).
+"""The central-difference stability limit Δt ≤ 2/ω_max of a sparse system (docs/theory/model.md,
+Time integration).
 
 ω_max from K φ = ω² M φ: dense for small systems, Lanczos (with an Arnoldi fallback) otherwise;
 a larger step is refused with :class:`StabilityLimitError`, whose message gives a safe step.

@@ -112,8 +112,8 @@ def _allocate(steps: int, every: int, out: np.ndarray) -> tuple[np.ndarray, ...]
 
 
 def _unit_response(lu, n: int, j, law):
-    """z = A⁻¹ e_j and z_j for the scalar Newton step at DOF j (MODEL.md §10); (None, 0) without
-    a non-linear law."""
+    """z = A⁻¹ e_j and z_j for the scalar Newton step at DOF j (docs/theory/model.md, Time
+    integration); (None, 0) without a non-linear law."""
     if law is None:
         return None, 0.0
     e = np.zeros(n)
@@ -123,7 +123,7 @@ def _unit_response(lu, n: int, j, law):
 
 
 def _central_difference(M, D, K, fn, fconst, x0, v0, dt, steps, every, out, j, law, prog):
-    """Implicit-velocity central difference (MODEL.md §10)."""
+    """Implicit-velocity central difference (docs/theory/model.md, Time integration)."""
     n = M.shape[0]
     a0, f_nl = _initial_acceleration(M, D, K, fn, fconst, x0, v0, j, law)
     idt2 = 1.0 / (dt * dt)

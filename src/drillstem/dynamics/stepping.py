@@ -18,7 +18,7 @@ difference's are the central differences.
 The scalar law at one DOF enters with the same weights, its newest value solved by the Newton
 iteration of :mod:`.integrators` (Newmark: F_{n+1} at x_{n+1}, v_{n+1}; central difference: F_n at
 x_n and the central velocity). An explicit term ``−c(t_n) V ẋ`` with ẋ = (x_n − x_{n−1})/Δt (the
-ramp correction of MODEL.md §10) may be added to the right-hand side.
+ramp correction of docs/theory/model.md, Time integration) may be added to the right-hand side.
 """
 
 from __future__ import annotations

@@ -1,7 +1,9 @@
-"""Whirl of a lateral orbit from the spectrum of y + i z (WELLBORE.md §5).
+"""Whirl of a lateral orbit from the spectrum of y + i z (docs/theory/wellbore.md, Contact
+dynamics).
 
-y, z are the lateral displacements (m) measured from the hole axis, in the frame of MODEL.md §1
-(x down the string, the string turning at Ω > 0 about +x). Then a positive frequency of
+y, z are the lateral displacements (m) measured from the hole axis, in the frame of
+docs/theory/model.md, The string and its mesh (x down the string, the string turning at Ω > 0
+about +x). Then a positive frequency of
 w = y + i z is forward whirl (the orbit turns with the string), a negative one backward whirl.
 
 Method: the mean of w is removed (a node resting on the wall, or any static offset, is not

@@ -1,4 +1,4 @@
-"""Bundled example cases (the published cases of CASES.md)."""
+"""Bundled example cases (the published cases of docs/validation.md)."""
 
 from __future__ import annotations
 

@@ -1,6 +1,6 @@
 name: C5 Well A, 15° tangent
 description: >
-  Well A of CASES.md C5 in a directional hole: vertical to 300 m, a 2°/30 m build to 15°
+  Well A of case C5 (docs/validation.md) in a directional hole: vertical to 300 m, a 2°/30 m build to 15°
   (300–525 m MD), a 15° tangent to the bit; otherwise the same string, fluid and operating point.
   Dissertation Table 3.3, 3.4, 3.4.2. Steel 7850, E 210 GPa, ν 0.29; mud 1298 kg/m³,
   C_f 0.0125; hole 0.31 m; drill pipe OD 0.127, ID 0.108 in 45 m elements, collar in 5 m elements;

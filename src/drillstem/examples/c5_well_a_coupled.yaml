@@ -1,6 +1,6 @@
 name: C5 Well A, coupled run
 description: >
-  The coupled time run of Well A (issue 12): wall contact at every node, an RGD bit driven
+  The coupled time run of Well A: wall contact at every node, an RGD bit driven
   from the hook at the steady rate of penetration of the WOB, a downhole sensor at 5 cm.
   Dissertation Table 3.3, 3.4, 3.4.2. Steel 7850, E 210 GPa, ν 0.29; mud 1298 kg/m³,
   C_f 0.0125; hole 0.31 m; drill pipe OD 0.127, ID 0.108 in 45 m elements, collar in 5 m elements;

@@ -1,6 +1,6 @@
 name: C5 Well B, 15° tangent
 description: >
-  Well B of CASES.md C5 in a directional hole (issue 11): vertical to 300 m, a 2°/30 m build to
+  Well B of case C5 (docs/validation.md) in a directional hole: vertical to 300 m, a 2°/30 m build to
   15° (300–525 m MD), a 15° tangent to the bit, its BHA lying on the low side.
   Dissertation Table 3.3, 3.4, 3.4.2. Steel 7850, E 210 GPa, ν 0.29; mud 1298 kg/m³,
   C_f 0.0125; hole 0.31 m; drill pipe OD 0.127, ID 0.108 in 45 m elements, collar in 5 m elements;

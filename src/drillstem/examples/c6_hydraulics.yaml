@@ -6,7 +6,7 @@ description: >
   Table 4.1 and the Appendix F input disagree (0.04 m³/s against 600 gal/min; nozzles 3 × 18
   against 18/18/10): this file follows Table 4.1. Dynamic Herschel–Bulkley fluid model, default
   effective-tension statics; set `bit_pressure_load: dissertation` to apply the dissertation's
-  dynamic pressures as end loads (MODEL.md §7).
+  dynamic pressures as end loads (docs/theory/model.md, Drilling fluid).
 
 analysis:
   theory: euler-bernoulli

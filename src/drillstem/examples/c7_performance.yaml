@@ -57,7 +57,7 @@ sweep:
 
 window:
   zone: {top: 2900, bottom: 3100}      # zone 1
-  log: c7_zone1.las                    # synthetic, built to the zone statistics (CASES.md C7)
+  log: c7_zone1.las                    # synthetic, built to the zone statistics (diss. Table 5.1)
   wob: {start: 2.0e4, stop: 2.0e5, step: 1.0e4}
   rpm: {start: 60, stop: 240, step: 5}
   margin: 0.1

@@ -30,7 +30,7 @@
  WAR_C.                12 : Warren c, synthetic ROP
 ~Other
 SYNTHETIC LOG, not field data: C7 zone 2 (3200-3360 m) of
-the 12.25-in section (CASES.md C7). The dissertation gives only the drilled statistics,
+the 12.25-in section (diss. Table 5.1). The dissertation gives only the drilled statistics,
 5 m/h with 8 t and 190 rpm; this file was generated to them by
 drillstem/examples/make_c7_logs.py (numpy seed 20072).
 WOB mean 8 t and RPM mean 190 rpm exactly; levels per stand:

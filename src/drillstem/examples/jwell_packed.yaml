@@ -1,6 +1,6 @@
 name: J-well directional, packed BHA
 description: >
-  Packed (holding) BHA variant of the J-well (issue 11): full-gauge stabilizers at 1.5, 10 and
+  Packed (holding) BHA variant of the J-well, for the contact statics: full-gauge stabilizers at 1.5, 10 and
   20 m above the bit.
   A J-type directional well: vertical to 600 m, a 3°/30 m build to 45° (600–1050 m MD), a 45°
   tangent to 3000 m MD at azimuth 135°. Survey in jwell_survey.csv (feet, with a units row).

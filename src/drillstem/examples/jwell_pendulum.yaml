@@ -1,6 +1,6 @@
 name: J-well directional, pendulum BHA
 description: >
-  Pendulum (dropping) BHA variant of the J-well (issue 11): one full-gauge stabilizer 18 m above
+  Pendulum (dropping) BHA variant of the J-well, for the contact statics: one full-gauge stabilizer 18 m above
   the bit, slick collars below it.
   A J-type directional well: vertical to 600 m, a 3°/30 m build to 45° (600–1050 m MD), a 45°
   tangent to 3000 m MD at azimuth 135°. Survey in jwell_survey.csv (feet, with a units row).

@@ -1,9 +1,10 @@
 """Generate the synthetic C7 logs (c7_zone1.las, c7_zone2.las) and formation tops (c7_tops.csv).
 
-The dissertation does not print the C7 logs (CASES.md C7), so these are synthetic, built to its
-statistics: zone 1 (2900–3100 m) drilled at 8 m/h with 7 t and 160 rpm, zone 2 (3200–3360 m) at
-5 m/h with 8 t and 190 rpm. Run once (``python -m drillstem.examples.make_c7_logs``); the seeds
-are fixed, so the files come out the same every time.
+The dissertation does not print the C7 logs (docs/validation.md, C7), so these are synthetic,
+built to its statistics: zone 1 (2900–3100 m) drilled at 8 m/h with 7 t and 160 rpm, zone 2
+(3200–3360 m) at 5 m/h with 8 t and 190 rpm. Run once
+(``python -m drillstem.examples.make_c7_logs``); the seeds are fixed, so the files come out the
+same every time.
 
 Construction (all constants below, also written into each file's ~Other section):
 - depth step 0.5 m; WOB and surface rpm held per "stand" at random levels (WOB ±25 %, rpm ±30
@@ -236,7 +237,8 @@ def other_section(zone: Zone, check: dict[str, float]) -> str:
     """The ~Other text: what the file is and the constants it was built with."""
     lines = [
         f"SYNTHETIC LOG, not field data: C7 {zone.name} ({zone.top_m:g}-{zone.bottom_m:g} m) of",
-        "the 12.25-in section (CASES.md C7). The dissertation gives only the drilled statistics,",
+        "the 12.25-in section (diss. Table 5.1). The dissertation gives only the drilled "
+        "statistics,",
         f"{zone.rop_m_per_h:g} m/h with {zone.wob_t:g} t and {zone.rpm:g} rpm; this file was "
         "generated to them by",
         f"drillstem/examples/make_c7_logs.py (numpy seed {zone.seed}).",

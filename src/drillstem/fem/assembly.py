@@ -1,9 +1,9 @@
 """Sparse assembly of the axial, torsional and lateral blocks, vectorised over elements.
 
-Blocks (MODEL.md §5.5): axial uses the nodal ``u`` DOFs, torsion the nodal ``θ`` DOFs, a lateral
-plane the pairs ``(w, φ)`` per node (index ``2 i + {0, 1}``), both lateral planes together the
-quadruples ``(v, φv, w, φw)`` per node (index ``4 i + {0, 1, 2, 3}``). The full 6-DOF ordering of
-MODEL.md §1 is ``(u, v, φv, w, φw, θ)`` per node.
+Blocks (docs/theory/model.md, Modes): axial uses the nodal ``u`` DOFs, torsion the nodal ``θ``
+DOFs, a lateral plane the pairs ``(w, φ)`` per node (index ``2 i + {0, 1}``), both lateral planes
+together the quadruples ``(v, φv, w, φw)`` per node (index ``4 i + {0, 1, 2, 3}``). The full 6-DOF
+ordering of docs/theory/model.md, The string and its mesh is ``(u, v, φv, w, φw, θ)`` per node.
 """
 
 from __future__ import annotations

@@ -1,4 +1,5 @@
-"""Unilateral node-to-wall contact of the lateral DOFs (WELLBORE.md §4), vectorised over nodes.
+"""Unilateral node-to-wall contact of the lateral DOFs, vectorised over nodes
+(docs/theory/wellbore.md, The BHA on the wall).
 
 A contact node ``i`` has a radial clearance ``c_i`` = R_hole − r_out (m) and a stiffness ``k_i``
 (N/m). With the lateral displacement ``u_i = (v_i, w_i)`` from the hole axis, r = |u_i| and the

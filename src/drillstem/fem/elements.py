@@ -1,4 +1,4 @@
-"""Element matrices, vectorised over elements (MODEL.md §2).
+"""Element matrices, vectorised over elements (docs/theory/model.md, Element matrices).
 
 Bending matrices are for one plane with element DOFs ``(w1, φ1, w2, φ2)`` and come from
 Gauss–Legendre quadrature of the interdependent-interpolation (IIE) shape functions; ``Φ = 0``
@@ -34,7 +34,8 @@ class ShapeFunctions:
 
 
 def shape_functions(length: np.ndarray, phi: np.ndarray, xi: np.ndarray = XI) -> ShapeFunctions:
-    """IIE shape functions (MODEL.md §2) at points ``xi`` of each element; derivatives in 1/m."""
+    """IIE shape functions (docs/theory/model.md, Element matrices) at points ``xi`` of each
+    element; derivatives in 1/m."""
     l = length[:, None]
     p = phi[:, None]
     x = xi[None, :]

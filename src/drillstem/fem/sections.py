@@ -11,7 +11,8 @@ from ..case.units import GRAVITY  # noqa: F401  (re-exported)
 
 
 def cowper_shear_coefficient(poisson_ratio: float, inner_outer_ratio: float) -> float:
-    """Cowper's shear coefficient of a hollow circular section (MODEL.md §1)."""
+    """Cowper's shear coefficient of a hollow circular section (Cowper 1966; docs/theory/model.md,
+    Element matrices)."""
     nu, m2 = poisson_ratio, inner_outer_ratio**2
     a = (1 + m2) ** 2
     return 6 * (1 + nu) * a / ((7 + 6 * nu) * a + (20 + 12 * nu) * m2)

@@ -1,4 +1,4 @@
-"""Field analysis of a drilling / vibration log (MODEL.md §12, diss. 3.2).
+"""Field analysis of a drilling / vibration log (diss. 3.2; docs/analyses/field.md).
 
 Stick-slip severity from the downhole rpm, severity classes (diss. Table 3.1), per-formation
 statistics and box plots (diss. Fig. 3.1, 3.2), Welch's t-test between two depth intervals, and

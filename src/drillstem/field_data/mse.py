@@ -1,4 +1,5 @@
-"""Mechanical specific energy (Teale 1965; PERFORMANCE.md Eq. 119), along a log too."""
+"""Mechanical specific energy (Teale 1965; diss. Eq. 119; docs/theory/performance.md, Mechanical
+specific energy), along a log too."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Drilling performance (PERFORMANCE.md; diss. ch. 5, Eq. 118–120).
+"""Drilling performance (docs/theory/performance.md; diss. ch. 5, Eq. 118–120).
 
 Rock strength from the sonic log, mechanical specific energy (Teale 1965), rate of penetration
 (Warren 1987 with Hareland & Nygaard's wear and hydraulics functions; Bourgoyne & Young 1974) and

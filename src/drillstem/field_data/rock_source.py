@@ -3,11 +3,12 @@
 ``window.ucs`` (or ``--rock-strength``) chooses the source, and the result says which was used:
 
 - ``{correlation: horsrud, …}`` or ``{source: sonic, correlation: …}``: UCS from the sonic log
-  (PERFORMANCE.md Eq. 118; ``rock_strength.ucs_from_sonic``);
+  (diss. Eq. 118; docs/theory/performance.md, Rock strength from sonic logs;
+  ``rock_strength.ucs_from_sonic``);
 - ``{source: curve}``: a UCS curve of the log (quantity ``ucs``, any pressure unit);
 - ``{value: 50 MPa}`` (``{source: constant, value: …}``): one strength for the whole zone;
 - ``{source: inverted}``: inverted from the drilling data with Warren's model (the "inverted
-  ROP" of PERFORMANCE.md, Hareland–Nygaard), which needs Warren's a, b, c given, since
+  ROP" of Hareland–Nygaard; docs/theory/performance.md), which needs Warren's a, b, c given, since
   calibrating them needs an independent strength. Rows where the inversion is undefined (ROP
   at or above the c-term limit, or not drilling) are left out and counted.
 

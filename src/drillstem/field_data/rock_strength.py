@@ -1,4 +1,5 @@
-"""Rock strength: UCS from the sonic log (PERFORMANCE.md Eq. 118) and by lithology."""
+"""Rock strength: UCS from the sonic log (diss. Eq. 118; docs/theory/performance.md, Rock
+strength from sonic logs) and by lithology."""
 
 from __future__ import annotations
 

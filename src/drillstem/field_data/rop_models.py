@@ -1,5 +1,6 @@
 """Rate-of-penetration models: Warren 1987 with Hareland & Nygaard's wear and hydraulics
-functions (PERFORMANCE.md Eq. 120), and Bourgoyne & Young 1974 (ADE form)."""
+functions (diss. Eq. 120; docs/theory/performance.md, Rate of penetration), and Bourgoyne & Young
+1974 (ADE form)."""
 
 from __future__ import annotations
 

@@ -1,5 +1,5 @@
-"""Per-row vibration measures of a log and their severity classes (MODEL.md §12, diss. Table 3.1):
-stick-slip severity, downhole delta rpm, classes with user thresholds."""
+"""Per-row vibration measures of a log and their severity classes (diss. Table 3.1;
+docs/analyses/field.md): stick-slip severity, downhole delta rpm, classes with user thresholds."""
 
 from __future__ import annotations
 
@@ -44,7 +44,7 @@ def _need(frame: pd.DataFrame, quantities: Iterable[str], what: str) -> None:
 
 def stick_slip_severity(log: DrillingLog | pd.DataFrame) -> pd.Series:
     """Stick-slip severity per row, (max − min downhole rpm) / surface rpm (a ratio; × 100 for
-    %), MODEL.md §12, diss. Eq. 51.
+    %; diss. Eq. 51, docs/analyses/field.md).
 
     NaN where an input is missing, the surface rpm is not positive, or max < min downhole.
     """

@@ -1,4 +1,4 @@
-"""Bit nozzle hydraulics (HYDRAULICS.md, diss. Eq. 99), SI.
+"""Bit nozzle hydraulics (diss. Eq. 99; docs/theory/hydraulics.md), SI.
 
 ``ΔP_bit = ρ Q² / (2 C_d² A_t²)``; nozzle velocity ``v_n = Q / A_t``; hydraulic power ``ΔP_bit Q``;
 jet impact force ``ρ Q v_n``.

@@ -1,4 +1,5 @@
-"""Per-element fluid coefficients of the fluid–structure models (MODEL.md §7).
+"""Per-element fluid coefficients of the fluid–structure models (docs/theory/model.md, Drilling
+fluid).
 
 Everything here is per element of a mesh, SI: added mass (kg/m), flow softening (N, on the K_G
 pattern), Coriolis coefficient (kg/s), normal viscous damping (N·s/m²), the axial loads that
@@ -39,8 +40,8 @@ class FluidLoads:
     def pressure_end_load(self, mesh: Mesh) -> tuple[np.ndarray, np.ndarray]:
         """[(P_i − ρgx) A_i − (P_o − ρgx) A_o] at the upper and lower end of each element, N.
 
-        The dissertation's bit-pressure load (MODEL.md §7), with each element's own A_i, A_o;
-        zeros unless ``dissertation_load``.
+        The dissertation's bit-pressure load (docs/theory/model.md, Drilling fluid), with each
+        element's own A_i, A_o; zeros unless ``dissertation_load``.
         """
         if not self.dissertation_load:
             zero = np.zeros(mesh.n_elements)

@@ -1,4 +1,5 @@
-"""Frictional pressure losses in the string bore and in the annulus (HYDRAULICS.md, diss. 4.2.2).
+"""Frictional pressure losses in the string bore and in the annulus (diss. 4.2.2;
+docs/theory/hydraulics.md, Frictional pressure losses).
 
 Two laws: ``power-law`` (API RP 13D, Metzner–Reed Reynolds number, Dodge–Metzner turbulence, the
 pre-2006 laminar/transitional/turbulent limits) and ``herschel-bulkley`` (Merlo et al. 1995, as in

@@ -1,4 +1,5 @@
-"""Hydraulics of a case (HYDRAULICS.md): section losses, bit, pump pressure, profiles, ECD."""
+"""Hydraulics of a case (docs/theory/hydraulics.md): section losses, bit, pump pressure,
+profiles, ECD."""
 
 from __future__ import annotations
 

@@ -1,4 +1,5 @@
-"""Drilling-fluid rheology from Fann 35 viscometer readings (HYDRAULICS.md, diss. Eq. 94–96, 107).
+"""Drilling-fluid rheology from Fann 35 viscometer readings (diss. Eq. 94–96, 107;
+docs/theory/hydraulics.md, Rheology from viscometer readings).
 
 A reading is a dial deflection θ (degrees) at a rotor speed N (rpm). With the R1-B1-F1 geometry the
 wall shear stress is ``FANN_STRESS_PA · θ`` (Pa) and the shear rate ``FANN_SHEAR_RATE · N`` (1/s).

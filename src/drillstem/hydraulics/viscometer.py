@@ -2,7 +2,7 @@
 
 A reading is a dial deflection θ (degrees) at a rotor speed N (rpm). With the R1-B1-F1 geometry
 the wall shear stress is ``FANN_STRESS_PA · θ`` (Pa) and the shear rate ``FANN_SHEAR_RATE · N``
-(1/s) (HYDRAULICS.md).
+(1/s) (docs/theory/hydraulics.md).
 """
 
 from __future__ import annotations

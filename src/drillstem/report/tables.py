@@ -143,7 +143,7 @@ def statics_table(result, units: OutputUnits | None = None) -> Table:
         ("buckling WOB", result.buckling_wob_text(lambda v: u.format(v, "force"))),
     ]
     contact = getattr(result, "contact", None)
-    if contact is not None:  # the string lying on the wall (issue 11)
+    if contact is not None:  # the string lying on the wall
         tangency = contact.tangency_md_m
         rows += [
             ("support", "contact with the wall"),

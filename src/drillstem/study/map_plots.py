@@ -1,7 +1,7 @@
 """The vibration map of a time-run study: a grid of two case fields (WOB × rpm), each cell
-coloured by the stick-slip class at the bit (MODEL.md §12: low < 0.5 ≤ moderate < 1 ≤ severe),
-with SS written in it, where the run's torsional verdict is stick-slip (repeated stalls); any
-other cell by that verdict (steady, torsional ringing with its damping ratio, not settled);
+coloured by the stick-slip class at the bit (docs/analyses/field.md: low < 0.5 ≤ moderate < 1 ≤
+severe), with SS written in it, where the run's torsional verdict is stick-slip (repeated stalls);
+any other cell by that verdict (steady, torsional ringing with its damping ratio, not settled);
 hatched by the string axis's lateral shock class (peak < 15 g normal, < 35 g moderate, else
 severe) and lettered F / B / M by the whirl direction when the rows have one."""
 

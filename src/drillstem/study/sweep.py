@@ -1,4 +1,5 @@
-"""Critical speeds along the well (MODEL.md §6): a sweep of bit depth, serial or on Dask."""
+"""Critical speeds along the well (docs/theory/model.md, Critical speeds): a sweep of bit depth,
+serial or on Dask."""
 
 from __future__ import annotations
 
@@ -93,7 +94,7 @@ def _string_point(data, depth, wob, rpm, mode_types, count) -> dict:
         "modes": [],
         "unsafe": [],
         "buckled": False,
-        "support": None,  # contact: the BHA lies on the wall (issue 11); pinned: today's pins
+        "support": None,  # contact: the BHA lies on the wall; pinned: stabilizers pinned, no wall
     }
     try:
         case = load_case(case_at_depth(data, depth, wob, rpm))

@@ -150,7 +150,7 @@ def parameter_study(
         record = {"values": values, "modes": [], "error": None}
         try:
             result = modal(point, rpm=rpm, all_lateral=all_lateral)
-            record["support"] = result.statics.support  # contact or pinned (issue 11)
+            record["support"] = result.statics.support  # contact or pinned
             record["modes"] = [
                 {
                     "type": m.type,

@@ -76,7 +76,8 @@ def _uniform_beam(theory: str, rotary_inertia: bool, rpm: float = 0.0) -> dict:
 
 
 def c1_checks() -> list[Check]:
-    """C1 (CASES.md): axial and torsional within 0.5 %, lateral string modes within 1 %."""
+    """C1 (docs/validation.md, C1): axial and torsional within 0.5 %, lateral string modes within
+    1 %."""
     case = load_case(example_path("C1"))
     result = modal(case, all_lateral=True)
     sections = case_sections(case)
@@ -172,7 +173,7 @@ PAYNE = [1.700, 4.200, 5.200]
 
 
 def c2_checks() -> list[Check]:
-    """C2 Payne BHA: our three readings (CASES.md, 0.1 %) and Payne's numbers (3 %)."""
+    """C2 Payne BHA: our three readings (0.1 %) and Payne's numbers (3 %); docs/validation.md."""
     data = read_mapping(example_path("C2"))
     out = []
     for label, (gravity, wob, expected) in C2_READINGS.items():

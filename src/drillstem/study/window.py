@@ -1,4 +1,4 @@
-"""The WOB × RPM operating window (PERFORMANCE.md; diss. 5.2–5.3, Fig. 5.7–5.8).
+"""The WOB × RPM operating window (diss. 5.2–5.3, Fig. 5.7–5.8; docs/theory/performance.md).
 
 For a depth interval: a grid of WOB × RPM with the ROP predicted by a calibrated (or given) model,
 the bands within a margin of every critical rpm that counts (bit at the top and at the bottom of

@@ -5,17 +5,18 @@ A string in a hole is held by the wall: collars drill routinely above their free
 window's limit is therefore, with the bit at the top and at the bottom of the zone, the lowest of
 
 - the helical onset in the hole of each section that carries compression (torque and drag's
-  limits, WELLBORE.md §3, ``well.buckling``): 5.55 (EI w²)^⅓ in a vertical hole (Wu,
-  Juvkam-Wold and Lu 1993), 2√2 √(EI w sin α / r) in a straight inclined one (Chen and Cheatham
-  1990), √2 × He–Kyllingstad (1995) in a curved one. Lock-up (the helically buckled string's
-  wall friction stopping the push) lies beyond the helical onset and only in sliding, so the
-  helical onset is the first of the two the WOB reaches;
+  limits: docs/theory/wellbore.md, Buckling in the hole; ``well.buckling``): 5.55 (EI w²)^⅓ in a
+  vertical hole (Wu, Juvkam-Wold and Lu 1993), 2√2 √(EI w sin α / r) in a straight inclined one
+  (Chen and Cheatham 1990), √2 × He–Kyllingstad (1995) in a curved one. Lock-up (the helically
+  buckled string's wall friction stopping the push) lies beyond the helical onset and only in
+  sliding, so the helical onset is the first of the two the WOB reaches;
 - the wall-contact buckling WOB of the contact statics (the BHA lying on the wall with its
   stabilizers, eigen-buckling of the tangent stiffness at the contact state), where the contact
   statics runs (an inclined hole, an under-gauge or an elastic stabilizer).
 
-The free-string linear buckling WOB (MODEL.md §4, pinned stabilizers, no wall) is the limit only
-where no hole size is known (nothing holds the string); it is always reported beside.
+The free-string linear buckling WOB (pinned stabilizers, no wall; docs/theory/model.md, Static
+state) is the limit only where no hole size is known (nothing holds the string); it is always
+reported beside.
 """
 
 from __future__ import annotations

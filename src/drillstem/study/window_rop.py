@@ -1,5 +1,6 @@
 """The ROP models of the operating window: Warren / Hareland–Nygaard and Bourgoyne–Young,
-each calibrated on a log interval or with given constants (PERFORMANCE.md)."""
+each calibrated on a log interval or with given constants (docs/theory/performance.md, Rate
+of penetration)."""
 
 from __future__ import annotations
 

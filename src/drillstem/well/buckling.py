@@ -1,4 +1,5 @@
-"""Buckling limits of a string in an inclined or curved hole (WELLBORE.md §3), N.
+"""Buckling limits of a string in an inclined or curved hole, N (docs/theory/wellbore.md,
+Buckling in the hole).
 
 - straight inclined: sinusoidal Dawson–Paslay 2√(EI w sin α / r), helical Chen–Cheatham
   2√2 √(EI w sin α / r);

@@ -1,4 +1,5 @@
-"""The soft-string tension integration of tripping (WELLBORE.md §2), N.
+"""The soft-string tension integration of tripping, N (docs/theory/wellbore.md, Soft-string
+torque and drag).
 
 Going up the string (u = −s) dT/du = w cos α ± μ N, N = |T κ n̂ + w ĝ⊥| plus Mitchell's
 r T²/(4 EI) where the pipe is helically buckled (``buckling.buckled_at``). The Mitchell term

@@ -1,4 +1,5 @@
-"""Soft-string torque and drag (Johancsik, Friesen and Dawson 1984, vector form; WELLBORE.md §2).
+"""Soft-string torque and drag (Johancsik, Friesen and Dawson 1984, vector form;
+docs/theory/wellbore.md, Soft-string torque and drag).
 
 Along MD s (down): dT/ds = −w ĝ·t̂ ∓ μ N with N = |T κ n̂ + w ĝ⊥| (+ Mitchell's r F²/(4 EI)
 where the pipe is helically buckled), upper sign pulling out; rotating, the axial friction
@@ -190,7 +191,8 @@ def bit_torque(case: Case) -> tuple[float, str | None]:
     if tob is not None and tob.model == "velocity-weakening" and case.operation.wob > 0:
         radius = tob.bit_radius or (case.bit.diameter or 0.0) / 2
         if radius > 0:
-            # the law's steady torque at the operating rpm (MODEL.md §10), R_eff = 2R/3
+            # the law's steady torque at the operating rpm (docs/theory/model.md, Time
+            # integration), R_eff = 2R/3
             rpm = case.operation.rpm
             mu = tob.dynamic_friction + (tob.static_friction - tob.dynamic_friction) * math.exp(
                 -rpm / tob.decay_rpm

@@ -1,4 +1,5 @@
-"""The well path by minimum curvature (WELLBORE.md §1): positions, tangents, curvature.
+"""The well path by minimum curvature (docs/theory/wellbore.md, The well path): positions,
+tangents, curvature.
 
 Frame: (TVD, north, east), all in m; ĝ = (1, 0, 0) points down. Between two stations the path
 is the circular arc of the method, so any point on it is exact, not interpolated linearly.
