@@ -62,7 +62,20 @@ def _place(block: sp.spmatrix, index: np.ndarray, size: int) -> sp.csr_matrix:
 
 
 def assemble(case: Case | dict | str, rpm: float | None = None) -> AssembledSystem:
-    """Assemble the full string (all DOFs) with its boundary conditions removed."""
+    """Assemble the full string (all DOFs) with its boundary conditions removed.
+
+    Examples:
+        The simplified drill stem (C1): 160 + 100 elements, so 261 nodes × 6 DOFs = 1566, less
+        6 at the fixed top, 5 at the bit (all but the twist) and 2 at the stabilizer (v, w):
+
+        >>> from drillstem import assemble, load_case
+        >>> from drillstem.examples import example_path
+        >>> system = assemble(load_case(example_path("C1")))
+        >>> system.mass.shape, system.stiffness.shape
+        ((1553, 1553), (1553, 1553))
+        >>> int((system.dof_name == "theta").sum()), int((system.dof_name == "v").sum())
+        (260, 258)
+    """
     case = load_case(case)
     rpm = case.operation.rpm if rpm is None else rpm
     system = full_system(case)

@@ -115,6 +115,19 @@ def campbell(
     full solve at the top speed (:mod:`.reduced`); ``full_solve=True`` solves the full sparse
     problem at every speed instead (the reference the tests compare with).
     ``progress(fraction)``, if given, is called after each rotary speed's lateral modes.
+
+    Examples:
+        Payne's BHA (C2) from 0 to 120 rpm: each crossing of an order line n is a critical
+        speed, where the rotary speed equals 60 f / n (f in Hz):
+
+        >>> from drillstem import campbell, load_case
+        >>> from drillstem.examples import example_path
+        >>> diagram = campbell(load_case(example_path("C2")), [0, 60, 120])
+        >>> sorted({branch.type for branch in diagram.branches}), diagram.orders
+        (['axial', 'lateral', 'torsional'], [1.0])
+        >>> first = diagram.crossings[0]
+        >>> round(first["rpm"], 1) == round(60 * first["frequency_hz"] / first["order"], 1)
+        True
     """
     case = load_case(case)
     rpm = np.asarray(rpm, dtype=float)

@@ -311,6 +311,25 @@ def modal(
     Axial and torsional modes come from the full string; lateral critical speeds from the BHA
     sub-model (``scope: bha``); ``all_lateral`` adds the full string's lateral modes
     (``scope: string``). A buckled string lists its axial and torsional modes only.
+
+    Examples:
+        The first axial mode of the simplified drill stem (C1: pipe over collar, both ends
+        fixed) against the exact two-section rod, A₁ cos kL₁ sin kL₂ + A₂ sin kL₁ cos kL₂ = 0
+        with f = k c / 2π and c = √(E/ρ) (the FE value is within 0.002 % of it):
+
+        >>> import math
+        >>> from scipy.optimize import brentq
+        >>> from drillstem import load_case, modal
+        >>> from drillstem.examples import example_path
+        >>> result = modal(load_case(example_path("C1")))
+        >>> a1 = math.pi / 4 * (0.127**2 - 0.095**2)  # drill pipe, 1600 m
+        >>> a2 = math.pi / 4 * (0.2286**2 - 0.0762**2)  # collar, 200 m
+        >>> det = lambda k: (a1 * math.cos(k * 1600) * math.sin(k * 200)
+        ...                  + a2 * math.sin(k * 1600) * math.cos(k * 200))
+        >>> k = brentq(det, 1e-6, math.pi / 1600)
+        >>> exact_hz = k * math.sqrt(2.0e11 / 7850) / (2 * math.pi)
+        >>> round(float(result.frequencies("axial")[0]), 3), round(exact_hz, 3)
+        (1.546, 1.546)
     """
     case = _with_theory(load_case(case), theory)
     count = modes_per_type or case.analysis.modes_per_type

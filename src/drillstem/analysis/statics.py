@@ -298,7 +298,23 @@ def _bore_pressure_at_top(system: StringSystem, warnings: list[str]) -> float:
 
 
 def statics(case: Case | dict | str) -> StaticsResult:
-    """Static state of a case (path, mapping or ``Case``) at its operating WOB."""
+    """Static state of a case (path, mapping or ``Case``) at its operating WOB.
+
+    Examples:
+        Payne's BHA (C2) hangs in air with 100 kN on the bit, so the force at its top is its
+        weight less the WOB, g ρ Σ A L − WOB (N; negative: the top is in compression):
+
+        >>> import math
+        >>> from drillstem import load_case, statics
+        >>> from drillstem.examples import example_path
+        >>> result = statics(load_case(example_path("C2")))
+        >>> area = lambda od, id_: math.pi / 4 * (od**2 - id_**2)
+        >>> weight = 9.80665 * 7833 * (area(0.171, 0.071) * 34.3 + area(0.203, 0.071) * 16.9)
+        >>> round(result.hook_load_n), round(weight - 100e3)
+        (-13045, -13045)
+        >>> result.axial_force_bit_n, result.buckled
+        (-100000.0, False)
+    """
     case = load_case(case)
     return static_state(full_system(case))
 

@@ -65,7 +65,20 @@ def cut_long_values(message: str, limit: int = 80) -> str:
 
 
 class CaseError(ValueError):
-    """A case (or a command-line value) that cannot be used; ``messages`` lists every problem."""
+    """A case (or a command-line value) that cannot be used; ``messages`` lists every problem.
+
+    Examples:
+        >>> from drillstem import CaseError, load_case
+        >>> from drillstem.case import read_mapping
+        >>> from drillstem.examples import example_path
+        >>> data = read_mapping(example_path("C1"))
+        >>> data["string"][0]["od"] = -1
+        >>> try:
+        ...     load_case(data)
+        ... except CaseError as error:
+        ...     print(error.messages)
+        ['string[0].od: -1 — expected greater than 0']
+    """
 
     def __init__(self, messages: list[str] | str, source: str | None = None):
         self.messages = [messages] if isinstance(messages, str) else list(messages)

@@ -192,6 +192,21 @@ def load_case(
     line (None) the files a case names are paths relative to the case file's folder.
 
     Raises ``CaseError`` listing every problem with its field path, value and what was expected.
+
+    Examples:
+        A bundled case, validated; every number is SI whatever unit the file uses (9 in is
+        0.2286 m exactly):
+
+        >>> from drillstem import load_case
+        >>> from drillstem.case import read_mapping
+        >>> from drillstem.examples import example_path
+        >>> case = load_case(example_path("C1"))
+        >>> [(c.kind, c.length) for c in case.string]
+        [('drill_pipe', 1600.0), ('drill_collar', 200.0)]
+        >>> data = read_mapping(example_path("C1"))
+        >>> data["string"][1]["od"] = "9 in"
+        >>> round(load_case(data).string[1].od, 6)
+        0.2286
     """
     if isinstance(source, Case):
         return source

@@ -3,11 +3,11 @@
 Everything inside drillstem is SI; this module converts results for people and files:
 
 >>> units = output_units("field")
->>> units.to(1e5, "force")              # N -> klbf
-22.48089430997105
+>>> round(units.to(1e5, "force"), 6)    # N -> klbf (1 lbf = 4.4482216152605 N exactly)
+22.480894
 >>> units.key("hook_load_n")            # an SI-suffixed key renamed to the unit it is in
 'hook_load_klbf'
->>> units.convert_record({"depth_m": 304.8})
+>>> {k: round(v, 9) for k, v in units.convert_record({"depth_m": 304.8}).items()}
 {'depth_ft': 1000.0}
 
 ``units.header("hook load", "force")`` gives a column header (``"hook load (klbf)"``),

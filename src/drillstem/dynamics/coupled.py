@@ -87,6 +87,21 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     node c (½kδ², or 0.4kδ^2.5 for Hertz) and f₀_c its static force there: the run subtracts f₀ as
     a constant load, whose potential is f₀·u. E is zero at rest in the static state and constant
     without damping, friction, rotation-dependent loads or excitation.
+
+    Examples:
+        The first 50 ms of Well A's coupled run (C5-A-coupled; the file says 20 s), at the
+        step the wall contact allows:
+
+        >>> from drillstem import coupled_run
+        >>> from drillstem.case import read_mapping
+        >>> from drillstem.examples import example_path
+        >>> data = read_mapping(example_path("C5-A-coupled"))
+        >>> data["simulation"].update(duration=0.05, spin_up=0.02, summary_start=0.025)
+        >>> result = coupled_run(data)
+        >>> result.model, [probe.depth_m for probe in result.probes][:3]
+        ('coupled', [540.0, 1200.0, 1250.0])
+        >>> sorted(result.to_dict()["verdict"])
+        ['lateral', 'torsional']
     """
     case = load_case(case)
     sim = case.simulation

@@ -97,7 +97,21 @@ def simulate(
     stop, and a second Ctrl-C raises ``KeyboardInterrupt`` (as does one before the run's first
     output interval). Otherwise Ctrl-C raises ``KeyboardInterrupt`` as usual. A run above
     ``run_budget.MAX_STEPS`` steps or ``MAX_MEMORY_BYTES`` of series is refused before it
-    starts (with the estimate) unless ``allow_long``."""
+    starts (with the estimate) unless ``allow_long``.
+
+    Examples:
+        Half a second of the C4 run (the file says 20 s) at its 1 ms step, written every 10 ms:
+        500 steps and 51 samples at each probe (the file's two, and the bit at 1280 m):
+
+        >>> from drillstem import simulate
+        >>> from drillstem.case import read_mapping
+        >>> from drillstem.examples import example_path
+        >>> data = read_mapping(example_path("C4"))
+        >>> data["simulation"].update(duration=0.5, spin_up=0.2, summary_start=0.25)
+        >>> result = simulate(data)
+        >>> result.steps, result.t.shape, [probe.depth_m for probe in result.probes]
+        (500, (51,), [540.0, 1180.0, 1280.0])
+    """
     case = load_case(case)
     sim = case.simulation
     if sim is None:

@@ -67,7 +67,22 @@ def bit_hydraulics(
     discharge_coefficient: float = 0.95,
 ) -> BitHydraulics:
     """Bit hydraulics at ``flow_rate`` (m³/s), ``density`` (kg/m³) through ``total_flow_area``
-    (m²); Eq. 99 with discharge coefficient C_d (0 < C_d ≤ 1). Zero flow: all flow quantities 0."""
+    (m²); Eq. 99 with discharge coefficient C_d (0 < C_d ≤ 1). Zero flow: all flow quantities 0.
+
+    Examples:
+        Three 18/32-in nozzles at 0.04 m³/s of 1298 kg/m³ mud (the C6 bit): ΔP = ρ Q² / (2 C_d²
+        A_t²), here in bar:
+
+        >>> import math
+        >>> from drillstem.hydraulics import bit_hydraulics
+        >>> area = 3 * math.pi / 4 * (18 / 32 * 0.0254) ** 2
+        >>> bit = bit_hydraulics(0.04, 1298, area, 0.95)
+        >>> exact_pa = 1298 * 0.04**2 / (2 * 0.95**2 * area**2)
+        >>> round(bit.pressure_drop_pa / 1e5, 2), round(exact_pa / 1e5, 2)
+        (49.74, 49.74)
+        >>> round(bit.nozzle_velocity_m_s, 2), round(0.04 / area, 2)
+        (83.16, 83.16)
+    """
     _check(flow_rate, "fluid.flow_rate", "m³/s", allow_zero=True)
     _check(density, "fluid.density", "kg/m³")
     _check(total_flow_area, "fluid.total_flow_area", "m²")

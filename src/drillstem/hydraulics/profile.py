@@ -234,7 +234,19 @@ def bit_flow_area(case: Case, purpose: str) -> float:
 
 
 def hydraulics(case: Case) -> HydraulicsResult:
-    """Pressure losses, bit hydraulics, pump pressure and profiles of a case at its flow rate."""
+    """Pressure losses, bit hydraulics, pump pressure and profiles of a case at its flow rate.
+
+    Examples:
+        The hydraulics case (C6): the bit pressure drop is the published 49.74 bar
+        (docs/validation.md, C6):
+
+        >>> from drillstem import load_case
+        >>> from drillstem.examples import example_path
+        >>> from drillstem.hydraulics import hydraulics
+        >>> result = hydraulics(load_case(example_path("C6")))
+        >>> round(result.bit.pressure_drop_pa / 1e5, 2)
+        49.74
+    """
     fluid = case.fluid
     if fluid.flow_rate is None:
         raise CaseError("fluid.flow_rate: hydraulics need a flow rate (m³/s or e.g. '600 gal/min')")

@@ -268,7 +268,21 @@ def rheology_from_readings(
 ) -> Rheology:
     """Every parameter the readings determine; ``model`` (herschel-bulkley, power-law, bingham)
     is the one meant for the losses and must be determined, the others are filled where possible
-    (a note says why one is missing). ``method`` selects the Herschel–Bulkley yield stress."""
+    (a note says why one is missing). ``method`` selects the Herschel–Bulkley yield stress.
+
+    Examples:
+        The Fann 35 readings of the C6 mud: the Bingham plastic viscosity is θ600 − θ300 =
+        34 cP and the API pipe flow index 3.32 log₁₀(θ600/θ300):
+
+        >>> import math
+        >>> from drillstem.hydraulics import rheology_from_readings
+        >>> readings = {3: 8, 6: 10, 100: 32, 200: 46, 300: 58, 600: 92}
+        >>> mud = rheology_from_readings(readings)
+        >>> mud.model, round(mud.plastic_viscosity_pa_s * 1e3, 6)
+        ('herschel-bulkley', 34.0)
+        >>> round(mud.pipe.n, 4), round(3.32 * math.log10(92 / 58), 4)
+        (0.6652, 0.6652)
+    """
     if model not in MODELS or model == "newtonian":
         raise CaseError(
             f"{_PARAMETERS}.model: {model!r} from viscometer readings — expected herschel-bulkley, "

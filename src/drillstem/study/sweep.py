@@ -273,6 +273,19 @@ def critical_speeds(
     ``scheduler`` the first point is run here and timed, and the rest goes to the cluster only
     where that is estimated to win (:mod:`.plan`); otherwise it runs serially, and ``notes``
     says which (``serial_fallback=False``: always the cluster).
+
+    Examples:
+        Well A (C5-A) with the bit at 800 m and at 1295 m; a mode of frequency f (Hz) is
+        critical at 60 f / n rpm for an excitation of order n (once per revolution here):
+
+        >>> from drillstem import critical_speeds, load_case
+        >>> from drillstem.examples import example_path
+        >>> frame = critical_speeds(load_case(example_path("C5-A")), depths=[800, 1295]).to_frame()
+        >>> sorted(set(frame.depth_m)), sorted(set(frame.type))
+        ([800.0, 1295.0], ['axial', 'lateral', 'torsional'])
+        >>> row = frame.iloc[0]
+        >>> bool(round(row.critical_rpm, 6) == round(60 * row.frequency_hz, 6))
+        True
     """
     case = load_case(case)
     depth_values = sweep_depths(case, depths)

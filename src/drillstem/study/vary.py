@@ -127,7 +127,17 @@ def parameter_study(
 ):
     """Modes at every point of the grid of ``varies`` (``FIELD=START:STOP:STEP`` each): a
     ``StudyResult``; with ``run="simulate"`` a time run per point instead (``workers``,
-    ``scheduler`` …: see ``vary_simulate.simulation_study``), a ``SimulationStudy``."""
+    ``scheduler`` …: see ``vary_simulate.simulation_study``), a ``SimulationStudy``.
+
+    Examples:
+        Payne's BHA (C2) at three WOBs, 0, 50 and 100 kN (one modal solve each):
+
+        >>> from drillstem import load_case, parameter_study
+        >>> from drillstem.examples import example_path
+        >>> study = parameter_study(load_case(example_path("C2")), ["operation.wob=0:100000:50000"])
+        >>> study.fields, [point["values"]["operation.wob"] for point in study.points]
+        (['operation.wob'], [0.0, 50000.0, 100000.0])
+    """
     if run == "simulate":
         from .vary_simulate import simulation_study
 

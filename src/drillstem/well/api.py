@@ -11,15 +11,58 @@ from .trajectory import Trajectory
 
 
 def survey(case: Case | dict | str) -> Trajectory:
-    """The well path of a case (vertical to the bit without a survey): to_dict(), plot()."""
+    """The well path of a case (vertical to the bit without a survey): to_dict(), plot().
+
+    Examples:
+        The J-well: vertical to 600 m, a 3°/30 m build to 45° at 1050 m, then a 45° tangent;
+        at 3000 m MD the TVD is 600 + R sin 45° + 1950 cos 45° with R = 30 m / 3° (in rad):
+
+        >>> import math
+        >>> from drillstem import load_case, survey
+        >>> from drillstem.examples import example_path
+        >>> path = survey(load_case(example_path("J-well")))
+        >>> radius = 30 / math.radians(3)
+        >>> exact = 600 + radius * math.sin(math.radians(45)) + 1950 * math.cos(math.radians(45))
+        >>> round(float(path.tvd(3000.0)[0]), 1), round(exact, 1)
+        (2384.0, 2384.0)
+    """
     return path_or_vertical(load_case(case))
 
 
 def torque_drag(case: Case | dict | str, operations=_torque_drag.OPERATIONS):
-    """Torque and drag of each operation at the case's bit depth: to_dict(), to_frame(), plot()."""
+    """Torque and drag of each operation at the case's bit depth: to_dict(), to_frame(), plot().
+
+    Examples:
+        Well A (C5-A) is vertical: no side force, so the hook load tripping out is the buoyed
+        weight g (ρ_s − ρ_f) Σ A L of the string (N):
+
+        >>> import math
+        >>> from drillstem import load_case, torque_drag
+        >>> from drillstem.examples import example_path
+        >>> result = torque_drag(load_case(example_path("C5-A")))
+        >>> list(result.operations)
+        ['trip_out', 'trip_in', 'rotating_off_bottom', 'drilling']
+        >>> frame = result.to_frame()
+        >>> top = frame[(frame.operation == "trip_out") & (frame.md_m == 0)]
+        >>> area = lambda od, id_: math.pi / 4 * (od**2 - id_**2)
+        >>> volume = area(0.127, 0.108) * 1080 + area(0.216, 0.054) * 215  # pipe, collars
+        >>> weight = 9.80665 * (7850 - 1298) * volume
+        >>> round(float(top.tension_n.iloc[0])), round(weight)
+        (717921, 717921)
+    """
     return _torque_drag.torque_drag(load_case(case), operations)
 
 
 def broomstick(case: Case | dict | str, depths, operations=_torque_drag.OPERATIONS):
-    """Hook load and surface torque against bit depth (MD, m): to_dict(), to_frame(), plot()."""
+    """Hook load and surface torque against bit depth (MD, m): to_dict(), to_frame(), plot().
+
+    Examples:
+        >>> from drillstem import broomstick, load_case
+        >>> from drillstem.examples import example_path
+        >>> frame = broomstick(load_case(example_path("J-well")), [1000, 2000, 3000]).to_frame()
+        >>> frame.md_m.tolist()
+        [1000.0, 2000.0, 3000.0]
+        >>> [c for c in frame.columns if c.startswith("trip_out")]
+        ['trip_out_hook_load_n', 'trip_out_surface_torque_nm']
+    """
     return _broomstick.broomstick(load_case(case), depths, operations)
