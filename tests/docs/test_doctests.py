@@ -8,9 +8,10 @@ has one. Where an example claims a number, its expected value is a closed form w
 example itself or a published number (the C6 bit pressure drop); elsewhere it shows structure
 (names, counts, shapes), never a number copied from the package's own output.
 
-The public functions are the names at the top of the package (``drillstem.__all__``), the well
-package's doors (``drillstem.well.api``) and the functions the API reference pages list
-(``::: name`` in docs/reference/*.md).
+The public functions: every function the API reference pages document (``::: name`` in
+docs/reference/*.md: the analyses, the well package's doors, the hydraulics) has an example in
+its own docstring, and every function at the top of the package (``drillstem.__all__``) is
+called by one, imported from the package.
 """
 
 from __future__ import annotations
@@ -69,24 +70,20 @@ def test_docstring_examples_run(test: doctest.DocTest):
     assert outcome.failed == 0, report.getvalue()
 
 
-def _public_functions() -> dict[str, object]:
-    """Name -> function of every public door (see the module docstring)."""
-    import drillstem
-    import drillstem.well.api as well_api
-
+def _reference_functions() -> dict[str, object]:
+    """Identifier -> function of each function the API reference pages document (``::: name``
+    of a function, or each public function of a module given so)."""
     found = {}
-    for name in drillstem.__all__:
-        obj = getattr(drillstem, name)
-        if inspect.isfunction(obj):
-            found[f"drillstem.{name}"] = obj
-    for name, obj in vars(well_api).items():
-        if inspect.isfunction(obj) and obj.__module__ == well_api.__name__ and name[0] != "_":
-            found[f"{well_api.__name__}.{name}"] = obj
     for page in sorted(REFERENCE.glob("*.md")):
         for target in re.findall(r"^::: ([\w.]+)", page.read_text(encoding="utf-8"), re.M):
             obj = _resolve(target)
             if inspect.isfunction(obj):
                 found[target] = obj
+            elif inspect.ismodule(obj):
+                for name, member in vars(obj).items():
+                    if inspect.isfunction(member) and member.__module__ == obj.__name__:
+                        if not name.startswith("_"):
+                            found[f"{target}.{name}"] = member
     return found
 
 
@@ -104,14 +101,41 @@ def _resolve(dotted: str):
     raise ImportError(dotted)
 
 
-def test_every_public_function_has_an_example_that_runs_here():
-    functions = _public_functions()
-    assert len(functions) >= 15  # the doors of today: load_case … coupled_run, the hydraulics
+def _top_level_names_in_examples() -> set[str]:
+    """The ``drillstem.NAME`` the docstring examples of src call: imported from the package
+    (``>>> from drillstem import a, b``) or called as ``drillstem.NAME(``."""
+    names: set[str] = set()
+    for path in sorted((SRC / "drillstem").rglob("*.py")):
+        for line in path.read_text(encoding="utf-8").splitlines():
+            line = line.strip()
+            if not line.startswith((">>> ", "... ")):
+                continue
+            imported = re.match(r"(?:>>>|\.\.\.) from drillstem import (.+)", line)
+            if imported:
+                names |= {n.strip() for n in imported.group(1).split(",")}
+            names |= set(re.findall(r"\bdrillstem\.(\w+)\(", line))
+    return names
+
+
+def test_every_function_of_the_api_reference_has_an_example_that_runs_here():
+    functions = _reference_functions()
+    assert "drillstem.well.api.survey" in functions and len(functions) >= 15
     without = sorted(name for name, f in functions.items() if ">>> " not in (f.__doc__ or ""))
-    assert not without, f"public functions without an example in their docstring: {without}"
+    assert not without, f"documented functions without an example in their docstring: {without}"
     run_here = set(_modules_with_examples())
     not_run = sorted(name for name, f in functions.items() if f.__module__ not in run_here)
     assert not not_run, f"examples that this test file does not run: {not_run}"
+
+
+def test_every_function_at_the_top_of_the_package_is_called_by_an_example():
+    """``drillstem.modal`` and the others: each door is exercised by an example that imports it
+    from the package, so the example holds whichever module the door is defined in."""
+    import drillstem
+
+    doors = {name for name in drillstem.__all__ if inspect.isfunction(getattr(drillstem, name))}
+    assert {"load_case", "statics", "modal", "survey"} <= doors
+    missing = sorted(doors - _top_level_names_in_examples())
+    assert not missing, f"functions of drillstem.__all__ no docstring example calls: {missing}"
 
 
 def test_pytest_doctest_flags_match_the_ones_used_here():
