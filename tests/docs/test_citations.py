@@ -4,8 +4,8 @@ A citation in ``src/drillstem`` (code, docstrings, comments, the bundled example
 page of the documentation site, ``docs/<page>.md`` optionally followed by ``, <section>`` (the
 start of one of its headings, or a heading and more), or a published source (author, year;
 "diss." for the dissertation the package started from). The specification files the package was
-built from do not ship, so they are not cited, and no text names a tracker entry: it says what
-was decided.
+built from do not ship, so they are not cited (on the site's pages either), and no text names a
+tracker entry: it says what was decided.
 """
 
 from __future__ import annotations
@@ -65,3 +65,12 @@ def test_cited_pages_ship_and_cited_sections_exist():
                 problems.append(f"{where}: no section {section!r}")
     assert cited >= 50  # the package cites its pages throughout
     assert not problems, "\n".join(problems)
+
+
+def test_the_pages_cite_no_specification_file_or_tracker_number():
+    offenders = []
+    for page in sorted(DOCS.rglob("*.md")):
+        for number, line in enumerate(page.read_text(encoding="utf-8").splitlines(), 1):
+            if SPEC.search(line) or ISSUE.search(line) or "specification §" in line:
+                offenders.append(f"{page.relative_to(ROOT)}:{number}: {line.strip()}")
+    assert not offenders, "\n".join(offenders)

@@ -4,9 +4,9 @@ The doctests of ``src/drillstem`` run here, one test per docstring, as
 ``pytest --doctest-modules src/drillstem/...`` runs them (the same option flags: the
 ``doctest_optionflags`` of pyproject.toml). Only the modules whose source holds an example are
 imported, so a module with heavy optional imports (the web page, Dask) costs nothing unless it
-has one. Where an example claims a number, its expected value is a closed form worked out in the
-example itself or a published number (the C6 bit pressure drop); elsewhere it shows structure
-(names, counts, shapes), never a number copied from the package's own output.
+has one. Where an example claims a number, its expected value is a closed form (worked out in
+the example itself, or in a sibling's: the C6 bit pressure drop) or an exact solution; elsewhere
+it shows structure (names, counts, shapes), never a number copied from the package's own output.
 
 The public functions: every function the API reference pages document (``::: name`` in
 docs/reference/*.md: the analyses, the well package's doors, the hydraulics) has an example in

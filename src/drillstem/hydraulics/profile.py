@@ -237,8 +237,9 @@ def hydraulics(case: Case) -> HydraulicsResult:
     """Pressure losses, bit hydraulics, pump pressure and profiles of a case at its flow rate.
 
     Examples:
-        The hydraulics case (C6): the bit pressure drop is the published 49.74 bar
-        (docs/validation.md, C6):
+        The hydraulics case (C6): the bit pressure drop of its three 18/32-in nozzles at
+        0.04 m³/s is ρ Q² / (2 C_d² A_t²) = 49.74 bar (see ``bit_hydraulics``; docs/validation.md,
+        C6):
 
         >>> from drillstem import load_case
         >>> from drillstem.examples import example_path
