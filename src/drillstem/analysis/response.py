@@ -113,6 +113,19 @@ def harmonic_response(case: Case | dict | str, rpm, probes=None) -> ResponseResu
     Lateral: synchronous unbalance (IVS, component eccentricity) on the BHA sub-model for probes
     inside it, on the full string above it. Axial: the bit excitation of ``simulation``; torsional:
     ``simulation.bit_torque_excitation``. Both on the full string.
+
+    Examples:
+        Well B (C5-B) and its imbalance sub: the unbalance force m e Ω² vanishes at rest, so
+        every probe (the file's two and the bit) stands still at 0 rpm:
+
+        >>> from drillstem import load_case
+        >>> from drillstem.analysis.response import harmonic_response
+        >>> from drillstem.examples import example_path
+        >>> result = harmonic_response(load_case(example_path("C5-B")), [0, 50, 100, 150])
+        >>> result.sources, [probe.depth_m for probe in result.probes]
+        (['unbalance'], [675.0, 1490.0, 1630.0])
+        >>> [float(probe.lateral_m[0]) for probe in result.probes]
+        [0.0, 0.0, 0.0]
     """
     case = load_case(case)
     rpm = np.asarray(rpm, dtype=float)
