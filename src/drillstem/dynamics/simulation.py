@@ -1,7 +1,7 @@
-"""Time-domain simulation about the static state (MODEL.md §10).
+"""Time-domain simulation about the static state (docs/theory/model.md, Time integration).
 
-The linearised blocks do not couple (MODEL.md §5.5), but the forcing does, one way: the
-unbalance and the bit's axial excitation follow each node's own rotation angle
+The linearised blocks do not couple (docs/theory/model.md, Modes), but the forcing does, one way:
+the unbalance and the bit's axial excitation follow each node's own rotation angle
 ψ = ∫Ω dt + θ + α. So the torsional block (with the non-linear torque on bit) is integrated
 first, then the lateral block (both planes, gyroscopic) and the axial block with forces built
 from the torsional history, on the same time grid.
@@ -97,7 +97,21 @@ def simulate(
     stop, and a second Ctrl-C raises ``KeyboardInterrupt`` (as does one before the run's first
     output interval). Otherwise Ctrl-C raises ``KeyboardInterrupt`` as usual. A run above
     ``run_budget.MAX_STEPS`` steps or ``MAX_MEMORY_BYTES`` of series is refused before it
-    starts (with the estimate) unless ``allow_long``."""
+    starts (with the estimate) unless ``allow_long``.
+
+    Examples:
+        Half a second of the C4 run (the file says 20 s) at its 1 ms step, written every 10 ms:
+        500 steps and 51 samples at each probe (the file's two, and the bit at 1280 m):
+
+        >>> from drillstem import simulate
+        >>> from drillstem.case import read_mapping
+        >>> from drillstem.examples import example_path
+        >>> data = read_mapping(example_path("C4"))
+        >>> data["simulation"].update(duration=0.5, spin_up=0.2, summary_start=0.25)
+        >>> result = simulate(data)
+        >>> result.steps, result.t.shape, [probe.depth_m for probe in result.probes]
+        (500, (51,), [540.0, 1180.0, 1280.0])
+    """
     case = load_case(case)
     sim = case.simulation
     if sim is None:
@@ -128,7 +142,7 @@ def _linear_simulate(case: Case, progress, allow_long: bool, stop) -> Simulation
     Kt, Mt, Ct = (ct_cons.reduce(a) for a in (kt, mt, ct))
     kl, ml, dl = system.lateral_block(force, 0.0)
     cl_cons = system.lateral_constraints(planes=2)
-    if system.support is not None:  # linear about the wall-contact state (issue 11)
+    if system.support is not None:  # linear about the wall-contact state
         kl, cl_cons = kl + system.support.stiffness, system.support.constraints
         warnings.append("lateral run linearised about the contact state with the wall")
     G1 = cl_cons.reduce(system.fe.lateral_gyroscopic())
