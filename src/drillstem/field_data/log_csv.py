@@ -29,6 +29,7 @@ from .log_files import (
     split_annotation,
 )
 from .log_units import is_unitless, parses_as_unit
+from .text_cells import TextCells
 
 #: rows after a candidate first data row that must look like data too
 _CONFIRM = 3
@@ -94,17 +95,30 @@ def read_csv_log(
     values: list[list[np.ndarray]] = [[] for _ in range(n)]
     line_blocks: list[np.ndarray] = []
     text = [False] * n
+    # text columns from the first block on: their cells kept in this pass; a column that turns
+    # to text in a later block is read again, as text, in a second pass
+    cells: dict[int, TextCells] = {}
     columns = [i for i in range(n) if read[i]]
     for chunk in _blocks(chain(body, rows)):
         line_blocks.append(np.fromiter((line for _, line in chunk), dtype=np.int64))
+        first = len(line_blocks) == 1
         for i in columns:
-            if not text[i]:
-                numbers = _chunk_numbers([row[i] if i < len(row) else "" for row, _ in chunk])
+            column = [row[i] if i < len(row) else "" for row, _ in chunk]
+            if i in cells:
+                cells[i].append([c.strip() for c in column])
+            elif not text[i]:
+                numbers = _chunk_numbers(column)
                 if numbers is None:
                     text[i], values[i] = True, []
+                    if first:
+                        cells[i] = TextCells()
+                        cells[i].append([c.strip() for c in column])
                 else:
                     values[i].append(numbers)
-    cells = _text_columns(path, text, header_end) if any(text) else {}
+        del chunk
+    later = [t and i not in cells for i, t in enumerate(text)]
+    if any(later):
+        cells.update(_text_columns(path, later, header_end))
     curves = []
     for i, (name, unit) in enumerate(zip(names, units, strict=True)):
         if not read[i]:
@@ -114,6 +128,7 @@ def read_csv_log(
             curve = _Curve(name, unit, None, cells[i], headers[i], str(path), annotation=label)
         else:
             numbers = np.concatenate(values[i]) if values[i] else np.zeros(0)
+            values[i] = []  # the blocks freed as each column is joined
             infinite = np.isinf(numbers)
             numbers[_is_null(numbers, None)] = np.nan
             curve = _Curve(
@@ -156,10 +171,15 @@ def _header_found(rows: list[list[str]]) -> bool:
     return all(_is_data(r) for r in rows[i + 1 :])
 
 
+#: rows read into columns at a time (each block's cells are Python strings while it is read:
+#: about 2 kB a row of 30 columns)
+_BLOCK_ROWS = 16384
+
+
 def _blocks(rows: Iterator[tuple[list[str], int]]):
-    """The rows in lists of ``_CHUNK_ROWS``."""
+    """The rows in lists of ``_BLOCK_ROWS``."""
     rows = iter(rows)
-    while chunk := list(islice(rows, _CHUNK_ROWS)):
+    while chunk := list(islice(rows, _BLOCK_ROWS)):
         yield chunk
 
 
@@ -181,18 +201,16 @@ def _chunk_numbers(cells: list[str]) -> np.ndarray | None:
     return out
 
 
-def _text_columns(path: Path, text: list[bool], after_line: int) -> dict[int, np.ndarray]:
+def _text_columns(path: Path, text: list[bool], after_line: int) -> dict[int, TextCells]:
     """The cells of the text columns (``text[i]`` True) of the rows below line ``after_line``
-    (the header, or its units row)."""
+    (the header, or its units row), a block at a time."""
     wanted = [i for i, is_text in enumerate(text) if is_text]
-    cells: dict[int, list[str]] = {i: [] for i in wanted}
-    for row, line in _rows(path):
-        if line <= after_line:
-            continue
-        width = len(row)
+    cells = {i: TextCells() for i in wanted}
+    body = ((row, line) for row, line in _rows(path) if line > after_line)
+    for chunk in _blocks(body):
         for i in wanted:
-            cells[i].append(row[i].strip() if i < width else "")
-    return {i: np.array(c, dtype=object) for i, c in cells.items()}
+            cells[i].append([row[i].strip() if i < len(row) else "" for row, _ in chunk])
+    return cells
 
 
 def _rows(path: Path) -> Iterator[tuple[list[str], int]]:

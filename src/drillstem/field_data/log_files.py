@@ -8,6 +8,7 @@ is not a number is an error naming the file, the curve and the data row.
 from __future__ import annotations
 
 import re
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -16,6 +17,7 @@ import numpy as np
 from ..case.errors import CaseError
 from .log_units import is_trailing_unit, is_unitless, parses_as_unit
 from .quantities import NULL_VALUE
+from .text_cells import TextCells
 
 _NULL_TEXT = ("", "nan", "null", "na", "n/a")
 _DUPLICATE_SUFFIX = re.compile(r":\d+$")
@@ -79,10 +81,34 @@ class _Curve:
         """The cells as text (nulls as empty strings)."""
         if self.cells is None:
             return np.array(["" if np.isnan(v) else f"{v:g}" for v in self.values], dtype=object)
-        return np.array(
-            ["" if str(c).strip().lower() in _NULL_TEXT else str(c).strip() for c in self.cells],
-            dtype=object,
-        )
+        return _labels(self.cells)
+
+    def label_blocks(self, sizes: list[int] | None = None) -> Iterator[np.ndarray]:
+        """The labels (``labels``) a block at a time: the blocks of a large text column as
+        read, or of ``sizes`` rows each, or the whole column as one block."""
+        if isinstance(self.cells, TextCells) and (sizes is None or sizes == self.cells.sizes()):
+            for block in self.cells.blocks():
+                yield _labels(block)
+            return
+        labels = self.labels()
+        if sizes is None:
+            yield labels
+            return
+        start = 0
+        for size in sizes:
+            yield labels[start : start + size]
+            start += size
+
+    def block_sizes(self) -> list[int] | None:
+        """The rows of each block of a large text column, None for a column held whole."""
+        return self.cells.sizes() if isinstance(self.cells, TextCells) else None
+
+
+def _labels(cells) -> np.ndarray:
+    return np.array(
+        ["" if str(c).strip().lower() in _NULL_TEXT else str(c).strip() for c in cells],
+        dtype=object,
+    )
 
 
 def _read_las(path: Path) -> list[_Curve]:

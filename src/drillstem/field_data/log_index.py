@@ -16,7 +16,7 @@ from .time_index import (
     is_date_name,
     is_time_name,
     join_date_time,
-    stamps_to_seconds,
+    stamp_blocks_to_seconds,
 )
 
 
@@ -82,9 +82,16 @@ def _index_values(
     CaseError naming the curve and row of a null or of a value beyond the physical bound
     (``PLAUSIBLE_MAX``: 100 km of depth)."""
     if kind == "time" and (curve.is_text or date is not None):
-        cells = curve.labels() if date is None else join_date_time(date.labels(), curve.labels())
         name = curve.mnemonic if date is None else f"{date.mnemonic} + {curve.mnemonic}"
-        return stamps_to_seconds(cells, name, str(file), zone, notes), "epoch"
+
+        def blocks():  # a block of stamps at a time (a large log's text is held compactly)
+            if date is None:
+                yield from curve.label_blocks()
+                return
+            sizes = curve.block_sizes() or date.block_sizes()
+            yield from map(join_date_time, date.label_blocks(sizes), curve.label_blocks(sizes))
+
+        return stamp_blocks_to_seconds(blocks, name, str(file), zone, notes), "epoch"
     unit = _unit(kind, curve, mapping, warnings, file)
     factor, _ = _conversion(kind, unit, curve, file)
     with np.errstate(over="ignore", invalid="ignore"):

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import datetime as dt
 import re
-from collections.abc import Sequence
+from collections.abc import Callable, Iterator, Sequence
 
 import numpy as np
 import pandas as pd
@@ -92,8 +92,22 @@ def stamps_to_seconds(
     """Seconds since the epoch of ISO 8601 (or other unambiguous date-time) texts.
 
     CaseError naming the file, the column and the first data row that is not a date-time."""
-    series = pd.Series(np.asarray(cells, dtype=object)).astype(str).str.strip()
-    parsed = _to_datetime(series, name, source)
+    return stamp_blocks_to_seconds(lambda: iter([cells]), name, source, time_zone, notes)
+
+
+def stamp_blocks_to_seconds(
+    blocks: Callable[[], Iterator[Sequence[str] | np.ndarray]],
+    name: str,
+    source: str,
+    time_zone: dt.tzinfo | None = None,
+    notes: list[str] | None = None,
+) -> np.ndarray:
+    """``stamps_to_seconds`` of a column given a block of cells at a time: ``blocks()`` gives
+    the blocks in row order, afresh at each call. Each check runs over the whole column before
+    the next (the first row named is the column's first at fault, as for one block), and the
+    parsed blocks are joined at the finest resolution of any (as pandas parses one column), so
+    only one block of text is held as Python strings at a time."""
+    parsed = _to_datetime(lambda: (_stripped(b) for b in blocks()), name, source)
     if parsed.dt.tz is None:
         zone = time_zone if time_zone is not None else dt.UTC
         if time_zone is None and notes is not None:
@@ -111,39 +125,83 @@ def stamps_to_seconds(
     return ((parsed.dt.tz_convert("UTC") - epoch) / pd.Timedelta(seconds=1)).to_numpy(float)
 
 
-def _to_datetime(series: pd.Series, name: str, source: str) -> pd.Series:
-    blank = series.str.lower().isin(("", "nan", "null", "na", "n/a"))
-    if blank.any():
-        row = int(np.flatnonzero(blank.to_numpy())[0]) + 1
-        raise CaseError(f"{source}: time column {name}, data row {row}: empty — expected a time")
-    clock = series.str.fullmatch(r"\d{1,2}:\d{2}(?::\d{2}(?:\.\d*)?)?").to_numpy()
-    if clock.any():
-        row = int(np.flatnonzero(clock)[0]) + 1
-        raise CaseError(
-            f"{source}: time column {name}, data row {row}: {series.iloc[row - 1]!r} is a time "
-            "of day without a date; give the date column too (first column, or date: in the map)"
-        )
-    zoned = series.str.contains(_ZONED).to_numpy()
-    if zoned.any() and not zoned.all():
-        row = int(np.flatnonzero(zoned != zoned[0])[0]) + 1
-        raise CaseError(
-            f"{source}: time column {name}, data row {row}: {series.iloc[row - 1][:40]!r} — "
-            "some times carry a zone and some do not; expected one or the other"
-        )
-    for fmt in ("ISO8601", "mixed"):
-        try:
-            return pd.to_datetime(series, format=fmt, utc=bool(zoned.all()))
-        except (ValueError, TypeError, OverflowError):
-            continue
-    for row, text in enumerate(series, 1):
-        try:
-            pd.Timestamp(text)
-        except (ValueError, TypeError, OverflowError):
+def _stripped(cells) -> pd.Series:
+    return pd.Series(np.asarray(cells, dtype=object)).astype(str).str.strip()
+
+
+def _to_datetime(blocks: Callable[[], Iterator[pd.Series]], name: str, source: str) -> pd.Series:
+    """The parsed column (datetime64, zoned UTC when the stamps carry a zone) of the blocks
+    of stripped texts; CaseError naming the first row at fault."""
+    offset = 0
+    for series in blocks():
+        blank = series.str.lower().isin(("", "nan", "null", "na", "n/a"))
+        if blank.any():
+            row = offset + int(np.flatnonzero(blank.to_numpy())[0]) + 1
             raise CaseError(
-                f"{source}: time column {name}, data row {row}: {text[:40]!r} — expected an "
-                "ISO 8601 time (2026-03-01T06:00:00Z), epoch seconds or elapsed seconds"
-            ) from None
+                f"{source}: time column {name}, data row {row}: empty — expected a time"
+            )
+        offset += len(series)
+    offset = 0
+    for series in blocks():
+        clock = series.str.fullmatch(r"\d{1,2}:\d{2}(?::\d{2}(?:\.\d*)?)?").to_numpy()
+        if clock.any():
+            r = int(np.flatnonzero(clock)[0])
+            raise CaseError(
+                f"{source}: time column {name}, data row {offset + r + 1}: {series.iloc[r]!r} is "
+                "a time of day without a date; give the date column too (first column, or date: "
+                "in the map)"
+            )
+        offset += len(series)
+    offset, first = 0, None
+    for series in blocks():
+        zoned = series.str.contains(_ZONED).to_numpy()
+        if first is None and len(zoned):
+            first = bool(zoned[0])
+        if len(zoned) and (zoned != first).any():
+            r = int(np.flatnonzero(zoned != first)[0])
+            raise CaseError(
+                f"{source}: time column {name}, data row {offset + r + 1}: "
+                f"{series.iloc[r][:40]!r} — some times carry a zone and some do not; expected "
+                "one or the other"
+            )
+        offset += len(series)
+    utc = first is None or first  # as one column: an empty one is "all zoned"
+    for fmt in ("ISO8601", "mixed"):
+        parsed = _parse_blocks(blocks, fmt, utc)
+        if parsed is not None:
+            return parsed
+    row = 0
+    for series in blocks():
+        for text in series:
+            row += 1
+            try:
+                pd.Timestamp(text)
+            except (ValueError, TypeError, OverflowError):
+                raise CaseError(
+                    f"{source}: time column {name}, data row {row}: {text[:40]!r} — expected an "
+                    "ISO 8601 time (2026-03-01T06:00:00Z), epoch seconds or elapsed seconds"
+                ) from None
     raise CaseError(f"{source}: time column {name}: the times are written in mixed formats")
+
+
+def _parse_blocks(blocks, fmt: str, utc: bool) -> pd.Series | None:
+    """The blocks parsed in ``fmt`` and joined (None when a block does not parse, or the
+    blocks come out in different time zones, as one column would not parse)."""
+    parts: list[pd.Series] = []
+    for series in blocks():
+        try:
+            parts.append(pd.to_datetime(series, format=fmt, utc=utc))
+        except (ValueError, TypeError, OverflowError):
+            return None
+    if len(parts) == 1:
+        return parts[0]
+    if any(p.dtype.kind != "M" for p in parts) or len({str(p.dt.tz) for p in parts}) > 1:
+        return None
+    zone = parts[0].dt.tz
+    if zone is None:
+        return pd.Series(np.concatenate([p.to_numpy() for p in parts]))
+    naive = [p.dt.tz_convert("UTC").dt.tz_localize(None).to_numpy() for p in parts]
+    return pd.Series(np.concatenate(naive)).dt.tz_localize("UTC").dt.tz_convert(zone)
 
 
 def join_date_time(dates: np.ndarray, times: np.ndarray) -> np.ndarray:
