@@ -122,11 +122,23 @@ def test_field_json_never_holds_an_infinity(tmp_path):
 
 
 def test_a_log_above_the_size_limit_is_refused_before_it_is_read(tmp_path):
-    from drillstem.case.file_limits import MAX_LOG_FILE_BYTES
+    from drillstem.case.file_limits import MAX_CSV_LOG_FILE_BYTES
 
     path = tmp_path / "huge.csv"
     with open(path, "w") as handle:
         handle.write("DEPTH [m],WOB [kN]\n")
+        handle.truncate(MAX_CSV_LOG_FILE_BYTES + 1)  # sparse: no disk used
+    with pytest.raises(CaseError, match="at most 2048 MiB"):
+        read_log(path)
+
+
+def test_a_las_log_above_its_size_limit_is_refused_before_it_is_read(tmp_path):
+    # a LAS 2.0 file keeps every curve: its limit stays below the CSV one
+    from drillstem.case.file_limits import MAX_LOG_FILE_BYTES
+
+    path = tmp_path / "huge.las"
+    with open(path, "w") as handle:
+        handle.write("~Version\n VERS. 2.0 :\n")
         handle.truncate(MAX_LOG_FILE_BYTES + 1)  # sparse: no disk used
     with pytest.raises(CaseError, match="at most 256 MiB"):
         read_log(path)

@@ -15,9 +15,14 @@ MIB = 1024 * 1024
 MAX_SURVEY_FILE_BYTES = 4 * MIB
 #: survey stations in a file
 MAX_SURVEY_STATIONS = 100_000
-#: a log read in blocks (``drillstem field``, ``window.log``, ``torque-drag --log``): a year of
-#: 1 s rig data in a dozen curves is about this size
+#: a log read in blocks (``drillstem field``, ``window.log``, ``torque-drag --log``) that is not
+#: CSV (a plain LAS 2.0 file, every curve kept): a year of 1 s rig data in a dozen curves
 MAX_LOG_FILE_BYTES = 256 * MIB
+#: a CSV (delimited text) log: read keeping only its quantity, time and date columns, about
+#: 10 million rows × 30 columns (a well's 1 s log of four months); the memory it takes is
+#: measured in docs/model.md ("Large logs"). The web page takes no log upload (its request
+#: body limit, ``web.settings``, is 2 MiB)
+MAX_CSV_LOG_FILE_BYTES = 2048 * MIB
 #: a log read whole (caliper, sweep schedule, torque on bit; a wrapped LAS): reading costs about
 #: twenty times the size
 MAX_WHOLE_LOG_BYTES = 64 * MIB

@@ -92,8 +92,12 @@ def read_csv_log(
             f"{path}: large file; {len(left)} column(s) named as no quantity not read: "
             f"{', '.join(left)[:300]}"
         )
-    values: list[list[np.ndarray]] = [[] for _ in range(n)]
+    # each numeric column filled in place in an array of an upper bound of its rows (the
+    # file's line ends), cut to the rows read at the end: no second copy of a column
+    bound = _line_count(path)
+    values: list[np.ndarray | None] = [None] * n
     line_blocks: list[np.ndarray] = []
+    filled = 0
     text = [False] * n
     # text columns from the first block on: their cells kept in this pass; a column that turns
     # to text in a later block is read again, as text, in a second pass
@@ -109,12 +113,15 @@ def read_csv_log(
             elif not text[i]:
                 numbers = _chunk_numbers(column)
                 if numbers is None:
-                    text[i], values[i] = True, []
+                    text[i], values[i] = True, None
                     if first:
                         cells[i] = TextCells()
                         cells[i].append([c.strip() for c in column])
                 else:
-                    values[i].append(numbers)
+                    if values[i] is None:
+                        values[i] = np.empty(bound)  # pages unwritten take no memory
+                    values[i][filled : filled + len(chunk)] = numbers
+        filled += len(chunk)
         del chunk
     later = [t and i not in cells for i, t in enumerate(text)]
     if any(later):
@@ -127,8 +134,9 @@ def read_csv_log(
         if text[i]:
             curve = _Curve(name, unit, None, cells[i], headers[i], str(path), annotation=label)
         else:
-            numbers = np.concatenate(values[i]) if values[i] else np.zeros(0)
-            values[i] = []  # the blocks freed as each column is joined
+            numbers = values[i] if values[i] is not None else np.zeros(0)
+            values[i] = None
+            numbers.resize(filled, refcheck=False)  # in place: no other view of it exists
             infinite = np.isinf(numbers)
             numbers[_is_null(numbers, None)] = np.nan
             curve = _Curve(
@@ -143,6 +151,15 @@ def read_csv_log(
 #: rows parsed together (a block of each column converted at once); also the most rows looked
 #: at to find the header below title lines
 _CHUNK_ROWS = 65536
+
+
+def _line_count(path: Path) -> int:
+    """An upper bound of the file's rows: its line ends (LF and CR, each counted) + 1."""
+    count = 1
+    with open(path, "rb") as handle:
+        while block := handle.read(1 << 20):
+            count += block.count(b"\n") + block.count(b"\r")
+    return count
 
 
 def _head(rows: Iterator[tuple[list[str], int]], header_row: int | None):

@@ -22,6 +22,7 @@ may be elapsed or epoch seconds, ISO 8601 stamps or a date column and a time col
 
 from __future__ import annotations
 
+from collections import Counter
 from collections.abc import Iterable, Mapping
 from dataclasses import replace
 from pathlib import Path
@@ -31,6 +32,7 @@ import pandas as pd
 
 from ..case.errors import CaseError
 from ..case.file_limits import (
+    MAX_CSV_LOG_FILE_BYTES,
     MAX_LOG_FILE_BYTES,
     MAX_WHOLE_LOG_BYTES,
     check_curve_count,
@@ -99,8 +101,10 @@ def read_log(
     file = Path(path)
     if not file.is_file():
         raise CaseError(f"{file}: no such log file")
-    check_file_size(file, MAX_LOG_FILE_BYTES, str(file))
     kind = log_format(file)
+    check_file_size(
+        file, MAX_CSV_LOG_FILE_BYTES if kind == "csv" else MAX_LOG_FILE_BYTES, str(file)
+    )
     if kind in _READ_WHOLE:  # parsed whole: the limit of a log read whole
         check_file_size(file, MAX_WHOLE_LOG_BYTES, str(file))
     if kind != "witsml":  # XML is parsed as a stream, a document on one line included
@@ -151,14 +155,14 @@ def read_log(
             column = f"{date_curve.header or date_curve.mnemonic} + {column}"
         described = [replace(described[0], column=column, unit="s")]
     used = {id(index_curve), id(date_curve)}
+    taken = Counter(id(c) for c in found.values())
     for quantity, curve in found.items():
         if curve is index_curve or curve is date_curve:
             continue
         unit = _unit(quantity, curve, mapping, warnings, file)
         units[quantity] = unit
         factor, offset = _conversion(quantity, unit, curve, file)
-        with np.errstate(over="ignore", invalid="ignore"):
-            columns[quantity] = curve.numbers() * factor + offset
+        columns[quantity] = _to_si(curve, factor, offset, once=taken[id(curve)] == 1)
         bad = set_invalid(quantity, curve, columns[quantity], file, warnings)
         if bad:
             invalid[quantity] = bad
@@ -219,6 +223,19 @@ def read_log(
     log.time_origin = origin
     _warn_interleaved(log)
     return log
+
+
+def _to_si(curve: _Curve, factor: float, offset: float, once: bool) -> np.ndarray:
+    """The curve's values × ``factor`` + ``offset`` (to SI). A float column taken for one
+    quantity only is converted in place (a large log's memory: no second copy of it); the
+    curve's values are not read again after, as written."""
+    values = curve.numbers()
+    with np.errstate(over="ignore", invalid="ignore"):
+        if once and values.dtype == np.float64 and values.flags.owndata and values.flags.writeable:
+            np.multiply(values, factor, out=values)
+            np.add(values, offset, out=values)
+            return values
+        return values * factor + offset
 
 
 def _no_rows(file: Path, curves: list[_Curve]) -> None:
