@@ -148,9 +148,10 @@ def read_csv_log(
     return curves, lines, notes
 
 
-#: rows parsed together (a block of each column converted at once); also the most rows looked
-#: at to find the header below title lines
-_CHUNK_ROWS = 65536
+#: rows parsed together (a block of each column converted at once; its cells are Python
+#: strings while it is read, about 2 kB a row of 30 columns); also the most rows looked at to
+#: find the header below title lines
+_CHUNK_ROWS = 16384
 
 
 def _line_count(path: Path) -> int:
@@ -188,15 +189,10 @@ def _header_found(rows: list[list[str]]) -> bool:
     return all(_is_data(r) for r in rows[i + 1 :])
 
 
-#: rows read into columns at a time (each block's cells are Python strings while it is read:
-#: about 2 kB a row of 30 columns)
-_BLOCK_ROWS = 16384
-
-
 def _blocks(rows: Iterator[tuple[list[str], int]]):
-    """The rows in lists of ``_BLOCK_ROWS``."""
+    """The rows in lists of ``_CHUNK_ROWS``."""
     rows = iter(rows)
-    while chunk := list(islice(rows, _BLOCK_ROWS)):
+    while chunk := list(islice(rows, _CHUNK_ROWS)):
         yield chunk
 
 
