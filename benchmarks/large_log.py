@@ -10,12 +10,17 @@ process importing drillstem and reading nothing) is printed beside it. The bound
 the read's; the whole field analysis (which keeps the rows, the analysed subset and the
 derived columns) is printed for information.
 
-Measured with the earlier pandas chunked reader, before the one block reader (to be measured
-again) (2 shared CPU cores, pandas 3.1, 5 000 000 rows × 30 columns, 1.05 GB, 11 columns
-kept): baseline 223 MiB, ``read_log`` peak 963 MiB (155 B a row above the baseline; the kept
-columns are 96 B a row as float64), ``read_log`` + rig states 963 MiB; a second run under
-load: 929 / 965 MiB, and ``analyse_field`` on it 2213 MiB; a third, after keeping the rig
-state categorical: 928 / 962 / 2140 MiB.
+Measured with the earlier pandas chunked reader (2 shared CPU cores, pandas 3.1, 5 000 000
+rows × 30 columns, 1.05 GB, 11 columns kept): baseline 223 MiB, ``read_log`` peak 963 MiB.
+On the block reader before its memory was cut (cells as Python strings in blocks of 65 536
+rows, numeric blocks joined, the stamps held as Python strings, SI conversion in a copy):
+``read_log`` at 1 000 000 rows 446 MiB against 72 MiB for the imports; the whole ``field``
+command (``/usr/bin/time -v``) 458 MiB at 1 M rows, 783 MiB at 2 M, 1845 MiB at 5 M. After
+(numeric columns filled in place, text held compactly and stamps parsed a block at a time,
+blocks of 16 384 rows, SI conversion in place; docs/model.md "Large logs"): ``read_log`` at
+1 M rows 303 MiB (imports 80 MiB), 2 M 500 MiB, 5 M see docs/model.md; the ``field`` command
+434 MiB at 1 M rows, 756 MiB at 2 M (the analysis keeps a copy of the analysed rows: about
+120 B a row above the read).
 
 Run: ``python benchmarks/large_log.py [ROWS] [FOLDER]`` (default 5 000 000 rows, a temporary
 folder; the file is about 1.5 GB and is removed afterwards). Exits 1 if the read's peak RSS
@@ -87,9 +92,7 @@ def generate(path: Path, rows: int) -> None:
 
 MEASURE = """
 import resource, sys, time
-import drillstem.field_data.logs as logs
-# the measure lifts the 256 MiB limit of a log file (case/file_limits.py): 5 M rows are 1 GB
-logs.MAX_LOG_FILE_BYTES = 4 * 1024**3
+# 5 M rows are 1.05 GB: within the 2048 MiB limit of a CSV log (case/file_limits.py)
 from drillstem.field_data.logs import read_log
 from drillstem.well.rig_state import detect_rig_states
 start = time.perf_counter()
