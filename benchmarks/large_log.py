@@ -18,9 +18,9 @@ rows, numeric blocks joined, the stamps held as Python strings, SI conversion in
 command (``/usr/bin/time -v``) 458 MiB at 1 M rows, 783 MiB at 2 M, 1845 MiB at 5 M. After
 (numeric columns filled in place, text held compactly and stamps parsed a block at a time,
 blocks of 16 384 rows, SI conversion in place; docs/model.md "Large logs"): ``read_log`` at
-1 M rows 303 MiB (imports 80 MiB), 2 M 500 MiB, 5 M see docs/model.md; the ``field`` command
-434 MiB at 1 M rows, 756 MiB at 2 M (the analysis keeps a copy of the analysed rows: about
-120 B a row above the read).
+1 M rows 303 MiB (imports 80 MiB), 2 M 500 MiB, 5 M 993 MiB (156 s); the ``field`` command
+434 MiB at 1 M rows, 756 MiB at 2 M, and the analysis at 5 M 1577 MiB (it keeps a copy of the
+analysed rows: about 120 B a row above the read).
 
 Run: ``python benchmarks/large_log.py [ROWS] [FOLDER]`` (default 5 000 000 rows, a temporary
 folder; the file is about 1.5 GB and is removed afterwards). Exits 1 if the read's peak RSS
