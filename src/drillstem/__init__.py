@@ -11,30 +11,69 @@ from .case.errors import CaseError
 
 if TYPE_CHECKING:  # imported on first use (``drillstem --help`` stays fast)
     from . import study  # the subpackage; calling it is the deprecated alias of parameter_study
-    from .analysis import assemble, campbell, modal, statics
+    from .analysis.api import assemble, campbell, harmonic_response, modal, statics
     from .case import Case, load_case
-    from .dynamics.coupled import coupled_run
-    from .dynamics.simulation import simulate
-    from .study.sweep import critical_speeds
-    from .study.vary import parameter_study
+    from .dynamics.api import coupled_run, simulate
+    from .field_data.api import field_analysis
+    from .hydraulics.api import hydraulic_analysis
+    from .report.api import check, write_report
+    from .study.api import (
+        assess,
+        critical_speeds,
+        operating_window,
+        parameter_study,
+        verify,
+    )
     from .well.api import broomstick, survey, torque_drag
 
 __version__ = "0.1.0"
 
+#: every analysis of the command line and its Python function here (each a door, ``api.py``
+#: of its package, that takes a ``Case``, a mapping or a path): ``drillstem NAME --json``
+#: prints what the function's result's ``to_dict()`` gives. ``hydraulics`` and ``report``
+#: are the names of subpackages, so their functions are ``hydraulic_analysis`` and
+#: ``write_report``
+CLI_FUNCTIONS = {
+    "check": "check",
+    "statics": "statics",
+    "modal": "modal",
+    "campbell": "campbell",
+    "hydraulics": "hydraulic_analysis",
+    "critical-speeds": "critical_speeds",
+    "verify": "verify",
+    "assess": "assess",
+    "response": "harmonic_response",
+    "simulate": "simulate",
+    "field": "field_analysis",
+    "window": "operating_window",
+    "report": "write_report",
+    "study": "parameter_study",
+    "survey": "survey",
+    "torque-drag": "torque_drag",
+}
+
 _LAZY = {
-    "assemble": ".analysis",
-    "campbell": ".analysis",
-    "modal": ".analysis",
-    "statics": ".analysis",
+    "assemble": ".analysis.api",
+    "campbell": ".analysis.api",
+    "harmonic_response": ".analysis.api",
+    "modal": ".analysis.api",
+    "statics": ".analysis.api",
     "Case": ".case",
     "load_case": ".case",
-    "critical_speeds": ".study.sweep",
-    "parameter_study": ".study.vary",
+    "check": ".report.api",
+    "write_report": ".report.api",
+    "hydraulic_analysis": ".hydraulics.api",
+    "field_analysis": ".field_data.api",
+    "assess": ".study.api",
+    "critical_speeds": ".study.api",
+    "operating_window": ".study.api",
+    "parameter_study": ".study.api",
+    "verify": ".study.api",
     "broomstick": ".well.api",
     "survey": ".well.api",
     "torque_drag": ".well.api",
-    "simulate": ".dynamics.simulation",
-    "coupled_run": ".dynamics.coupled",
+    "simulate": ".dynamics.api",
+    "coupled_run": ".dynamics.api",
 }
 
 
@@ -52,16 +91,24 @@ __all__ = [
     "Case",
     "CaseError",
     "assemble",
+    "assess",
     "broomstick",
     "campbell",
+    "check",
     "coupled_run",
     "critical_speeds",
+    "field_analysis",
+    "harmonic_response",
+    "hydraulic_analysis",
     "load_case",
     "modal",
+    "operating_window",
     "parameter_study",
     "simulate",
     "statics",
     "study",
     "survey",
     "torque_drag",
+    "verify",
+    "write_report",
 ]

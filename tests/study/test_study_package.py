@@ -14,9 +14,10 @@ from drillstem.examples import example_path
 def test_subpackage_importable_after_top_level_import():
     """``import drillstem.study.sweep`` and attribute access work in a fresh interpreter."""
     code = (
-        "import drillstem, drillstem.study.sweep, drillstem.study.vary\n"
-        "assert drillstem.study.sweep.critical_speeds is drillstem.critical_speeds\n"
-        "assert drillstem.study.vary.parameter_study is drillstem.parameter_study\n"
+        "import drillstem, drillstem.study.sweep, drillstem.study.vary, drillstem.study.api\n"
+        "assert drillstem.study.api.critical_speeds is drillstem.critical_speeds\n"
+        "assert drillstem.study.api.parameter_study is drillstem.parameter_study\n"
+        "assert callable(drillstem.study.sweep.critical_speeds)\n"
     )
     subprocess.run([sys.executable, "-c", code], check=True)
 

@@ -1,9 +1,11 @@
 """Statics, modal analysis, critical speeds and Campbell diagrams."""
 
-from .assembled import AssembledSystem, assemble
-from .campbell import CampbellDiagram, campbell
-from .modal import ModalResult, Mode, modal
-from .statics import StaticsResult, statics
+from .api import assemble, campbell, harmonic_response, modal, statics
+from .assembled import AssembledSystem
+from .campbell import CampbellDiagram
+from .modal import ModalResult, Mode
+from .response import ResponseResult
+from .statics import StaticsResult
 from .system import StringSystem, bha_system, full_system
 
 __all__ = [
@@ -11,12 +13,14 @@ __all__ = [
     "CampbellDiagram",
     "ModalResult",
     "Mode",
+    "ResponseResult",
     "StaticsResult",
     "StringSystem",
     "assemble",
     "bha_system",
     "campbell",
     "full_system",
+    "harmonic_response",
     "modal",
     "statics",
 ]

@@ -1,9 +1,10 @@
 """Drilling hydraulics (rheology, losses, bit, profiles) and the fluid–structure coefficients."""
 
+from .api import hydraulic_analysis, hydraulics
 from .bit import BitHydraulics, bit_hydraulics, nozzle_area
 from .fluid_loads import FluidLoads, fluid_loads, hole_diameter
 from .losses import FlowSection, annulus_flow, pipe_flow
-from .profile import HydraulicsResult, case_rheology, hydraulics
+from .profile import HydraulicsResult, case_rheology
 from .rheology import (
     Rheology,
     bingham_fit,
@@ -25,6 +26,7 @@ __all__ = [
     "case_rheology",
     "fluid_loads",
     "herschel_bulkley_fit",
+    "hydraulic_analysis",
     "hole_diameter",
     "hydraulics",
     "nozzle_area",

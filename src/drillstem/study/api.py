@@ -1,0 +1,60 @@
+"""Public entry points of the study package: each takes a ``Case``, a mapping or a path."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..case.loader import load_case
+from ..case.model import Case
+
+CaseSource = Case | dict | str | Path
+
+
+def critical_speeds(case: CaseSource, depths=None, **options):
+    """Critical speeds (rpm) against bit depth (m, MD; None: the case's ``sweep``) per mode
+    family, and where the applied rpm is unsafe (± the margin): a ``CriticalSpeedTable``;
+    ``to_dict()`` is ``drillstem critical-speeds --json``, ``to_frame()`` its ``--csv``.
+    Keywords as :func:`drillstem.study.sweep.critical_speeds` (``workers``, ``scheduler`` …)."""
+    from .sweep import critical_speeds as sweep
+
+    return sweep(load_case(case), depths, **options)
+
+
+def parameter_study(case: CaseSource, varies: list[str], **options):
+    """Modes (frequencies in Hz, critical speeds in rpm) at every point of the grid of
+    ``varies`` (``FIELD=START:STOP:STEP [UNIT]`` each): a ``StudyResult``; with
+    ``run="simulate"`` a time run per point, a ``SimulationStudy``. ``to_dict()`` is
+    ``drillstem study --json``. Keywords as :func:`drillstem.study.vary.parameter_study`."""
+    from .vary import parameter_study as study
+
+    return study(load_case(case), varies, **options)
+
+
+def assess(case: CaseSource, **options):
+    """One assessment of the case's operating point: ok / caution / avoid per item (critical
+    speeds per family, buckling, the time run's verdicts), each with its rule, threshold and the
+    number behind it (SI units, rpm); an ``Assessment``, ``to_dict()`` is
+    ``drillstem assess --json``. Keywords as :func:`drillstem.study.assess.assess`."""
+    from .assess import assess as run
+
+    return run(load_case(case), **options)
+
+
+def operating_window(case: CaseSource, **options):
+    """The WOB × RPM operating window (WOB in N, rotary speed in rpm): predicted ROP (m/s)
+    where clear of the critical speeds and of buckling, with the limits found; a
+    ``WindowResult``, ``to_dict()`` is ``drillstem window --json``. Keywords (``log``, ``zone``,
+    ``wob``, ``rpm``, ``margin``, ``rock_strength`` …) as
+    :func:`drillstem.study.window.operating_window`."""
+    from .window import operating_window as window
+
+    return window(load_case(case), **options)
+
+
+def verify() -> list:
+    """The verification suite (``drillstem verify``): each check of the FE model against an
+    exact solution or a published number, with the value, the reference, the tolerance and
+    whether it is met (``ok``); a list of ``Check``."""
+    from .verification import run_verification
+
+    return run_verification()
