@@ -300,7 +300,7 @@ def test_rheology_from_readings_fills_every_field():
     assert (rh.yield_stress_pa, rh.consistency_pa_sn, rh.flow_index) == herschel_bulkley_fit(C6)[:3]
     assert (rh.plastic_viscosity_pa_s, rh.yield_point_pa) == bingham_fit(C6)
     assert (rh.pipe, rh.annulus) == power_law_fit(C6)
-    assert rh.notes == ()
+    assert rh.warnings == ()
 
 
 @pytest.mark.parametrize("method", ["dissertation", "api", "least-squares"])
@@ -314,7 +314,7 @@ def test_rheology_from_readings_partial():
     # 100/300/600 only: Bingham and the pipe pair exist, the annulus pair does not (a note says)
     rh = rheology_from_readings({100: 32, 300: 58, 600: 92}, "bingham")
     assert rh.annulus is None and rh.pipe is not None
-    assert any("annulus" in note for note in rh.notes)
+    assert any("annulus" in note for note in rh.warnings)
     assert rh.to_dict()["power_law"]["annulus"] is None
     with pytest.raises(CaseError, match="fluid.viscometer.*100, 3"):
         rheology_from_readings({100: 32, 300: 58, 600: 92}, "power-law")

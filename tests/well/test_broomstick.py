@@ -87,7 +87,7 @@ def _same_as_torque_drag_at_each_depth(case, depths):
                 assert np.array_equal(np.isnan(a), np.isnan(b)), (depth, name, field)
                 scale = max(float(np.nanmax(np.abs(a), initial=0.0)), 1e-300)
                 np.testing.assert_allclose(b, a, rtol=0, atol=1e-9 * scale, equal_nan=True)
-        assert result.notes == reference.notes
+        assert result.warnings == reference.warnings
     return broom
 
 
@@ -126,7 +126,7 @@ def test_lock_up_at_some_depths_is_noted_per_depth():
     broom = _same_as_torque_drag_at_each_depth(case, depths)
     locked = [r.operations["trip_in"].locked_up for r in broom.results]
     assert locked[-1] and not locked[0]
-    assert any(n.startswith("bit at 5900 m: trip_in: lock-up") for n in broom.notes)
+    assert any(n.startswith("bit at 5900 m: trip_in: lock-up") for n in broom.warnings)
 
 
 def test_a_depth_shallower_than_the_bha_or_where_the_bha_does_not_fit_is_refused():

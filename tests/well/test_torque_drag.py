@@ -119,7 +119,7 @@ def test_no_bit_torque_is_zero_with_a_note():
     case = case_with([[0, 0, 0], [2000, 10, 0]], operation={"wob": 30e3})
     result = torque_drag(case)
     assert result.bit_torque_nm == 0.0
-    assert any("no bit torque" in n for n in result.notes)
+    assert any("no bit torque" in n for n in result.warnings)
 
 
 def test_tool_joints_carry_the_torque_and_add_weight():
@@ -202,7 +202,7 @@ def test_helical_buckling_adds_mitchell_force_and_can_lock_up():
     slack = result.operations["trip_in"]
     assert slack.locked_up
     assert slack.hook_load_n is None
-    assert any("lock-up" in n for n in result.notes)
+    assert any("lock-up" in n for n in result.warnings)
     assert result.to_dict()["operations"]["trip_in"]["lock_up"]["md_m"] >= 0.0
 
 

@@ -298,7 +298,7 @@ def hydraulics_command(case_file: CaseArg, json_out: JsonOpt = False, plot: Plot
     _check_outputs(_plot_out(plot))
     case = _load(case_file)
     result = _run(lambda: hydraulics(case))
-    if _deliver(result, result.notes, plot, json_out):
+    if _deliver(result, result.warnings, plot, json_out):
         return
     for table in hydraulics_tables(result):
         out.print(table)

@@ -244,7 +244,7 @@ def torque_drag_command(
         depth_values = None
     if depth_values is None:
         result = _run(lambda: torque_drag(case))
-        if _deliver(result, result.notes, plot, json_out):
+        if _deliver(result, result.warnings, plot, json_out):
             return
         out.print(_operations_table(result))
         if plot is not None:
@@ -255,14 +255,14 @@ def torque_drag_command(
     if calibrate:
         from ..well.calibration import calibrate_friction
 
-        broom.notes.extend(measured["notes"])
+        broom.warnings.extend(measured["notes"])
         states, source, away = (
             (None, "", None) if log_operation is not None else states_of(measured, given_block)
         )
         operation = log_operation
         if log_operation is None and states is None:
             operation = "drilling"
-            broom.notes.append(
+            broom.warnings.append(
                 f"the log has no WOB, rpm, bit depth or block position ({source or 'no curve'}):"
                 " its rows' rig state cannot be told; every row is taken as drilling "
                 "(--log-operation to say otherwise)"
@@ -292,8 +292,8 @@ def torque_drag_command(
             )
             fit.skipped[reason] = fit.skipped.get(reason, 0) + int(count)
         broom.calibration = fit
-        broom.notes.extend(fit.warnings + fit.notes)
-    if _deliver(broom, broom.notes, plot, json_out):
+        broom.warnings.extend(fit.warnings + fit.notes)
+    if _deliver(broom, broom.warnings, plot, json_out):
         return
     out.print(_broomstick_table(broom))
     if broom.calibration is not None:

@@ -140,7 +140,7 @@ class HydraulicsResult:
     bit: BitHydraulics
     surface_loss_pa: float
     depth_m: float
-    notes: list[str] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
     path: Trajectory | None = None  # the well path (None: vertical, TVD = MD)
 
     def tvd(self, depth) -> np.ndarray:
@@ -292,8 +292,8 @@ def hydraulics(case: Case) -> HydraulicsResult:
         )
     area = bit_flow_area(case, "hydraulics need")
     bit = bit_hydraulics(q, rho, area, fluid.discharge_coefficient)
-    notes = list(rheology.notes)
-    notes.append("the jet reaction at the bit is left out of the static state")
+    warnings = list(rheology.warnings)
+    warnings.append("the jet reaction at the bit is left out of the static state")
     return HydraulicsResult(
         case.name,
         rheology,
@@ -305,7 +305,7 @@ def hydraulics(case: Case) -> HydraulicsResult:
         bit,
         fluid.surface_pressure_loss,
         case.total_length,
-        notes,
+        warnings,
         trajectory(case),
     )
 

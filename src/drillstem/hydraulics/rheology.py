@@ -58,7 +58,7 @@ class Rheology:
     pipe: PowerLawParameters | None
     annulus: PowerLawParameters | None
     yield_stress_method: str | None = None
-    notes: tuple[str, ...] = ()
+    warnings: tuple[str, ...] = ()  # what the fit could not determine, or bounded
 
     def to_dict(self) -> dict:
         """The parameters as plain numbers (the power-law pair nested, or None if neither)."""
@@ -324,7 +324,7 @@ def rheology_from_readings(
         pipe=pipe,
         annulus=annulus,
         yield_stress_method=used,
-        notes=(*hb_notes, *notes),
+        warnings=(*hb_notes, *notes),
     )
 
 

@@ -224,8 +224,8 @@ def analysis_json(name: str, result) -> dict:
 
 
 def analysis_warnings(name: str, result) -> list[str]:
-    """Every warning of a result (hydraulics and the window call theirs notes)."""
-    if name in ("hydraulics", "window"):
+    """Every warning of a result (the window's: its remarks too, the failed check first)."""
+    if name == "window":
         return list(result.notes)
     lines = list(result.warnings)
     if name == "critical-speeds":

@@ -109,5 +109,5 @@ def well_section(case: Case, u: Units) -> dict | None:
         tables=[stations, operations],
         figure=_figure(result, u),
         image=_png(result),
-        notes=list(result.notes),
+        notes=list(result.warnings),
     )

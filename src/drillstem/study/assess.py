@@ -64,7 +64,13 @@ class Item:
 
 @dataclass
 class Assessment:
-    """The verdicts of a case's operating point (``items``) and along the well."""
+    """The verdicts of a case's operating point (``items``) and along the well.
+
+    ``warnings``: what went wrong while assessing (printed as warnings); ``notes``: something
+    else, what the assessment leaves to the engineer rather than judges (the drill pipe's
+    families, an ECD without pore or fracture pressures, a time run with no settled verdict),
+    printed as ``note:`` lines and never an "ok".
+    """
 
     case_name: str
     operating_point: dict

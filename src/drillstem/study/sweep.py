@@ -165,7 +165,11 @@ def _finish(row: dict, lateral, mode_types, margin, include_pipe: bool = False) 
 
 @dataclass
 class CriticalSpeedTable:
-    """Depth × mode → critical rpm, with the unsafe depths of the applied rpm (± margin)."""
+    """Depth × mode → critical rpm, with the unsafe depths of the applied rpm (± margin).
+
+    ``warnings``: what is wrong with the result (printed as warnings); ``notes``: something
+    else, how the sweep ran (serially or on a cluster, and why), printed as ``note:`` lines.
+    """
 
     case_name: str
     rows: list[dict]

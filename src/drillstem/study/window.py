@@ -46,7 +46,11 @@ class WindowResult:
 
     ``drilled_average`` and ``rop_check`` are None in planning mode (no log); ``best["gain"]`` is
     the predicted ROP over the drilled average, None when there is no log or the ROP model fails
-    its check against the drilled ROP. ``warnings`` come first (the failed check), then ``notes``.
+    its check against the drilled ROP. ``warnings``: the failed check of the ROP model against
+    the drilled ROP; ``notes``: something else, the remarks that explain the map (planning mode,
+    the rock strength used, the founder WOB, the buckling limit, no safe point), the failed
+    check first among them. ``messages``: both, each once, warnings first (what the command
+    line prints to stderr).
     """
 
     case_name: str

@@ -32,7 +32,7 @@ class Broomstick:
     results: list[TorqueDragResult]
     measured: dict | None = None  # {"md_m", "hook_load_n", "torque_nm"} from a log
     calibration: object | None = None  # FrictionFit
-    notes: list[str] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
 
     @property
     def operations(self) -> tuple[str, ...]:
@@ -59,7 +59,7 @@ class Broomstick:
                     },
                 }
             )
-        out = {"case": self.case_name, "depths": rows, "notes": list(self.notes)}
+        out = {"case": self.case_name, "depths": rows, "warnings": list(self.warnings)}
         if self.calibration is not None:
             out["calibration"] = self.calibration.to_dict()
         return out
@@ -126,7 +126,7 @@ def _lane_result(case, grids, j, arrays, wob, m_drill, notes) -> TorqueDragResul
         wob_n=wob,
         bit_torque_nm=m_drill,
         operations=operations,
-        notes=notes,
+        warnings=notes,
         path=lane_points(grids.nodes, nodes),
     )
 
@@ -208,4 +208,4 @@ def broomstick(case: Case, depths, operations=OPERATIONS, step: float = DEFAULT_
             notes.append(text if "lock-up" not in text else f"bit at {depth:.0f} m: {text}")
     md = np.array([r.bit_md_m for r in results])
     tvd = np.array([r.bit_tvd_m for r in results])
-    return Broomstick(case.name, md, tvd, results, notes=notes)
+    return Broomstick(case.name, md, tvd, results, warnings=notes)

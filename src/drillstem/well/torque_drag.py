@@ -81,7 +81,7 @@ class TorqueDragResult:
     wob_n: float
     bit_torque_nm: float
     operations: dict[str, OperationResult]
-    notes: list[str] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
     path: PathPoints | None = None  # the well path at the nodes
 
     def path_rows(self) -> list[dict]:
@@ -111,7 +111,7 @@ class TorqueDragResult:
             "wob_n": self.wob_n,
             "bit_torque_nm": self.bit_torque_nm,
             "operations": {k: v.to_dict(profile) for k, v in self.operations.items()},
-            "notes": list(self.notes),
+            "warnings": list(self.warnings),
         }
         if profile:
             out["path"] = self.path_rows()
@@ -259,6 +259,6 @@ def torque_drag(
         wob_n=wob,
         bit_torque_nm=m_drill,
         operations=results,
-        notes=notes,
+        warnings=notes,
         path=grid.nodes,
     )
