@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import brentq, linear_sum_assignment
 
+from .._saved import Saved
 from ..case.loader import load_case
 from ..case.model import MAX_RPM, Case
 from .modal import RPM_TO_RAD_S, Mode, bar_modes, lateral_modes
@@ -26,7 +27,7 @@ class Branch:
 
 
 @dataclass
-class CampbellDiagram:
+class CampbellDiagram(Saved):
     """Frequencies against rpm with order lines and their crossings (critical speeds)."""
 
     case_name: str

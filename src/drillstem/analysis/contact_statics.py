@@ -73,10 +73,11 @@ class ContactState:
         which K_t − ΔW K_G(1 N) loses definiteness, contacts frozen with their normal and trough
         stiffness (docs/theory/wellbore.md, Buckling in the hole); None when not stable or no WOB
         buckles it."""
+        if "wall_buckling" in self.__dict__:  # computed once (and kept by a saved result)
+            return self.__dict__["wall_buckling"]
         if not self.stable or self._problem is None:
             return None
-        if "wall_buckling" not in self.__dict__:
-            self.__dict__["wall_buckling"] = _wall_buckling_wob(self)
+        self.__dict__["wall_buckling"] = _wall_buckling_wob(self)
         return self.__dict__["wall_buckling"]
 
     @property

@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .._saved import Saved
 from .statics import StaticsResult
 
 
@@ -72,7 +73,7 @@ class Mode:
 
 
 @dataclass
-class ModalResult:
+class ModalResult(Saved):
     """Modes of a case with its static state; ``modes`` sorted by frequency."""
 
     case_name: str

@@ -8,6 +8,7 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
+from .._saved import Saved
 from ..case.loader import load_case
 from ..case.model import MAX_RPM, Case
 from .excitation import bit_excitation_kind, has_unbalance, unbalance_amplitude
@@ -28,7 +29,7 @@ class ProbeResponse:
 
 
 @dataclass
-class ResponseResult:
+class ResponseResult(Saved):
     case_name: str
     rpm: np.ndarray
     probes: list[ProbeResponse]

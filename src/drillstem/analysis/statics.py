@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .._saved import Saved
 from ..case.errors import CaseError
 from ..case.loader import load_case
 from ..case.model import Case
@@ -21,7 +22,7 @@ from .system import AxialForce, StringSystem, full_system
 
 
 @dataclass
-class StaticsResult:
+class StaticsResult(Saved):
     """Static state of a case: effective axial force profile and the quantities drillers use.
 
     Forces in N (tension positive), depths in m from the top node.

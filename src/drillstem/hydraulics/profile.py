@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .._saved import Saved
 from ..case.errors import CaseError
 from ..case.model import Case
 from ..case.units import GRAVITY
@@ -127,7 +128,7 @@ def _cumulative(sections: list[HydraulicSection], depth: np.ndarray) -> np.ndarr
 
 
 @dataclass
-class HydraulicsResult:
+class HydraulicsResult(Saved):
     """Pressures in Pa, depths in m, flow rate in m³/s, density in kg/m³."""
 
     case_name: str

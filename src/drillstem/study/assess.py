@@ -19,6 +19,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from .._saved import Saved
 from ..analysis.mode_families import CAUTION_FACTOR, DESCRIPTIONS, counted
 from ..case.errors import CaseError
 from ..case.loader import load_case
@@ -63,7 +64,7 @@ class Item:
 
 
 @dataclass
-class Assessment:
+class Assessment(Saved):
     """The verdicts of a case's operating point (``items``) and along the well.
 
     ``warnings``: what went wrong while assessing (printed as warnings); ``notes``: something

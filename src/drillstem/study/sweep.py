@@ -7,6 +7,7 @@ import copy
 from dataclasses import dataclass, field
 
 from .._blas import single_threaded_blas
+from .._saved import Saved
 from ..analysis.modal import RPM_TO_RAD_S, bar_modes, bha_lateral_modes
 from ..analysis.mode_families import counted, mode_bands
 from ..analysis.statics import static_state
@@ -164,7 +165,7 @@ def _finish(row: dict, lateral, mode_types, margin, include_pipe: bool = False) 
 
 
 @dataclass
-class CriticalSpeedTable:
+class CriticalSpeedTable(Saved):
     """Depth × mode → critical rpm, with the unsafe depths of the applied rpm (± margin).
 
     ``warnings``: what is wrong with the result (printed as warnings); ``notes``: something

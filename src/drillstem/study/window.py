@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .._saved import Saved
 from ..case.errors import CaseError
 from ..case.file_reference import case_file
 from ..case.loader import load_case
@@ -41,7 +42,7 @@ def _grid(spec: Range | None, override: np.ndarray | None, default: tuple[float,
 
 
 @dataclass
-class WindowResult:
+class WindowResult(Saved):
     """The map (ROP in m/s on WOB rows × RPM columns) and what limits it.
 
     ``drilled_average`` and ``rop_check`` are None in planning mode (no log); ``best["gain"]`` is

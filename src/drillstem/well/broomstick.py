@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .._saved import Saved
 from ..case.model import Case
 from .buckling import point_limits
 from .depth_grids import DepthGrids, depth_grids, lane_points
@@ -23,7 +24,7 @@ from .torque_drag import _SIGN, OPERATIONS, OperationResult, TorqueDragResult, b
 
 
 @dataclass
-class Broomstick:
+class Broomstick(Saved):
     """Hook load (N) and surface torque (N·m) of each operation at each bit depth (MD, m)."""
 
     case_name: str

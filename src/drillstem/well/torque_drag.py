@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .._saved import Saved
 from ..case.model import Case
 from .buckling import point_limits
 from .grid import DEFAULT_STEP, StringGrid, string_grid
@@ -72,7 +73,7 @@ class OperationResult:
 
 
 @dataclass
-class TorqueDragResult:
+class TorqueDragResult(Saved):
     """Torque and drag of every operation at one bit depth."""
 
     case_name: str
