@@ -1,49 +1,14 @@
 """Interactive figures (plotly.js figure specifications as plain dicts) of the analysis results,
-for the HTML report and the web page. Values are the results' own; only the display unit of
-depths and forces changes."""
+for the HTML report and the web page, in the style of :mod:`.plotly_style`. Values are the
+results' own; only the display unit of depths and forces changes."""
 
 from __future__ import annotations
 
 import numpy as np
 
+from . import plotly_style as style
+from .plotly_style import COLOURS, MARKS, floats, hline, note, rgba
 from .units import SI, Units
-
-COLOURS = {"axial": "#2ca02c", "torsional": "#d62728", "lateral": "#1f77b4"}
-MAX_POINTS = 4000  # longer series are thinned for display (every k-th sample)
-
-
-def _floats(values) -> list[float | None]:
-    """JSON-safe list: NaN and inf become None (plotly leaves a gap)."""
-    array = np.asarray(values, dtype=float)
-    return [float(v) if np.isfinite(v) else None for v in array]
-
-
-def _layout(title: str, x: str, y: str, depth_axis: bool = False, **extra) -> dict:
-    layout = {
-        "title": {"text": title, "font": {"size": 14}},
-        "xaxis": {"title": {"text": x}, "zeroline": True},
-        "yaxis": {"title": {"text": y}},
-        "margin": {"l": 60, "r": 20, "t": 40, "b": 50},
-        "legend": {"font": {"size": 10}},
-        "height": 460,
-    }
-    if depth_axis:
-        layout["yaxis"]["autorange"] = "reversed"
-    layout.update(extra)
-    return layout
-
-
-def _hline(y: float, colour: str, dash: str = "dash", xref: str = "paper", yref: str = "y") -> dict:
-    return {
-        "type": "line",
-        "xref": xref,
-        "x0": 0,
-        "x1": 1,
-        "yref": yref,
-        "y0": y,
-        "y1": y,
-        "line": {"color": colour, "dash": dash, "width": 1},
-    }
 
 
 def statics_figure(result, stabilizer_depths: list[float], u: Units = SI) -> dict:
@@ -56,21 +21,21 @@ def statics_figure(result, stabilizer_depths: list[float], u: Units = SI) -> dic
             "type": "scatter",
             "mode": "lines",
             "name": "effective axial force",
-            "x": _floats(result.axial_force_n / f),
-            "y": _floats(result.depth_m / d),
-            "line": {"color": "#1f77b4"},
+            "x": floats(result.axial_force_n / f),
+            "y": floats(result.depth_m / d),
+            "line": {"color": MARKS["force"]},
         }
     ]
     shapes = []
     annotations = []
     if result.neutral_point_depth_m is not None:
-        shapes.append(_hline(result.neutral_point_depth_m / d, "#ff7f0e"))
-        annotations.append(_note(result.neutral_point_depth_m / d, "neutral point"))
+        shapes.append(hline(result.neutral_point_depth_m / d, MARKS["neutral_point"]))
+        annotations.append(note(result.neutral_point_depth_m / d, "neutral point"))
     if result.bha_top_depth_m > 0:
-        shapes.append(_hline(result.bha_top_depth_m / d, "#2ca02c", "dot"))
-        annotations.append(_note(result.bha_top_depth_m / d, "top of BHA"))
+        shapes.append(hline(result.bha_top_depth_m / d, MARKS["bha_top"], "dot"))
+        annotations.append(note(result.bha_top_depth_m / d, "top of BHA"))
     for depth in stabilizer_depths:
-        shapes.append(_hline(depth / d, "#7f7f7f", "dashdot"))
+        shapes.append(hline(depth / d, MARKS["stabilizer"], "dashdot"))
     if result.buckled_span is not None:
         top, bottom = result.buckled_span
         shapes.append(
@@ -85,11 +50,11 @@ def statics_figure(result, stabilizer_depths: list[float], u: Units = SI) -> dic
                 "line": {"width": 0},
             }
         )
-        annotations.append(_note(top / d, "buckled span"))
+        annotations.append(note(top / d, "buckled span"))
     title = f"{result.case_name}: WOB {u.show('force', result.wob_n, 1)}"
     if result.buckled:
         title += " — BUCKLED"
-    layout = _layout(
+    layout = style.layout(
         title,
         f"axial force, {u.label('force')} (tension > 0)",
         f"depth, {u.label('length')}",
@@ -98,19 +63,6 @@ def statics_figure(result, stabilizer_depths: list[float], u: Units = SI) -> dic
         annotations=annotations,
     )
     return {"data": data, "layout": layout}
-
-
-def _note(y: float, text: str) -> dict:
-    return {
-        "xref": "paper",
-        "x": 1,
-        "xanchor": "right",
-        "y": y,
-        "text": text,
-        "showarrow": False,
-        "font": {"size": 10},
-        "yanchor": "bottom",
-    }
 
 
 def _mode_amplitude(mode) -> np.ndarray:
@@ -126,7 +78,7 @@ def modes_figure(result, stabilizer_depths: list[float], u: Units = SI, count: i
     kinds = [k for k in ("axial", "torsional", "lateral") if result.of_type(k)] or ["axial"]
     d = u.length[0]
     data = []
-    layout = _layout(
+    layout = style.layout(
         f"{result.case_name}: mode shapes ({result.theory}, {result.rpm:.1f} rpm)", "", ""
     )
     layout["height"] = 520
@@ -147,8 +99,8 @@ def modes_figure(result, stabilizer_depths: list[float], u: Units = SI, count: i
                     "type": "scatter",
                     "mode": "lines",
                     "name": label,
-                    "x": _floats(_mode_amplitude(mode)),
-                    "y": _floats(mode.depth_m / d),
+                    "x": floats(_mode_amplitude(mode)),
+                    "y": floats(mode.depth_m / d),
                     "xaxis": f"x{axis}",
                     "yaxis": f"y{axis}",
                 }
@@ -175,7 +127,7 @@ def modes_figure(result, stabilizer_depths: list[float], u: Units = SI, count: i
                         "yref": f"y{axis}",
                         "y0": depth / d,
                         "y1": depth / d,
-                        "line": {"color": "#7f7f7f", "dash": "dashdot", "width": 1},
+                        "line": {"color": MARKS["stabilizer"], "dash": "dashdot", "width": 1},
                     }
                 )
     layout["shapes"] = shapes
@@ -199,8 +151,8 @@ def campbell_figure(diagram) -> dict:
                 "name": label,
                 "legendgroup": label,
                 "showlegend": label not in seen,
-                "x": _floats(rpm),
-                "y": _floats(branch.frequency_hz),
+                "x": floats(rpm),
+                "y": floats(branch.frequency_hz),
                 "line": {"color": COLOURS[branch.type], "dash": dashes.get(branch.whirl)},
             }
         )
@@ -215,9 +167,9 @@ def campbell_figure(diagram) -> dict:
                 "type": "scatter",
                 "mode": "lines",
                 "name": f"{order:g}× rpm",
-                "x": _floats(rpm),
-                "y": _floats(order * rpm / 60),
-                "line": {"color": "#555", "dash": "dot", "width": 1},
+                "x": floats(rpm),
+                "y": floats(order * rpm / 60),
+                "line": {"color": MARKS["order_line"], "dash": "dot", "width": 1},
             }
         )
     if diagram.crossings:
@@ -232,10 +184,10 @@ def campbell_figure(diagram) -> dict:
                     f"{c['type']} {c['whirl'] or ''} order {c['order']:g}"
                     for c in diagram.crossings
                 ],
-                "marker": {"color": "#ff7f0e", "size": 8},
+                "marker": {"color": MARKS["crossing"], "size": 8},
             }
         )
-    layout = _layout(
+    layout = style.layout(
         f"Campbell diagram — {diagram.case_name}", "rotary speed, rpm", "frequency, Hz"
     )
     layout["yaxis"]["range"] = [0, top]
@@ -267,14 +219,14 @@ def critical_speeds_figure(table, u: Units = SI) -> dict:
                     "type": "scatter",
                     "mode": "lines",
                     "fill": "toself",
-                    "fillcolor": _rgba(COLOURS[kind], 0.15),
+                    "fillcolor": rgba(COLOURS[kind], 0.15),
                     "line": {"width": 0},
                     "name": f"{kind} unsafe band (±{100 * table.margin:.0f} %)",
                     "legendgroup": f"{kind}-band",
                     "showlegend": k == 0,
                     "hoverinfo": "skip",
-                    "x": _floats(band_x),
-                    "y": _floats(list(depths) + list(depths)[::-1]),
+                    "x": floats(band_x),
+                    "y": floats(list(depths) + list(depths)[::-1]),
                 }
             )
             data.append(
@@ -284,8 +236,8 @@ def critical_speeds_figure(table, u: Units = SI) -> dict:
                     "name": f"{kind} critical rpm",
                     "legendgroup": kind,
                     "showlegend": k == 0,
-                    "x": _floats(series),
-                    "y": _floats(depths),
+                    "x": floats(series),
+                    "y": floats(depths),
                     "line": {"color": COLOURS[kind]},
                     "marker": {"size": 5},
                 }
@@ -297,7 +249,7 @@ def critical_speeds_figure(table, u: Units = SI) -> dict:
             "name": "applied rpm",
             "x": [r["rpm"] for r in table.rows],
             "y": [r["depth_m"] / d for r in table.rows],
-            "line": {"color": "black", "width": 3},
+            "line": {"color": MARKS["applied"], "width": 3},
         }
     )
     unsafe = [r for r in table.rows if r["unsafe"]]
@@ -309,10 +261,10 @@ def critical_speeds_figure(table, u: Units = SI) -> dict:
                 "name": "unsafe",
                 "x": [r["rpm"] for r in unsafe],
                 "y": [r["depth_m"] / d for r in unsafe],
-                "marker": {"color": "red", "symbol": "x", "size": 11},
+                "marker": {"color": MARKS["unsafe"], "symbol": "x", "size": 11},
             }
         )
-    layout = _layout(
+    layout = style.layout(
         f"{table.case_name}: critical speeds against bit depth",
         "rotary speed, rpm",
         f"bit depth, {u.label('length')}",
@@ -320,11 +272,6 @@ def critical_speeds_figure(table, u: Units = SI) -> dict:
     )
     layout["xaxis"]["range"] = [0, limit]
     return {"data": data, "layout": layout}
-
-
-def _rgba(hex_colour: str, alpha: float) -> str:
-    r, g, b = (int(hex_colour[i : i + 2], 16) for i in (1, 3, 5))
-    return f"rgba({r},{g},{b},{alpha})"
 
 
 def figure(name: str, result, case=None, u: Units = SI) -> dict | None:

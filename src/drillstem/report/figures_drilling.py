@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .figures import MAX_POINTS, _floats, _layout
+from . import plotly_style as style
+from .plotly_style import COLOURS, MARKS, MAX_POINTS, floats
 from .units import SI, Units
 
 
@@ -18,15 +19,15 @@ def hydraulics_figure(result, u: Units = SI) -> dict:
             "type": "scatter",
             "mode": "lines",
             "name": name,
-            "x": _floats(values / p),
-            "y": _floats(depth / d),
+            "x": floats(values / p),
+            "y": floats(depth / d),
         }
         for name, values in (
             ("inside the string", result.inside_pressure(depth)),
             ("annulus", result.outside_pressure(depth)),
         )
     ]
-    layout = _layout(
+    layout = style.layout(
         f"{result.case_name}: pressures (pump {u.show('pressure', result.pump_pressure_pa, 0)})",
         f"pressure, {u.label('pressure')} (gauge)",
         f"depth, {u.label('length')}",
@@ -36,11 +37,11 @@ def hydraulics_figure(result, u: Units = SI) -> dict:
 
 
 WINDOW_CAUSES = {  # cause -> (legend name, marker symbol, colour), as in the static figure
-    "axial": ("unsafe: axial critical ± margin", "line-ne", "#2ca02c"),
-    "torsional": ("unsafe: torsional critical ± margin", "line-nw", "#d62728"),
-    "lateral": ("unsafe: lateral (BHA) critical ± margin", "circle-open", "#1f77b4"),
-    "buckling": ("unsafe: buckling", "x-thin", "#ff7f0e"),
-    "torque": ("unsafe: torque limit", "line-ew", "#9467bd"),
+    "axial": ("unsafe: axial critical ± margin", "line-ne", COLOURS["axial"]),
+    "torsional": ("unsafe: torsional critical ± margin", "line-nw", COLOURS["torsional"]),
+    "lateral": ("unsafe: lateral (BHA) critical ± margin", "circle-open", COLOURS["lateral"]),
+    "buckling": ("unsafe: buckling", "x-thin", MARKS["buckling"]),
+    "torque": ("unsafe: torque limit", "line-ew", MARKS["torque"]),
 }
 
 
@@ -66,9 +67,9 @@ def window_figure(result) -> dict:
     data = [
         {
             "type": "heatmap",
-            "x": _floats(result.rpm),
-            "y": _floats(result.wob_n / 1e3),
-            "z": [_floats(row) for row in np.atleast_2d(rop)],
+            "x": floats(result.rpm),
+            "y": floats(result.wob_n / 1e3),
+            "z": [floats(row) for row in np.atleast_2d(rop)],
             "colorbar": {"title": {"text": "ROP m/h"}},
             "name": "ROP (safe cells)",
         }
@@ -83,19 +84,19 @@ def window_figure(result) -> dict:
                 "type": "scatter",
                 "mode": "markers",
                 "name": name,
-                "x": _floats(result.rpm[cols]),
-                "y": _floats(result.wob_n[rows] / 1e3),
+                "x": floats(result.rpm[cols]),
+                "y": floats(result.wob_n[rows] / 1e3),
                 "marker": {"symbol": symbol, "size": 7, "color": colour, "line": {"width": 1}},
             }
         )
     limit = result.buckling
     if limit.wob_n is not None:
         name = f"buckling WOB {limit.wob_n / 1e3:.1f} kN: {limit.criterion}"
-        data.append(_hline(name, limit.wob_n / 1e3, result.rpm, "#ff7f0e", "dash"))
+        data.append(_hline(name, limit.wob_n / 1e3, result.rpm, MARKS["buckling"], "dash"))
     free = limit.free_string_wob_n
     if limit.wall_supported and free is not None and free <= result.wob_n[-1]:
         name = f"free-string buckling {free / 1e3:.1f} kN (the wall holds the string)"
-        data.append(_hline(name, free / 1e3, result.rpm, "#555555", "dot"))
+        data.append(_hline(name, free / 1e3, result.rpm, MARKS["free_string"], "dot"))
     points = result.drilled_points
     if points and points["wob_n"]:
         data.append(
@@ -103,8 +104,8 @@ def window_figure(result) -> dict:
                 "type": "scatter",
                 "mode": "markers",
                 "name": "drilled rows (log)",
-                "x": _floats(np.asarray(points["rpm"])),
-                "y": _floats(np.asarray(points["wob_n"]) / 1e3),
+                "x": floats(np.asarray(points["rpm"])),
+                "y": floats(np.asarray(points["wob_n"]) / 1e3),
                 "marker": {"color": "white", "size": 4, "opacity": 0.6},
             }
         )
@@ -133,14 +134,14 @@ def window_figure(result) -> dict:
         title += " — planning mode: no drilled data to check the ROP model against"
     elif not check["ok"]:
         title += " — WARNING: the ROP model does not match the drilled ROP, no gain"
-    layout = _layout(title, "rotary speed, rpm", "WOB, kN")
+    layout = style.layout(title, "rotary speed, rpm", "WOB, kN")
     return {"data": data, "layout": layout}
 
 
 def simulation_figure(result) -> dict:
     """Lateral acceleration and rotary speed against time at each probe (two panels)."""
     step = max(1, len(result.t) // MAX_POINTS)
-    t = _floats(result.t[::step])
+    t = floats(result.t[::step])
     data = []
     for probe in result.probes:
         tag = f"{probe.depth_m:.0f} m"
@@ -150,7 +151,7 @@ def simulation_figure(result) -> dict:
                 "mode": "lines",
                 "name": f"lateral g, {tag}",
                 "x": t,
-                "y": _floats(probe.lateral_g[::step]),
+                "y": floats(probe.lateral_g[::step]),
             }
         )
         data.append(
@@ -159,12 +160,12 @@ def simulation_figure(result) -> dict:
                 "mode": "lines",
                 "name": f"rpm, {tag}",
                 "x": t,
-                "y": _floats(probe.rpm[::step]),
+                "y": floats(probe.rpm[::step]),
                 "xaxis": "x2",
                 "yaxis": "y2",
             }
         )
-    layout = _layout(f"{result.case_name}: time run ({result.method})", "", "")
+    layout = style.layout(f"{result.case_name}: time run ({result.method})", "", "")
     layout["xaxis"] = {"domain": [0, 0.46], "title": {"text": "time, s"}}
     layout["yaxis"] = {"title": {"text": "lateral acceleration, g"}}
     layout["xaxis2"] = {"domain": [0.54, 1], "title": {"text": "time, s"}, "anchor": "y2"}

@@ -16,6 +16,7 @@ from .._atomic import write_atomically, write_text_atomically
 from ..case.errors import CaseError
 from ..case.loader import load_case
 from .analyses import attempt, grid
+from .plotly_style import CONFIG
 from .sections import (
     campbell_section,
     critical_speeds_section,
@@ -184,6 +185,7 @@ def render_report(
         version=__version__,
         created=dt.datetime.now(dt.UTC).strftime("%Y-%m-%d %H:%M UTC"),
         plotly_js=plotly_js(),
+        plotly_config=json.dumps(CONFIG),
         figures_json=json.dumps(
             {s["id"]: s["figure"] for s in sections if s["figure"]}, allow_nan=False
         ).replace("</", "<\\/"),

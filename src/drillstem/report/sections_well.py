@@ -8,6 +8,7 @@ from pathlib import Path
 
 from ..case.errors import CaseError
 from ..case.model import Case
+from . import plotly_style as style
 from .units import Units
 
 _NAMES = {
@@ -40,15 +41,14 @@ def _figure(result, u: Units) -> dict:
                 "y": [u.number("length", float(m)) for m in op.md_m],
             }
         )
-    return {
-        "data": traces,
-        "layout": {
-            "title": {"text": "Torque and drag: effective tension along the string"},
-            "xaxis": {"title": {"text": f"effective tension ({u.label('force')})"}},
-            "yaxis": {"title": {"text": f"MD ({u.label('length')})"}, "autorange": "reversed"},
-            "legend": {"orientation": "h"},
-        },
-    }
+    spec = style.layout(
+        "Torque and drag: effective tension along the string",
+        f"effective tension ({u.label('force')})",
+        f"MD ({u.label('length')})",
+        depth_axis=True,
+    )
+    spec["legend"]["orientation"] = "h"
+    return {"data": traces, "layout": spec}
 
 
 def well_section(case: Case, u: Units) -> dict | None:

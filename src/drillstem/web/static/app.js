@@ -278,6 +278,7 @@ async function showResult(job, body) {
     const target = el("div", { class: "figure" });
     body.append(target);
     if (window.Plotly) {
+      // the options of report/plotly_style.py CONFIG, as the report draws its figures
       Plotly.newPlot(target, spec.data, spec.layout, { responsive: true, displaylogo: false });
     }
   }

@@ -1,0 +1,92 @@
+"""The one style of the interactive (plotly.js) figures of the report and the web page.
+
+Every figure spec is built with :func:`layout` (title, axes, margins, legend, height), its
+colours come from :data:`COLOURS` (per mode type, the matplotlib figures' ``C2``/``C3``/``C0``
+as hex) and :data:`MARKS` (the lines and markers that mean the same in every figure), and its
+numbers go through :func:`floats` (JSON-safe: NaN and infinity leave a gap). The page and the
+report draw them with :data:`CONFIG`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+#: mode type → colour (the matplotlib cycle's C2, C3 and C0)
+COLOURS = {"axial": "#2ca02c", "torsional": "#d62728", "lateral": "#1f77b4"}
+
+#: what a line or marker means → its colour, the same in every figure
+MARKS = {
+    "force": "#1f77b4",  # the effective axial force of statics
+    "neutral_point": "#ff7f0e",
+    "bha_top": "#2ca02c",
+    "stabilizer": "#7f7f7f",
+    "order_line": "#555",  # the n× rpm lines of a Campbell diagram
+    "crossing": "#ff7f0e",  # a critical speed found on it
+    "buckling": "#ff7f0e",
+    "free_string": "#555555",  # the free string's buckling WOB, where the wall decides
+    "torque": "#9467bd",
+    "applied": "black",  # the operating rpm
+    "unsafe": "red",
+}
+
+#: plotly.js options of every figure (the report's template and the page's script)
+CONFIG = {"responsive": True, "displaylogo": False}
+
+MAX_POINTS = 4000  # longer series are thinned for display (every k-th sample)
+
+
+def floats(values) -> list[float | None]:
+    """JSON-safe list: NaN and inf become None (plotly leaves a gap)."""
+    array = np.asarray(values, dtype=float)
+    return [float(v) if np.isfinite(v) else None for v in array]
+
+
+def layout(title: str, x: str, y: str, depth_axis: bool = False, **extra) -> dict:
+    """The layout of a figure: ``title``, the axis titles ``x`` and ``y`` (depth downwards
+    with ``depth_axis``); ``extra`` keys replace the defaults."""
+    spec = {
+        "title": {"text": title, "font": {"size": 14}},
+        "xaxis": {"title": {"text": x}, "zeroline": True},
+        "yaxis": {"title": {"text": y}},
+        "margin": {"l": 60, "r": 20, "t": 40, "b": 50},
+        "legend": {"font": {"size": 10}},
+        "height": 460,
+    }
+    if depth_axis:
+        spec["yaxis"]["autorange"] = "reversed"
+    spec.update(extra)
+    return spec
+
+
+def hline(y: float, colour: str, dash: str = "dash", xref: str = "paper", yref: str = "y") -> dict:
+    """A thin horizontal line across the plot (a shape) at ``y``."""
+    return {
+        "type": "line",
+        "xref": xref,
+        "x0": 0,
+        "x1": 1,
+        "yref": yref,
+        "y0": y,
+        "y1": y,
+        "line": {"color": colour, "dash": dash, "width": 1},
+    }
+
+
+def note(y: float, text: str) -> dict:
+    """A small label at the right edge, just above ``y`` (an annotation)."""
+    return {
+        "xref": "paper",
+        "x": 1,
+        "xanchor": "right",
+        "y": y,
+        "text": text,
+        "showarrow": False,
+        "font": {"size": 10},
+        "yanchor": "bottom",
+    }
+
+
+def rgba(hex_colour: str, alpha: float) -> str:
+    """``#rrggbb`` with an opacity, as plotly's ``rgba(r,g,b,a)``."""
+    r, g, b = (int(hex_colour[i : i + 2], 16) for i in (1, 3, 5))
+    return f"rgba({r},{g},{b},{alpha})"
