@@ -8,8 +8,17 @@ rows of text), ``figure`` (plotly spec or None), ``image`` (static PNG fallback,
 from __future__ import annotations
 
 from ..case.model import Case
+from ..case.output_units import output_units
 from .analyses import Outcome
 from .figures import figure
+from .result_rows import (
+    CROSSING_COLUMNS,
+    MODES_LEGEND,
+    crossing_cells,
+    mode_cells,
+    mode_columns,
+    statics_rows,
+)
 from .tables import CRITICAL_SPEED_COLUMNS, critical_speed_cells, string_rows
 from .units import Units
 
@@ -129,28 +138,10 @@ def statics_section(outcome: Outcome, case: Case, u: Units) -> dict:
     if not outcome.ok:
         return _failed("statics", "Statics", outcome)
     r = outcome.result
-    span = r.buckled_span
     quantities = table(
         f"static state at WOB {u.show('force', r.wob_n, 1)}",
         ["quantity", "value"],
-        [
-            ["hook load", u.show("force", r.hook_load_n, 1)],
-            ["true tension, top joint", u.show("force", r.true_tension_top_n, 1)],
-            ["axial force at top", u.show("force", r.axial_force_top_n, 1)],
-            ["axial force at bit", u.show("force", r.axial_force_bit_n, 1)],
-            ["neutral point", u.show("length", r.neutral_point_depth_m, 1)],
-            ["buckled", "YES" if r.buckled else "no"],
-            [
-                "buckled span",
-                "—"
-                if span is None
-                else f"{u.show('length', span[0], 1)} – {u.show('length', span[1], 1)}",
-            ],
-            [
-                "buckling WOB",
-                r.buckling_wob_text(lambda v: u.show("force", v, 1)),
-            ],
-        ],
+        [list(row) for row in statics_rows(r, output_units(u.system))],
     )
     contacts = [
         [f"stabilizer {i}", u.show("length", d, 2), u.show("length", case.total_length - d, 2)]
@@ -174,26 +165,12 @@ def modes_section(outcome: Outcome, case: Case, u: Units) -> dict:
     if not outcome.ok:
         return _failed("modes", "Modes", outcome)
     r = outcome.result
-    rows = [
-        [
-            m.index,
-            m.type,
-            m.scope,
-            f"{m.frequency_hz:.4f}",
-            ", ".join(f"{c:.1f}" for c in m.critical_rpm) or "—",
-            f"{m.damping_ratio:.4f}",
-            m.whirl or "—",
-            "yes" if m.stable else "NO",
-            f"{m.bha_energy_share:.2f}",
-            (m.family or "—").replace("_", " "),
-            u.show("length", m.peak_depth_m, 1),
-        ]
-        for m in r.modes
-    ]
-    columns = ["#", "type", "scope", "f Hz", "critical rpm", "ζ", "whirl", "stable", "BHA share"]
-    columns.append("family")
-    modes = table(f"modes ({r.theory}, {r.rpm:g} rpm)", columns + ["peak depth"], rows)
-    return section("modes", "Modes", tables=[modes], figure=figure("modal", r, case, u))
+    shown = output_units(u.system)
+    rows = [mode_cells(m, shown) for m in r.modes]
+    modes = table(f"modes ({r.theory}, {r.rpm:g} rpm)", mode_columns(shown), rows)
+    return section(
+        "modes", "Modes", tables=[modes], figure=figure("modal", r, case, u), notes=[MODES_LEGEND]
+    )
 
 
 def campbell_section(outcome: Outcome, case: Case, u: Units) -> dict:
@@ -202,17 +179,8 @@ def campbell_section(outcome: Outcome, case: Case, u: Units) -> dict:
     d = outcome.result
     crossings = table(
         "crossings with the excitation orders (critical speeds)",
-        ["type", "whirl", "order", "rpm", "f Hz"],
-        [
-            [
-                c["type"],
-                c["whirl"] or "—",
-                f"{c['order']:g}",
-                f"{c['rpm']:.1f}",
-                f"{c['frequency_hz']:.4f}",
-            ]
-            for c in d.crossings
-        ],
+        list(CROSSING_COLUMNS),
+        [crossing_cells(c) for c in d.crossings],
     )
     return section(
         "campbell",

@@ -8,6 +8,15 @@ from ..case.model import Case
 from ..case.output_units import OutputUnits, active_units
 from ..case.units import GRAVITY
 from ..fem.sections import case_sections
+from .result_rows import (
+    CROSSING_COLUMNS,
+    MODE_TEXT_COLUMNS,
+    MODES_LEGEND,
+    crossing_cells,
+    mode_cells,
+    mode_columns,
+    statics_rows,
+)
 from .time_run_tables import simulation_table, verdict_table  # noqa: F401  (re-exported)
 
 
@@ -124,58 +133,9 @@ def statics_table(result, units: OutputUnits | None = None) -> Table:
     )
     table.add_column("quantity")
     table.add_column("value", justify="right")
-    npd = result.neutral_point_depth_m
-    span = result.buckled_span
-    length = u.label("length")
-    rows = [
-        ("hook load", u.format(result.hook_load_n, "force")),
-        ("true tension, top joint", u.format(result.true_tension_top_n, "force")),
-        ("axial force at top", u.format(result.axial_force_top_n, "force")),
-        ("axial force at bit", u.format(result.axial_force_bit_n, "force")),
-        ("neutral point", "none" if npd is None else u.format(npd, "length")),
-        ("buckled", "YES" if result.buckled else "no"),
-        (
-            "buckled span",
-            "—"
-            if span is None
-            else f"{_num(u, span[0], 'length')}–{_num(u, span[1], 'length')} {length}",
-        ),
-        ("buckling WOB", result.buckling_wob_text(lambda v: u.format(v, "force"))),
-    ]
-    contact = getattr(result, "contact", None)
-    if contact is not None:  # the string lying on the wall
-        tangency = contact.tangency_md_m
-        rows += [
-            ("support", "contact with the wall"),
-            ("bit side force", f"{contact.bit_side_force_n / 1e3:+.2f} kN ({contact.tendency})"),
-            ("bit tilt", f"{contact.bit_tilt_deg:+.3f}°"),
-            (
-                "tangency (above the top stabilizer)",
-                "—" if tangency is None else f"{_num(u, tangency, 'length')} {length}",
-            ),
-            ("max penetration", f"{1e3 * contact.max_penetration_m:.3f} mm"),
-        ]
-        for span in getattr(contact, "spans", []):  # free span of each stabilizer interval
-            touches = "touches the wall" if span["touches_wall"] else "clear of the wall"
-            rows.append(
-                (
-                    f"span {span['from']}–{span['to']}",
-                    f"{_num(u, span['from_md_m'], 'length')}–{_num(u, span['to_md_m'], 'length')}"
-                    f" {length}, free {_num(u, span['free_span_m'], 'length', 2)} {length}, "
-                    f"{touches}",
-                )
-            )
-    for k, v in rows:
+    for k, v in statics_rows(result, u):
         table.add_row(k, v)
     return table
-
-
-MODES_LEGEND = (
-    "ζ: damping ratio; ×: how many modes share this frequency (2: a lateral pair); "
-    "in BHA: share of the mode's energy in the BHA, %; at: depth of the largest amplitude; "
-    "top-sensitive: the frequency moves when the BHA sub-model's pinned top is moved up "
-    "(read with care)"
-)
 
 
 def modes_table(result, units: OutputUnits | None = None) -> Table:
@@ -184,54 +144,20 @@ def modes_table(result, units: OutputUnits | None = None) -> Table:
         title=f"{result.case_name}: modes ({result.theory}, {result.rpm:g} rpm)",
         caption=MODES_LEGEND,
     )
-    for col in (
-        "#",
-        "type",
-        "scope",
-        "f (Hz)",
-        "critical (rpm)",
-        "ζ",
-        "×",
-        "whirl",
-        "stable",
-        "in BHA (%)",
-        "family",
-        u.header("at", "length"),
-        "top-sensitive",
-    ):
-        left = col in ("type", "scope", "whirl", "family")
+    for col in mode_columns(u):
+        left = col in MODE_TEXT_COLUMNS
         table.add_column(col, justify="left" if left else "right")
     for m in result.modes:
-        table.add_row(
-            str(m.index),
-            m.type,
-            m.scope,
-            f"{m.frequency_hz:.4f}",
-            ", ".join(f"{r:.1f}" for r in m.critical_rpm) or "—",
-            f"{m.damping_ratio:.4f}",
-            str(m.multiplicity),
-            m.whirl or "—",
-            "yes" if m.stable else "NO",
-            f"{100 * m.bha_energy_share:.0f}",
-            (m.family or "—").replace("_", " "),
-            _num(u, m.peak_depth_m, "length"),
-            "yes" if m.boundary_sensitive else "",
-        )
+        table.add_row(*mode_cells(m, u))
     return table
 
 
 def crossings_table(diagram) -> Table:
     table = Table(title=f"{diagram.case_name}: Campbell crossings (critical speeds)")
-    for col in ("type", "whirl", "order (×rpm)", "rpm", "f (Hz)"):
+    for col in CROSSING_COLUMNS:
         table.add_column(col, justify="left" if col in ("type", "whirl") else "right")
     for c in diagram.crossings:
-        table.add_row(
-            c["type"],
-            c["whirl"] or "—",
-            f"{c['order']:g}",
-            f"{c['rpm']:.2f}",
-            f"{c['frequency_hz']:.4f}",
-        )
+        table.add_row(*crossing_cells(c))
     return table
 
 

@@ -1,0 +1,49 @@
+"""The terminal tables and the HTML report show the same rows of a result: both take them from
+``report.result_rows`` (the row model), so a cell cannot differ between the two faces."""
+
+from __future__ import annotations
+
+import pytest
+
+from drillstem.analysis.api import campbell, modal, statics
+from drillstem.case.loader import load_case
+from drillstem.case.output_units import output_units
+from drillstem.examples import example_path
+from drillstem.report.analyses import Outcome
+from drillstem.report.sections import campbell_section, modes_section, statics_section
+from drillstem.report.tables import crossings_table, modes_table, statics_table
+from drillstem.report.units import units
+
+
+def terminal_rows(table) -> list[list[str]]:
+    """The cells of a rich table, row by row (without the rich markup it never has here)."""
+    columns = [list(c.cells) for c in table.columns]
+    return [list(row) for row in zip(*columns, strict=True)]
+
+
+def terminal_headers(table) -> list[str]:
+    return [str(c.header) for c in table.columns]
+
+
+@pytest.mark.parametrize(("name", "system"), [("C3", "si"), ("J-well", "field")])
+def test_statics_and_modes_rows_are_the_same_in_both_faces(name, system):
+    case = load_case(example_path(name))
+    shown = output_units(system)
+    state = statics(case)
+    html = statics_section(Outcome("statics", state), case, units(system))["tables"][0]
+    assert html["rows"] == terminal_rows(statics_table(state, shown))
+    modes = modal(case)
+    html = modes_section(Outcome("modal", modes), case, units(system))["tables"][0]
+    terminal = modes_table(modes, shown)
+    assert html["columns"] == terminal_headers(terminal)
+    assert html["rows"] == terminal_rows(terminal)
+
+
+def test_campbell_crossings_are_the_same_in_both_faces():
+    case = load_case(example_path("C3"))
+    diagram = campbell(case, [0.0, 60.0, 120.0, 180.0])
+    html = campbell_section(Outcome("campbell", diagram), case, units("si"))["tables"][0]
+    terminal = crossings_table(diagram)
+    assert diagram.crossings  # something to compare
+    assert html["columns"] == terminal_headers(terminal)
+    assert html["rows"] == terminal_rows(terminal)
