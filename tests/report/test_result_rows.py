@@ -47,3 +47,21 @@ def test_campbell_crossings_are_the_same_in_both_faces():
     assert diagram.crossings  # something to compare
     assert html["columns"] == terminal_headers(terminal)
     assert html["rows"] == terminal_rows(terminal)
+
+
+@pytest.mark.parametrize(("name", "system"), [("C6", "si"), ("C5-A", "field")])
+def test_hydraulics_rows_are_the_same_in_both_faces(name, system):
+    from drillstem.hydraulics.api import hydraulic_analysis
+    from drillstem.report.sections_drilling import hydraulics_section
+    from drillstem.report.tables import hydraulics_tables
+
+    case = load_case(example_path(name))
+    result = hydraulic_analysis(case)
+    html = hydraulics_section(Outcome("hydraulics", result), case, units(system))["tables"]
+    terminal = hydraulics_tables(result, output_units(system))
+    assert len(html) == len(terminal) == 3  # rheology, sections, totals
+    for page, screen in zip(html, terminal, strict=True):
+        assert page["columns"] == terminal_headers(screen)
+        assert page["rows"] == terminal_rows(screen)
+    totals = dict(terminal_rows(terminal[2]))
+    assert "surface losses" in totals  # the pump pressure's four parts are all shown

@@ -125,3 +125,102 @@ def crossing_cells(crossing: dict) -> list[str]:
         f"{crossing['rpm']:.2f}",
         f"{crossing['frequency_hz']:.4f}",
     ]
+
+
+def _g(u: OutputUnits, value, quantity: str) -> str:
+    return f"{u.to(value, quantity):.4g} {u.label(quantity)}"
+
+
+def rheology_rows(result, u: OutputUnits) -> list[tuple[str, str]]:
+    """(parameter, value) of a hydraulics result's rheology: the parameters it determined and
+    the power-law pair of pipe and annulus."""
+    r = result.rheology
+    rows = []
+    for label, value, quantity in (
+        ("yield stress τ_y", r.yield_stress_pa, "yield_stress"),
+        ("consistency K", r.consistency_pa_sn, "consistency"),
+        ("flow index n", r.flow_index, None),
+        ("plastic viscosity PV", r.plastic_viscosity_pa_s, "viscosity"),
+        ("yield point YP", r.yield_point_pa, "yield_stress"),
+    ):
+        if value is not None:
+            rows.append((label, f"{value:.4g}" if quantity is None else _g(u, value, quantity)))
+    if r.pipe is not None:
+        rows.append(
+            ("power law, pipe n / K", f"{r.pipe.n:.4f} / {_g(u, r.pipe.k_pa_sn, 'consistency')}")
+        )
+        rows.append(
+            (
+                "power law, annulus n / K",
+                f"{r.annulus.n:.4f} / {_g(u, r.annulus.k_pa_sn, 'consistency')}",
+            )
+        )
+    return rows
+
+
+HYDRAULIC_SECTIONS_LEGEND = (
+    "Re crit: Reynolds number where the flow turns turbulent; f: Fanning friction factor"
+)
+
+#: the columns of a hydraulic section that hold text (left-aligned)
+HYDRAULIC_TEXT_COLUMNS = ("where", "regime")
+
+
+def hydraulic_section_columns(u: OutputUnits) -> list[str]:
+    """The headers of :func:`hydraulic_section_cells`."""
+    return [
+        "where",
+        u.header("top", "length"),
+        u.header("bottom", "length"),
+        u.header("V", "velocity"),
+        "Re",
+        "Re crit",
+        "regime",
+        "f",
+        u.header("dP/dx", "pressure_gradient"),
+        u.header("loss", "pressure"),
+    ]
+
+
+def hydraulic_section_cells(section, u: OutputUnits) -> list[str]:
+    """One string or annulus section: where, top and bottom, mean velocity, Reynolds number
+    and its critical value, regime, Fanning friction factor, pressure gradient and loss."""
+    f = section.flow
+    return [
+        section.where,
+        _num(u, section.top_m, "length"),
+        _num(u, section.bottom_m, "length"),
+        _num(u, f.velocity_m_s, "velocity", 3),
+        f"{f.reynolds:.0f}",
+        f"{f.critical_reynolds:.0f}",
+        f.regime,
+        f"{f.friction_factor:.5f}",
+        f"{u.to(f.gradient_pa_m, 'pressure_gradient'):.4g}",
+        _num(u, section.pressure_loss_pa, "pressure", 0 if u.is_field else 2),
+    ]
+
+
+def hydraulics_total_rows(result, u: OutputUnits) -> list[tuple[str, str]]:
+    """(quantity, value) of the circulating system: the losses (string, annulus, bit,
+    surface), the pump pressure, the bit's flow area, jet velocity, power and impact force,
+    and the ECD at the bit."""
+    bit = result.bit
+    pressure_digits = 0 if u.is_field else 2
+    rows = [
+        (label, u.format(value, "pressure", pressure_digits))
+        for label, value in (
+            ("string losses", result.string_loss_pa),
+            ("annulus losses", result.annulus_loss_pa),
+            ("bit pressure drop", bit.pressure_drop_pa),
+            ("surface losses", result.surface_loss_pa),
+            ("pump pressure", result.pump_pressure_pa),
+        )
+    ]
+    ecd = float(result.ecd(result.depth_m))
+    return rows + [
+        ("total flow area", u.format(bit.total_flow_area_m2, "area", 4)),
+        ("nozzle velocity", u.format(bit.nozzle_velocity_m_s, "velocity", 1)),
+        ("hydraulic power", u.format(bit.hydraulic_power_w, "power", 1)),
+        ("jet impact force", u.format(bit.impact_force_n, "force", 2)),
+        ("ECD at the bit", u.format(ecd, "density", 2 if u.is_field else 1)),
+    ]

@@ -3,8 +3,16 @@
 from __future__ import annotations
 
 from ..case.model import Case
+from ..case.output_units import output_units
 from .analyses import Outcome
 from .figures import figure
+from .result_rows import (
+    HYDRAULIC_SECTIONS_LEGEND,
+    hydraulic_section_cells,
+    hydraulic_section_columns,
+    hydraulics_total_rows,
+    rheology_rows,
+)
 from .sections import _failed, section, table
 from .time_run_tables import probe_cells
 from .units import Units
@@ -14,43 +22,25 @@ def hydraulics_section(outcome: Outcome, case: Case, u: Units) -> dict:
     if not outcome.ok:
         return _failed("hydraulics", "Hydraulics", outcome)
     h = outcome.result
+    shown = output_units(u.system)
+    rheology = table(
+        f"rheology ({h.rheology.model}, losses by the {h.law} law)",
+        ["parameter", "value"],
+        [list(row) for row in rheology_rows(h, shown)],
+    )
     sections = table(
-        f"pressure losses at {u.show('flow', h.flow_rate, 0)}, "
-        f"{u.show('density', h.density, 2)} ({h.rheology.model}, {h.law} law)",
-        ["where", "top", "bottom", "V m/s", "Re", "regime", "loss"],
-        [
-            [
-                s.where,
-                u.show("length", s.top_m, 1),
-                u.show("length", s.bottom_m, 1),
-                f"{s.flow.velocity_m_s:.3f}",
-                f"{s.flow.reynolds:.0f}",
-                s.flow.regime,
-                u.show("pressure", s.pressure_loss_pa, 1),
-            ]
-            for s in h.string + h.annulus
-        ],
+        f"pressure losses at {u.show('flow', h.flow_rate, 0)}, {u.show('density', h.density, 2)}",
+        hydraulic_section_columns(shown),
+        [hydraulic_section_cells(s, shown) for s in h.string + h.annulus],
     )
-    ecd = float(h.ecd(h.depth_m))
-    totals = table(
-        "totals",
-        ["quantity", "value"],
-        [
-            ["string losses", u.show("pressure", h.string_loss_pa, 1)],
-            ["annulus losses", u.show("pressure", h.annulus_loss_pa, 1)],
-            ["bit pressure drop", u.show("pressure", h.bit.pressure_drop_pa, 1)],
-            ["surface losses", u.show("pressure", h.surface_loss_pa, 1)],
-            ["pump pressure", u.show("pressure", h.pump_pressure_pa, 1)],
-            ["nozzle velocity", f"{h.bit.nozzle_velocity_m_s:.1f} m/s"],
-            ["hydraulic power at the bit", f"{h.bit.hydraulic_power_w / 1e3:.1f} kW"],
-            ["ECD at the bit", u.show("density", ecd, 2)],
-        ],
-    )
+    totals = [list(row) for row in hydraulics_total_rows(h, shown)]
+    totals = table("totals", ["quantity", "value"], totals)
     return section(
         "hydraulics",
         "Hydraulics",
-        tables=[sections, totals],
+        tables=[rheology, sections, totals],
         figure=figure("hydraulics", h, case, u),
+        notes=[HYDRAULIC_SECTIONS_LEGEND],
     )
 
 

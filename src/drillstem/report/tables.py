@@ -10,11 +10,17 @@ from ..case.units import GRAVITY
 from ..fem.sections import case_sections
 from .result_rows import (
     CROSSING_COLUMNS,
+    HYDRAULIC_SECTIONS_LEGEND,
+    HYDRAULIC_TEXT_COLUMNS,
     MODE_TEXT_COLUMNS,
     MODES_LEGEND,
     crossing_cells,
+    hydraulic_section_cells,
+    hydraulic_section_columns,
+    hydraulics_total_rows,
     mode_cells,
     mode_columns,
+    rheology_rows,
     statics_rows,
 )
 from .time_run_tables import simulation_table, verdict_table  # noqa: F401  (re-exported)
@@ -185,75 +191,23 @@ def hydraulics_tables(result, units: OutputUnits | None = None) -> list[Table]:
     rheo = Table(title=f"{result.case_name}: rheology ({r.model}, losses by the {result.law} law)")
     rheo.add_column("parameter")
     rheo.add_column("value", justify="right")
-    for label, value, quantity in (
-        ("yield stress τ_y", r.yield_stress_pa, "yield_stress"),
-        ("consistency K", r.consistency_pa_sn, "consistency"),
-        ("flow index n", r.flow_index, None),
-        ("plastic viscosity PV", r.plastic_viscosity_pa_s, "viscosity"),
-        ("yield point YP", r.yield_point_pa, "yield_stress"),
-    ):
-        if value is not None:
-            text = f"{value:.4g}" if quantity is None else _g(u, value, quantity)
-            rheo.add_row(label, text)
-    if r.pipe is not None:
-        rheo.add_row(
-            "power law, pipe n / K", f"{r.pipe.n:.4f} / {_g(u, r.pipe.k_pa_sn, 'consistency')}"
-        )
-        rheo.add_row(
-            "power law, annulus n / K",
-            f"{r.annulus.n:.4f} / {_g(u, r.annulus.k_pa_sn, 'consistency')}",
-        )
+    for row in rheology_rows(result, u):
+        rheo.add_row(*row)
     sections = Table(
         title=f"sections at {_g(u, result.flow_rate, 'flow_rate')}, "
         f"{_g(u, result.density, 'density')}",
-        caption="Re crit: Reynolds number where the flow turns turbulent; f: Fanning friction "
-        "factor",
+        caption=HYDRAULIC_SECTIONS_LEGEND,
     )
-    for col in (
-        "where",
-        u.header("top", "length"),
-        u.header("bottom", "length"),
-        u.header("V", "velocity"),
-        "Re",
-        "Re crit",
-        "regime",
-        "f",
-        u.header("dP/dx", "pressure_gradient"),
-        u.header("loss", "pressure"),
-    ):
-        sections.add_column(col, justify="left" if col in ("where", "regime") else "right")
+    for col in hydraulic_section_columns(u):
+        left = col in HYDRAULIC_TEXT_COLUMNS
+        sections.add_column(col, justify="left" if left else "right")
     for s in result.string + result.annulus:
-        f = s.flow
-        sections.add_row(
-            s.where,
-            _num(u, s.top_m, "length"),
-            _num(u, s.bottom_m, "length"),
-            _num(u, f.velocity_m_s, "velocity", 3),
-            f"{f.reynolds:.0f}",
-            f"{f.critical_reynolds:.0f}",
-            f.regime,
-            f"{f.friction_factor:.5f}",
-            f"{u.to(f.gradient_pa_m, 'pressure_gradient'):.4g}",
-            _num(u, s.pressure_loss_pa, "pressure", 0 if u.is_field else 2),
-        )
+        sections.add_row(*hydraulic_section_cells(s, u))
     totals = Table(title="totals")
     totals.add_column("quantity")
     totals.add_column("value", justify="right")
-    bit = result.bit
-    pressure_digits = 0 if u.is_field else 2
-    for label, value in (
-        ("string losses", result.string_loss_pa),
-        ("annulus losses", result.annulus_loss_pa),
-        ("bit pressure drop", bit.pressure_drop_pa),
-        ("pump pressure", result.pump_pressure_pa),
-    ):
-        totals.add_row(label, u.format(value, "pressure", pressure_digits))
-    totals.add_row("total flow area", u.format(bit.total_flow_area_m2, "area", 4))
-    totals.add_row("nozzle velocity", u.format(bit.nozzle_velocity_m_s, "velocity", 1))
-    totals.add_row("hydraulic power", u.format(bit.hydraulic_power_w, "power", 1))
-    totals.add_row("jet impact force", u.format(bit.impact_force_n, "force", 2))
-    ecd = float(result.ecd(result.depth_m))
-    totals.add_row("ECD at the bit", u.format(ecd, "density", 2 if u.is_field else 1))
+    for row in hydraulics_total_rows(result, u):
+        totals.add_row(*row)
     return [rheo, sections, totals]
 
 
