@@ -30,28 +30,14 @@ OPERATION_NAMES = ("trip_out", "trip_in", "rotating_off_bottom", "drilling")
 
 
 def _survey_table(path) -> Table:
+    from ..report.result_rows import survey_cells, survey_columns
+
     u = active_units()
     table = Table(title="Survey (minimum curvature)")
-    for header in (
-        u.header("MD", "length"),
-        "inc (°)",
-        "azi (°)",
-        u.header("TVD", "length"),
-        u.header("north", "length"),
-        u.header("east", "length"),
-        u.header("DLS", "dogleg"),
-    ):
+    for header in survey_columns(u):
         table.add_column(header, justify="right")
     for row in path.stations_table():
-        table.add_row(
-            f"{u.to(row['md_m'], 'length'):.1f}",
-            f"{row['inclination_deg']:.2f}",
-            f"{row['azimuth_deg']:.2f}",
-            f"{u.to(row['tvd_m'], 'length'):.1f}",
-            f"{u.to(row['north_m'], 'length'):.1f}",
-            f"{u.to(row['east_m'], 'length'):.1f}",
-            f"{u.to(row['dls_deg_per_30m'], 'dogleg'):.2f}",
-        )
+        table.add_row(*survey_cells(row, u))
     return table
 
 
@@ -75,29 +61,17 @@ def survey_command(case_file: CaseArg, json_out: JsonOpt = False, plot: PlotOpt 
 
 
 def _operations_table(result) -> Table:
+    from ..report.result_rows import operation_cells, operation_columns
+
     u = active_units()
     table = Table(
         title=f"Torque and drag, bit at {u.format(result.bit_md_m, 'length')} MD "
         f"({u.format(result.bit_tvd_m, 'length')} TVD)"
     )
-    for header in (
-        "operation",
-        u.header("hook load", "force"),
-        u.header("surface torque", "torque"),
-        u.header("max side force", "force_per_length"),
-    ):
+    for header in operation_columns(u):
         table.add_column(header, justify="right")
     for name, op in result.operations.items():
-        hook = "locked up" if op.hook_load_n is None else f"{u.to(op.hook_load_n, 'force'):.1f}"
-        torque = (
-            "—" if op.surface_torque_nm is None else f"{u.to(op.surface_torque_nm, 'torque'):.2f}"
-        )
-        side = (
-            f"{u.to(float(op.side_force_n_per_m.max()), 'force_per_length'):.0f}"
-            if not op.locked_up
-            else "—"
-        )
-        table.add_row(name, hook, torque, side)
+        table.add_row(*operation_cells(name, op, u))
     return table
 
 

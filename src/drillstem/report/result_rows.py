@@ -224,3 +224,54 @@ def hydraulics_total_rows(result, u: OutputUnits) -> list[tuple[str, str]]:
         ("jet impact force", u.format(bit.impact_force_n, "force", 2)),
         ("ECD at the bit", u.format(ecd, "density", 2 if u.is_field else 1)),
     ]
+
+
+def survey_columns(u: OutputUnits) -> list[str]:
+    """The headers of :func:`survey_cells`."""
+    return [
+        u.header("MD", "length"),
+        "inc (°)",
+        "azi (°)",
+        u.header("TVD", "length"),
+        u.header("north", "length"),
+        u.header("east", "length"),
+        u.header("DLS", "dogleg"),
+    ]
+
+
+def survey_cells(row: dict, u: OutputUnits) -> list[str]:
+    """One survey station (a row of ``Trajectory.stations_table()``): MD, inclination and
+    azimuth (°), TVD, north, east and the dogleg severity."""
+    return [
+        f"{u.to(row['md_m'], 'length'):.1f}",
+        f"{row['inclination_deg']:.2f}",
+        f"{row['azimuth_deg']:.2f}",
+        f"{u.to(row['tvd_m'], 'length'):.1f}",
+        f"{u.to(row['north_m'], 'length'):.1f}",
+        f"{u.to(row['east_m'], 'length'):.1f}",
+        f"{u.to(row['dls_deg_per_30m'], 'dogleg'):.2f}",
+    ]
+
+
+def operation_columns(u: OutputUnits) -> list[str]:
+    """The headers of :func:`operation_cells`."""
+    return [
+        "operation",
+        u.header("hook load", "force"),
+        u.header("surface torque", "torque"),
+        u.header("max side force", "force_per_length"),
+    ]
+
+
+def operation_cells(name: str, op, u: OutputUnits) -> list[str]:
+    """One operation of a torque-and-drag result: its ``name`` as the face shows it (the
+    terminal its key, ``trip_out``; the report its words, ``pick-up (trip out)``), hook load
+    (or "locked up"), surface torque and the largest side force along the string."""
+    hook = "locked up" if op.hook_load_n is None else f"{u.to(op.hook_load_n, 'force'):.1f}"
+    torque = "—" if op.surface_torque_nm is None else f"{u.to(op.surface_torque_nm, 'torque'):.2f}"
+    side = (
+        f"{u.to(float(op.side_force_n_per_m.max()), 'force_per_length'):.0f}"
+        if not op.locked_up
+        else "—"
+    )
+    return [name, hook, torque, side]

@@ -8,7 +8,9 @@ from pathlib import Path
 
 from ..case.errors import CaseError
 from ..case.model import Case
+from ..case.output_units import output_units
 from . import plotly_style as style
+from .result_rows import operation_cells, operation_columns, survey_cells, survey_columns
 from .units import Units
 
 _NAMES = {
@@ -65,43 +67,17 @@ def well_section(case: Case, u: Units) -> dict | None:
         result = torque_drag(case)
     except CaseError as exc:
         return section("survey", title, reason="; ".join(exc.messages))
+    shown = output_units(u.system)
     stations = table(
         "survey stations (minimum curvature)",
-        [
-            f"MD {u.label('length')}",
-            "inc °",
-            "azi °",
-            f"TVD {u.label('length')}",
-            f"north {u.label('length')}",
-            f"east {u.label('length')}",
-            "DLS °/30 m",
-        ],
-        [
-            [
-                f"{u.number('length', r['md_m']):.1f}",
-                f"{r['inclination_deg']:.2f}",
-                f"{r['azimuth_deg']:.2f}",
-                f"{u.number('length', r['tvd_m']):.1f}",
-                f"{u.number('length', r['north_m']):.1f}",
-                f"{u.number('length', r['east_m']):.1f}",
-                f"{r['dls_deg_per_30m']:.2f}",
-            ]
-            for r in path.stations_table()
-        ],
+        survey_columns(shown),
+        [survey_cells(r, shown) for r in path.stations_table()],
     )
     operations = table(
         f"torque and drag, bit at {u.show('length', result.bit_md_m, 1)} MD "
         f"({u.show('length', result.bit_tvd_m, 1)} TVD)",
-        ["operation", "hook load", "surface torque (kN·m)", "max side force (N/m)"],
-        [
-            [
-                _NAMES[name],
-                "locked up" if op.locked_up else u.show("force", op.hook_load_n, 1),
-                "—" if op.surface_torque_nm is None else f"{op.surface_torque_nm / 1e3:.2f}",
-                "—" if op.locked_up else f"{float(op.side_force_n_per_m.max()):.0f}",
-            ]
-            for name, op in result.operations.items()
-        ],
+        operation_columns(shown),
+        [operation_cells(_NAMES[name], op, shown) for name, op in result.operations.items()],
     )
     return section(
         "survey",
