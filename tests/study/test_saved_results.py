@@ -22,3 +22,10 @@ def test_assess():
 
 def test_operating_window():
     assert_round_trip(operating_window(example_path("C7"), wob=np.arange(2e4, 2e5 + 1, 4e4)))
+
+
+def test_parameter_study():
+    from drillstem.study.api import parameter_study
+
+    study = parameter_study(example_path("C3"), ["operation.wob=0:150000:150000"], rpm=0.0)
+    assert_round_trip(study)

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .._saved import Saved
 from ..case.errors import CaseError
 from ..case.units import GRAVITY
 
@@ -65,7 +66,7 @@ class ProbeSeries:
 
 
 @dataclass
-class SimulationResult:
+class SimulationResult(Saved):
     case_name: str
     method: str
     dt_s: float

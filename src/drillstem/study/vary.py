@@ -9,6 +9,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .._saved import Saved
 from ..analysis.modal import modal
 from ..case.errors import CaseError
 from ..case.loader import load_case
@@ -66,7 +67,7 @@ def set_field(data: dict, path: str, value: float) -> None:
 
 
 @dataclass
-class StudyResult:
+class StudyResult(Saved):
     case_name: str
     fields: list[str]
     points: list[dict]  # {"values": {field: value}, "modes": [...], "error": str|None}
