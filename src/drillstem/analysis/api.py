@@ -57,5 +57,15 @@ def harmonic_response(case: CaseSource, rpm, probes=None) -> _response.ResponseR
     """Steady-state (harmonic) amplitudes at the probe depths (m from the top; None: the
     case's) over the rotary speeds ``rpm`` (rev/min): lateral displacement (m), axial (m) and
     torsional (rad) amplitudes and their peaks (rpm); ``to_dict()`` is
-    ``drillstem response --json``."""
+    ``drillstem response --json``.
+
+    Examples:
+        One value per rotary speed at each probe (the bit is always one), from a path:
+
+        >>> from drillstem import harmonic_response
+        >>> from drillstem.examples import example_path
+        >>> result = harmonic_response(example_path("C4"), [20.0, 60.0, 100.0])
+        >>> [len(probe.lateral_m) for probe in result.probes]
+        [3, 3, 3]
+    """
     return _response.harmonic_response(load_case(case), rpm, probes=probes)

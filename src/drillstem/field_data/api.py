@@ -11,8 +11,8 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .field import FieldAnalysis
-from .logs import DrillingLog
+from .drilling_log import DrillingLog
+from .field_result import FieldAnalysis
 
 
 @dataclass
@@ -68,12 +68,21 @@ def field_analysis(
     ((top, bottom, diameter), …) m; ``bin_m``: a depth grid (m); ``read_options``: further
     ``read_log`` keywords (``header_row``, ``depth_unit``, ``time_zone``,
     ``depth_tolerance_m``). Depths in m, accelerations in g, ROP in m/s, WOB in N.
+
+    Examples:
+        The C7 log over its formation tops: one section, its depths inside the log's:
+
+        >>> from drillstem import field_analysis
+        >>> from drillstem.examples import example_path
+        >>> result = field_analysis(example_path("c7_zone1.las"), tops=example_path("c7_tops.csv"))
+        >>> [section["section"] for section in result.to_dict()["sections"]]
+        [1]
     """
     from ..case.loader import read_mapping
+    from ..well.rig_state import RigStateThresholds, parse_states
     from .field_report import analyse_sections
     from .log_join import read_logs
     from .log_map import read_map_section
-    from .rig_state import RigStateThresholds, parse_states
     from .tops import read_tops
 
     if isinstance(log, DrillingLog):

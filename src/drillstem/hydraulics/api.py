@@ -13,7 +13,18 @@ def hydraulic_analysis(case: Case | dict | str | Path) -> _profile.HydraulicsRes
     """The circulating system at the case's flow rate: pressure loss per string and annulus
     section (Pa), bit pressure drop (Pa), jet velocity (m/s) and hydraulic power (W), pump
     pressure (Pa), ECD (kg/m³) and the pressures against depth (m); ``to_dict()`` is
-    ``drillstem hydraulics --json``."""
+    ``drillstem hydraulics --json``.
+
+    Examples:
+        The pump pressure is the sum of its four parts (string, bit, annulus, surface):
+
+        >>> from drillstem import hydraulic_analysis
+        >>> from drillstem.examples import example_path
+        >>> result = hydraulic_analysis(example_path("C6"))
+        >>> parts = result.string_loss_pa + result.bit.pressure_drop_pa + result.annulus_loss_pa
+        >>> abs(result.pump_pressure_pa - parts - result.surface_loss_pa) < 1e-6
+        True
+    """
     return _profile.hydraulics(load_case(case))
 
 

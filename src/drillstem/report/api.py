@@ -12,7 +12,19 @@ def check(case: Case | dict | str | Path) -> dict:
     """The validated case's string (``drillstem check --json``): components with their
     lengths (m) and weights (N), total length (m), the BHA's top and length (m), the
     stabilizers' depths (m) and each file the case names (``files``: field, value, resolved
-    path, whether it exists). ``CaseError`` lists every problem of a case that is not valid."""
+    path, whether it exists). ``CaseError`` lists every problem of a case that is not valid.
+
+    Examples:
+        The BHA's length is the total length less the depth of its top:
+
+        >>> from drillstem import check
+        >>> from drillstem.examples import example_path
+        >>> summary = check(example_path("C3"))
+        >>> summary["bha_length_m"] == summary["total_length_m"] - summary["bha_top_depth_m"]
+        True
+        >>> summary["valid"]
+        True
+    """
     from ..case.file_reference import report as file_report
     from .tables import check_summary
 
@@ -35,7 +47,20 @@ def write_report(
     first, the case file in an appendix; ``units`` of the report ``field`` or ``si``;
     ``campbell_rpm`` (rev/min) and ``depths`` (m) the grids of the Campbell diagram and the
     critical-speed sweep. A path, not a mapping: the report quotes the file as written.
-    Returns the path written."""
+    Returns the path written.
+
+    Examples:
+        The report of the parametric case, in SI:
+
+        >>> import tempfile
+        >>> from pathlib import Path
+        >>> from drillstem import write_report
+        >>> from drillstem.examples import example_path
+        >>> with tempfile.TemporaryDirectory() as folder:
+        ...     written = write_report(example_path("C3"), Path(folder) / "c3.html", units="si")
+        ...     written.name, written.read_text(encoding="utf-8").startswith("<!DOCTYPE html>")
+        ('c3.html', True)
+    """
     from .html import write_report as write
 
     if units not in ("field", "si"):

@@ -34,7 +34,17 @@ def assess(case: CaseSource, **options):
     """One assessment of the case's operating point: ok / caution / avoid per item (critical
     speeds per family, buckling, the time run's verdicts), each with its rule, threshold and the
     number behind it (SI units, rpm); an ``Assessment``, ``to_dict()`` is
-    ``drillstem assess --json``. Keywords as :func:`drillstem.study.assess.assess`."""
+    ``drillstem assess --json``. Keywords as :func:`drillstem.study.assess.assess`.
+
+    Examples:
+        Every item has a verdict of the three:
+
+        >>> from drillstem import assess
+        >>> from drillstem.examples import example_path
+        >>> result = assess(example_path("C5-A"), depths=[1295.0], time_run=False)
+        >>> {item.verdict for item in result.items} <= {"ok", "caution", "avoid"}
+        True
+    """
     from .assess import assess as run
 
     return run(load_case(case), **options)
@@ -45,7 +55,18 @@ def operating_window(case: CaseSource, **options):
     where clear of the critical speeds and of buckling, with the limits found; a
     ``WindowResult``, ``to_dict()`` is ``drillstem window --json``. Keywords (``log``, ``zone``,
     ``wob``, ``rpm``, ``margin``, ``rock_strength`` …) as
-    :func:`drillstem.study.window.operating_window`."""
+    :func:`drillstem.study.window.operating_window`.
+
+    Examples:
+        The map has one ROP per WOB and rpm of the grid:
+
+        >>> import numpy as np
+        >>> from drillstem import operating_window
+        >>> from drillstem.examples import example_path
+        >>> result = operating_window(example_path("C7"), wob=np.arange(2e4, 2e5 + 1, 4e4))
+        >>> result.rop_m_s.shape == (len(result.wob_n), len(result.rpm))
+        True
+    """
     from .window import operating_window as window
 
     return window(load_case(case), **options)
@@ -54,7 +75,14 @@ def operating_window(case: CaseSource, **options):
 def verify() -> list:
     """The verification suite (``drillstem verify``): each check of the FE model against an
     exact solution or a published number, with the value, the reference, the tolerance and
-    whether it is met (``ok``); a list of ``Check``."""
+    whether it is met (``ok``); a list of ``Check``.
+
+    Examples:
+        >>> from drillstem import verify
+        >>> checks = verify()
+        >>> all(check.ok for check in checks)
+        True
+    """
     from .verification import run_verification
 
     return run_verification()
