@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .._saved import Saved
 from ..case.errors import CaseError
 from ..case.model import Case
 from ..case.units import GRAVITY
@@ -127,7 +128,7 @@ def _cumulative(sections: list[HydraulicSection], depth: np.ndarray) -> np.ndarr
 
 
 @dataclass
-class HydraulicsResult:
+class HydraulicsResult(Saved):
     """Pressures in Pa, depths in m, flow rate in m³/s, density in kg/m³."""
 
     case_name: str
@@ -140,7 +141,7 @@ class HydraulicsResult:
     bit: BitHydraulics
     surface_loss_pa: float
     depth_m: float
-    notes: list[str] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
     path: Trajectory | None = None  # the well path (None: vertical, TVD = MD)
 
     def tvd(self, depth) -> np.ndarray:
@@ -292,8 +293,8 @@ def hydraulics(case: Case) -> HydraulicsResult:
         )
     area = bit_flow_area(case, "hydraulics need")
     bit = bit_hydraulics(q, rho, area, fluid.discharge_coefficient)
-    notes = list(rheology.notes)
-    notes.append("the jet reaction at the bit is left out of the static state")
+    warnings = list(rheology.warnings)
+    warnings.append("the jet reaction at the bit is left out of the static state")
     return HydraulicsResult(
         case.name,
         rheology,
@@ -305,7 +306,7 @@ def hydraulics(case: Case) -> HydraulicsResult:
         bit,
         fluid.surface_pressure_loss,
         case.total_length,
-        notes,
+        warnings,
         trajectory(case),
     )
 

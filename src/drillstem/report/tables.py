@@ -8,6 +8,21 @@ from ..case.model import Case
 from ..case.output_units import OutputUnits, active_units
 from ..case.units import GRAVITY
 from ..fem.sections import case_sections
+from .result_rows import (
+    CROSSING_COLUMNS,
+    HYDRAULIC_SECTIONS_LEGEND,
+    HYDRAULIC_TEXT_COLUMNS,
+    MODE_TEXT_COLUMNS,
+    MODES_LEGEND,
+    crossing_cells,
+    hydraulic_section_cells,
+    hydraulic_section_columns,
+    hydraulics_total_rows,
+    mode_cells,
+    mode_columns,
+    rheology_rows,
+    statics_rows,
+)
 from .time_run_tables import simulation_table, verdict_table  # noqa: F401  (re-exported)
 
 
@@ -124,58 +139,9 @@ def statics_table(result, units: OutputUnits | None = None) -> Table:
     )
     table.add_column("quantity")
     table.add_column("value", justify="right")
-    npd = result.neutral_point_depth_m
-    span = result.buckled_span
-    length = u.label("length")
-    rows = [
-        ("hook load", u.format(result.hook_load_n, "force")),
-        ("true tension, top joint", u.format(result.true_tension_top_n, "force")),
-        ("axial force at top", u.format(result.axial_force_top_n, "force")),
-        ("axial force at bit", u.format(result.axial_force_bit_n, "force")),
-        ("neutral point", "none" if npd is None else u.format(npd, "length")),
-        ("buckled", "YES" if result.buckled else "no"),
-        (
-            "buckled span",
-            "—"
-            if span is None
-            else f"{_num(u, span[0], 'length')}–{_num(u, span[1], 'length')} {length}",
-        ),
-        ("buckling WOB", result.buckling_wob_text(lambda v: u.format(v, "force"))),
-    ]
-    contact = getattr(result, "contact", None)
-    if contact is not None:  # the string lying on the wall
-        tangency = contact.tangency_md_m
-        rows += [
-            ("support", "contact with the wall"),
-            ("bit side force", f"{contact.bit_side_force_n / 1e3:+.2f} kN ({contact.tendency})"),
-            ("bit tilt", f"{contact.bit_tilt_deg:+.3f}°"),
-            (
-                "tangency (above the top stabilizer)",
-                "—" if tangency is None else f"{_num(u, tangency, 'length')} {length}",
-            ),
-            ("max penetration", f"{1e3 * contact.max_penetration_m:.3f} mm"),
-        ]
-        for span in getattr(contact, "spans", []):  # free span of each stabilizer interval
-            touches = "touches the wall" if span["touches_wall"] else "clear of the wall"
-            rows.append(
-                (
-                    f"span {span['from']}–{span['to']}",
-                    f"{_num(u, span['from_md_m'], 'length')}–{_num(u, span['to_md_m'], 'length')}"
-                    f" {length}, free {_num(u, span['free_span_m'], 'length', 2)} {length}, "
-                    f"{touches}",
-                )
-            )
-    for k, v in rows:
+    for k, v in statics_rows(result, u):
         table.add_row(k, v)
     return table
-
-
-MODES_LEGEND = (
-    "ζ: damping ratio; ×: how many modes share this frequency (2: a lateral pair); "
-    "in BHA: share of the mode's energy in the BHA, %; at: depth of the largest amplitude; "
-    "top-sensitive: the frequency moves when the BHA sub-model's pinned top is moved up "
-    "(read with care)"
-)
 
 
 def modes_table(result, units: OutputUnits | None = None) -> Table:
@@ -184,54 +150,20 @@ def modes_table(result, units: OutputUnits | None = None) -> Table:
         title=f"{result.case_name}: modes ({result.theory}, {result.rpm:g} rpm)",
         caption=MODES_LEGEND,
     )
-    for col in (
-        "#",
-        "type",
-        "scope",
-        "f (Hz)",
-        "critical (rpm)",
-        "ζ",
-        "×",
-        "whirl",
-        "stable",
-        "in BHA (%)",
-        "family",
-        u.header("at", "length"),
-        "top-sensitive",
-    ):
-        left = col in ("type", "scope", "whirl", "family")
+    for col in mode_columns(u):
+        left = col in MODE_TEXT_COLUMNS
         table.add_column(col, justify="left" if left else "right")
     for m in result.modes:
-        table.add_row(
-            str(m.index),
-            m.type,
-            m.scope,
-            f"{m.frequency_hz:.4f}",
-            ", ".join(f"{r:.1f}" for r in m.critical_rpm) or "—",
-            f"{m.damping_ratio:.4f}",
-            str(m.multiplicity),
-            m.whirl or "—",
-            "yes" if m.stable else "NO",
-            f"{100 * m.bha_energy_share:.0f}",
-            (m.family or "—").replace("_", " "),
-            _num(u, m.peak_depth_m, "length"),
-            "yes" if m.boundary_sensitive else "",
-        )
+        table.add_row(*mode_cells(m, u))
     return table
 
 
 def crossings_table(diagram) -> Table:
     table = Table(title=f"{diagram.case_name}: Campbell crossings (critical speeds)")
-    for col in ("type", "whirl", "order (×rpm)", "rpm", "f (Hz)"):
+    for col in CROSSING_COLUMNS:
         table.add_column(col, justify="left" if col in ("type", "whirl") else "right")
     for c in diagram.crossings:
-        table.add_row(
-            c["type"],
-            c["whirl"] or "—",
-            f"{c['order']:g}",
-            f"{c['rpm']:.2f}",
-            f"{c['frequency_hz']:.4f}",
-        )
+        table.add_row(*crossing_cells(c))
     return table
 
 
@@ -259,75 +191,23 @@ def hydraulics_tables(result, units: OutputUnits | None = None) -> list[Table]:
     rheo = Table(title=f"{result.case_name}: rheology ({r.model}, losses by the {result.law} law)")
     rheo.add_column("parameter")
     rheo.add_column("value", justify="right")
-    for label, value, quantity in (
-        ("yield stress τ_y", r.yield_stress_pa, "yield_stress"),
-        ("consistency K", r.consistency_pa_sn, "consistency"),
-        ("flow index n", r.flow_index, None),
-        ("plastic viscosity PV", r.plastic_viscosity_pa_s, "viscosity"),
-        ("yield point YP", r.yield_point_pa, "yield_stress"),
-    ):
-        if value is not None:
-            text = f"{value:.4g}" if quantity is None else _g(u, value, quantity)
-            rheo.add_row(label, text)
-    if r.pipe is not None:
-        rheo.add_row(
-            "power law, pipe n / K", f"{r.pipe.n:.4f} / {_g(u, r.pipe.k_pa_sn, 'consistency')}"
-        )
-        rheo.add_row(
-            "power law, annulus n / K",
-            f"{r.annulus.n:.4f} / {_g(u, r.annulus.k_pa_sn, 'consistency')}",
-        )
+    for row in rheology_rows(result, u):
+        rheo.add_row(*row)
     sections = Table(
         title=f"sections at {_g(u, result.flow_rate, 'flow_rate')}, "
         f"{_g(u, result.density, 'density')}",
-        caption="Re crit: Reynolds number where the flow turns turbulent; f: Fanning friction "
-        "factor",
+        caption=HYDRAULIC_SECTIONS_LEGEND,
     )
-    for col in (
-        "where",
-        u.header("top", "length"),
-        u.header("bottom", "length"),
-        u.header("V", "velocity"),
-        "Re",
-        "Re crit",
-        "regime",
-        "f",
-        u.header("dP/dx", "pressure_gradient"),
-        u.header("loss", "pressure"),
-    ):
-        sections.add_column(col, justify="left" if col in ("where", "regime") else "right")
+    for col in hydraulic_section_columns(u):
+        left = col in HYDRAULIC_TEXT_COLUMNS
+        sections.add_column(col, justify="left" if left else "right")
     for s in result.string + result.annulus:
-        f = s.flow
-        sections.add_row(
-            s.where,
-            _num(u, s.top_m, "length"),
-            _num(u, s.bottom_m, "length"),
-            _num(u, f.velocity_m_s, "velocity", 3),
-            f"{f.reynolds:.0f}",
-            f"{f.critical_reynolds:.0f}",
-            f.regime,
-            f"{f.friction_factor:.5f}",
-            f"{u.to(f.gradient_pa_m, 'pressure_gradient'):.4g}",
-            _num(u, s.pressure_loss_pa, "pressure", 0 if u.is_field else 2),
-        )
+        sections.add_row(*hydraulic_section_cells(s, u))
     totals = Table(title="totals")
     totals.add_column("quantity")
     totals.add_column("value", justify="right")
-    bit = result.bit
-    pressure_digits = 0 if u.is_field else 2
-    for label, value in (
-        ("string losses", result.string_loss_pa),
-        ("annulus losses", result.annulus_loss_pa),
-        ("bit pressure drop", bit.pressure_drop_pa),
-        ("pump pressure", result.pump_pressure_pa),
-    ):
-        totals.add_row(label, u.format(value, "pressure", pressure_digits))
-    totals.add_row("total flow area", u.format(bit.total_flow_area_m2, "area", 4))
-    totals.add_row("nozzle velocity", u.format(bit.nozzle_velocity_m_s, "velocity", 1))
-    totals.add_row("hydraulic power", u.format(bit.hydraulic_power_w, "power", 1))
-    totals.add_row("jet impact force", u.format(bit.impact_force_n, "force", 2))
-    ecd = float(result.ecd(result.depth_m))
-    totals.add_row("ECD at the bit", u.format(ecd, "density", 2 if u.is_field else 1))
+    for row in hydraulics_total_rows(result, u):
+        totals.add_row(*row)
     return [rheo, sections, totals]
 
 

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from .._saved import Saved
 from ..analysis.mode_families import CAUTION_FACTOR, DESCRIPTIONS, counted
 from ..case.errors import CaseError
 from ..case.loader import load_case
@@ -63,8 +64,14 @@ class Item:
 
 
 @dataclass
-class Assessment:
-    """The verdicts of a case's operating point (``items``) and along the well."""
+class Assessment(Saved):
+    """The verdicts of a case's operating point (``items``) and along the well.
+
+    ``warnings``: what went wrong while assessing (printed as warnings); ``notes``: something
+    else, what the assessment leaves to the engineer rather than judges (the drill pipe's
+    families, an ECD without pore or fracture pressures, a time run with no settled verdict),
+    printed as ``note:`` lines and never an "ok".
+    """
 
     case_name: str
     operating_point: dict

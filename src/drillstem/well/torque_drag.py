@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .._saved import Saved
 from ..case.model import Case
 from .buckling import point_limits
 from .grid import DEFAULT_STEP, StringGrid, string_grid
@@ -72,7 +73,7 @@ class OperationResult:
 
 
 @dataclass
-class TorqueDragResult:
+class TorqueDragResult(Saved):
     """Torque and drag of every operation at one bit depth."""
 
     case_name: str
@@ -81,7 +82,7 @@ class TorqueDragResult:
     wob_n: float
     bit_torque_nm: float
     operations: dict[str, OperationResult]
-    notes: list[str] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
     path: PathPoints | None = None  # the well path at the nodes
 
     def path_rows(self) -> list[dict]:
@@ -111,7 +112,7 @@ class TorqueDragResult:
             "wob_n": self.wob_n,
             "bit_torque_nm": self.bit_torque_nm,
             "operations": {k: v.to_dict(profile) for k, v in self.operations.items()},
-            "notes": list(self.notes),
+            "warnings": list(self.warnings),
         }
         if profile:
             out["path"] = self.path_rows()
@@ -259,6 +260,6 @@ def torque_drag(
         wob_n=wob,
         bit_torque_nm=m_drill,
         operations=results,
-        notes=notes,
+        warnings=notes,
         path=grid.nodes,
     )

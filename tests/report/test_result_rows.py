@@ -1,0 +1,87 @@
+"""The terminal tables and the HTML report show the same rows of a result: both take them from
+``report.result_rows`` (the row model), so a cell cannot differ between the two faces."""
+
+from __future__ import annotations
+
+import pytest
+
+from drillstem.analysis.api import campbell, modal, statics
+from drillstem.case.loader import load_case
+from drillstem.case.output_units import output_units
+from drillstem.examples import example_path
+from drillstem.report.analyses import Outcome
+from drillstem.report.sections import campbell_section, modes_section, statics_section
+from drillstem.report.tables import crossings_table, modes_table, statics_table
+from drillstem.report.units import units
+
+
+def terminal_rows(table) -> list[list[str]]:
+    """The cells of a rich table, row by row (without the rich markup it never has here)."""
+    columns = [list(c.cells) for c in table.columns]
+    return [list(row) for row in zip(*columns, strict=True)]
+
+
+def terminal_headers(table) -> list[str]:
+    return [str(c.header) for c in table.columns]
+
+
+@pytest.mark.parametrize(("name", "system"), [("C3", "si"), ("J-well", "field")])
+def test_statics_and_modes_rows_are_the_same_in_both_faces(name, system):
+    case = load_case(example_path(name))
+    shown = output_units(system)
+    state = statics(case)
+    html = statics_section(Outcome("statics", state), case, units(system))["tables"][0]
+    assert html["rows"] == terminal_rows(statics_table(state, shown))
+    modes = modal(case)
+    html = modes_section(Outcome("modal", modes), case, units(system))["tables"][0]
+    terminal = modes_table(modes, shown)
+    assert html["columns"] == terminal_headers(terminal)
+    assert html["rows"] == terminal_rows(terminal)
+
+
+def test_campbell_crossings_are_the_same_in_both_faces():
+    case = load_case(example_path("C3"))
+    diagram = campbell(case, [0.0, 60.0, 120.0, 180.0])
+    html = campbell_section(Outcome("campbell", diagram), case, units("si"))["tables"][0]
+    terminal = crossings_table(diagram)
+    assert diagram.crossings  # something to compare
+    assert html["columns"] == terminal_headers(terminal)
+    assert html["rows"] == terminal_rows(terminal)
+
+
+@pytest.mark.parametrize(("name", "system"), [("C6", "si"), ("C5-A", "field")])
+def test_hydraulics_rows_are_the_same_in_both_faces(name, system):
+    from drillstem.hydraulics.api import hydraulic_analysis
+    from drillstem.report.sections_drilling import hydraulics_section
+    from drillstem.report.tables import hydraulics_tables
+
+    case = load_case(example_path(name))
+    result = hydraulic_analysis(case)
+    html = hydraulics_section(Outcome("hydraulics", result), case, units(system))["tables"]
+    terminal = hydraulics_tables(result, output_units(system))
+    assert len(html) == len(terminal) == 3  # rheology, sections, totals
+    for page, screen in zip(html, terminal, strict=True):
+        assert page["columns"] == terminal_headers(screen)
+        assert page["rows"] == terminal_rows(screen)
+    totals = dict(terminal_rows(terminal[2]))
+    assert "surface losses" in totals  # the pump pressure's four parts are all shown
+
+
+@pytest.mark.parametrize("system", ["si", "field"])
+def test_survey_and_torque_drag_rows_are_the_same_in_both_faces(system):
+    from drillstem.case.output_units import use_units
+    from drillstem.cli.well_commands import _operations_table, _survey_table
+    from drillstem.report.sections_well import well_section
+    from drillstem.well.api import survey, torque_drag
+
+    case = load_case(example_path("J-well"))
+    stations, operations = well_section(case, units(system))["tables"]
+    with use_units(system):
+        terminal = _survey_table(survey(case)), _operations_table(torque_drag(case))
+    for page, screen in zip((stations, operations), terminal, strict=True):
+        assert page["columns"] == terminal_headers(screen)
+    assert stations["rows"] == terminal_rows(terminal[0])
+    # the operation's name is each face's (its key, its words); the numbers are the same
+    assert [r[1:] for r in operations["rows"]] == [r[1:] for r in terminal_rows(terminal[1])]
+    if system == "field":  # the dogleg severity in the field unit on both faces
+        assert stations["columns"][-1] == "DLS (°/100 ft)"
