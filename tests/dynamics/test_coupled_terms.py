@@ -8,6 +8,7 @@ from drillstem.analysis.system import full_system
 from drillstem.case import read_mapping
 from drillstem.case.loader import load_case
 from drillstem.dynamics.coupled_forces import axial_lateral_terms
+from drillstem.dynamics.coupled_inputs import ElementTerms
 from drillstem.examples import example_path
 from drillstem.fem.elements import series_stiffness
 
@@ -35,7 +36,7 @@ def test_parametric_term_is_minus_delta_n_times_the_geometric_stiffness():
     x_a = rng.standard_normal(n) * 1e-4
     x_l = rng.standard_normal(4 * n) * 1e-3
     g = np.zeros(4 * n)
-    elem = (kax, kg, pm, True, False, 0.0)
+    elem = ElementTerms(kax, kg, pm, True, False, 0.0)
     axial_lateral_terms(x_a, x_l, np.zeros(4 * n), np.zeros(n), pos_a, pos_l, elem, 0.0, g)
     dn = kax * np.diff(x_a)
     expected = -(system.fe.lateral(system.fe.plane_geometric(dn, dn)) @ x_l)
@@ -51,7 +52,7 @@ def test_gyroscopic_term_follows_each_element_speed():
     rng = np.random.default_rng(2)
     v_l = rng.standard_normal(4 * n)
     G1 = system.fe.lateral_gyroscopic()
-    elem = (kax, kg, pm, False, True, 15.0)
+    elem = ElementTerms(kax, kg, pm, False, True, 15.0)
     g = np.zeros(4 * n)
     theta_v = np.full(n, 3.0)  # every node 3 rad/s above the reference speed 15 rad/s
     axial_lateral_terms(np.zeros(n), np.zeros(4 * n), v_l, theta_v, pos_a, pos_l, elem, 15.0, g)

@@ -24,6 +24,14 @@ from ..case.model import Case
 from ..fem.elements import series_stiffness
 from .band_kernels import band_factor, band_solve, csr
 from .bit_rock import depth_of_cut, rgd_parameters
+from .coupled_inputs import (
+    ContactGuard,
+    ContactStats,
+    ElementTerms,
+    RockState,
+    WallArrays,
+    no_wall,
+)
 from .coupled_kernel import AT_THE_WALL, NON_FINITE, run_steps, unbalance_load
 from .coupled_results import assemble_result
 from .coupled_setup import (
@@ -216,32 +224,25 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
         np.zeros(n_l), np.zeros(n_l), v0_l, fc_l.copy(), fc_l, csr(Ml), csr(Kl), kick, energy,
     )  # fmt: skip
     laws = (kind_t, lp_t, st, sv, kind_a, lp_a, F_t, F_a)
-    rock = (profile, profile_state, dw)
+    rock = RockState(profile, profile_state, dw)
     if wall is not None and wall.size:
         minv_l, minv_t = limits["minv"]
-        wall_arrays = (
+        wall_arrays = WallArrays(
             wall.nodes, wall.clearance, wall.stiffness, wall.damping, wall.mass, wall.friction,
             wall.radius, wall.static_y, wall.static_z, wall.force_y, wall.force_z, wall.law,
             wall.regularisation, True, wall.pin_nodes, wall.pin_force, wall.pin_friction,
             wall.pin_radius, np.zeros((wall.size, 2)),
         )  # fmt: skip
     else:
-        e0 = np.zeros(0)
-        minv_l = minv_t = e0
-        i0 = np.zeros(0, np.int64)
-        h0 = np.zeros((0, 2))
-        wall_arrays = (i0, e0, e0, e0, e0, e0, e0, e0, e0, e0, e0, 0, 1.0, False, i0, e0, e0, e0,
-                       h0)  # fmt: skip
-        if wall is not None:
-            wall_arrays = wall_arrays[:13] + (True, wall.pin_nodes, wall.pin_force,
-                                              wall.pin_friction, wall.pin_radius, h0)  # fmt: skip
+        minv_l = minv_t = np.zeros(0)
+        wall_arrays = no_wall(wall)
     pin_minv = np.zeros(0)
     if wall is not None and wall.pin_nodes.size:
         jt = blocks.pos_t[wall.pin_nodes]
         pin_minv = np.where(
             jt >= 0, 1.0 / np.maximum(Mt.diagonal()[np.maximum(jt, 0)], 1e-300), 0.0
         )
-    guard = (
+    guard = ContactGuard(
         np.ascontiguousarray(minv_l, float),
         np.ascontiguousarray(minv_t, float),
         np.ascontiguousarray(pin_minv, float),
@@ -249,7 +250,7 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     mesh = system.mesh
     bending = system.fe.bending
     kax = np.asarray(series_stiffness(mesh.axial_rigidity / mesh.length, mesh.series_axial), float)
-    elem = (
+    elem = ElementTerms(
         kax,
         np.ascontiguousarray(bending.geometric_top + bending.geometric_bottom),
         np.ascontiguousarray(bending.polar_mass),
@@ -280,7 +281,7 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     )
     out[6][0] = [dw[2], dw[3], dw[0], 0.0, 0.0, 0.0]
     m = wall.size if wall is not None else 0
-    stats = (
+    stats = ContactStats(
         np.zeros(m, np.int64), np.zeros(m, np.int64), np.zeros(m), np.zeros(m, np.int64),
         np.full(m, -np.inf), np.array([np.inf, -np.inf, 0.0, 0.0, 0.0]), np.zeros(2),
     )  # fmt: skip

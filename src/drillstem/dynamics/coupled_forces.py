@@ -29,16 +29,15 @@ def wall_forces(n, dt, h1, h2, span, weight, w_ref, hook_speed, x_l, ve_l, ve_a,
     rate's backward difference on a changing step), ``span`` the fine steps the step covers and
     ``weight`` those of them in the summary window (the statistics count fine steps). Returns
     the node of a non-finite force, or −1."""
-    nodes, clear, kc, damp, cmass, mu, radius = (
-        wall[0], wall[1], wall[2], wall[3], wall[4], wall[5], wall[6],
-    )  # fmt: skip
-    p0y, p0z, f0y, f0z, claw, v_eps = wall[7], wall[8], wall[9], wall[10], wall[11], wall[12]
-    history = wall[18]  # δ⁺ at steps n − 1 and n − 2 per contact node, m
-    minv_l, minv_t = guard[0], guard[1]
-    in_contact, contact_steps, contact_max, impacts, max_pen = (
-        stats[0], stats[1], stats[2], stats[3], stats[4],
-    )  # fmt: skip
-    friction_stats = stats[6]  # [contact evaluations with friction, those at the stick limit]
+    nodes, clear, kc, damp = wall.nodes, wall.clearance, wall.stiffness, wall.damping
+    cmass, mu, radius = wall.mass, wall.friction, wall.radius
+    p0y, p0z, f0y, f0z = wall.static_y, wall.static_z, wall.force_y, wall.force_z
+    claw, v_eps = wall.law, wall.regularisation
+    history = wall.history  # δ⁺ at steps n − 1 and n − 2 per contact node, m
+    minv_l, minv_t = guard.minv_lateral, guard.minv_torsion
+    in_contact, contact_steps = stats.in_contact, stats.contact_steps
+    contact_max, impacts, max_pen = stats.contact_max, stats.impacts, stats.max_penetration
+    friction_stats = stats.friction  # [contact evaluations with friction, those at the stick limit]
     for c in range(nodes.shape[0]):
         node = nodes[c]
         jy = pos_l[4 * node]
@@ -115,7 +114,7 @@ def near_wall(x_l, ve_l, pos_l, wall, look):  # pragma: no cover - compiled
     """True if a contact node needs the contact step (:mod:`.coupled_kernel`): in contact
     (δ = r − c > 0), or within ``look`` seconds of the wall at its normal speed, −δ < δ̇ look
     (δ̇ the radial speed of the backward-difference velocity)."""
-    nodes, clear, p0y, p0z = wall[0], wall[1], wall[7], wall[8]
+    nodes, clear, p0y, p0z = wall.nodes, wall.clearance, wall.static_y, wall.static_z
     for c in range(nodes.shape[0]):
         jy = pos_l[4 * nodes[c]]
         jz = pos_l[4 * nodes[c] + 2]
@@ -134,13 +133,10 @@ def near_wall(x_l, ve_l, pos_l, wall, look):  # pragma: no cover - compiled
 def pin_torques(w_ref, theta_v, pos_t, wall, pin_minv, dt, g_t):  # pragma: no cover - compiled
     """Friction torque of the full-gauge stabilizers at their static reaction (N·m), held to the
     stick limit like the wall's."""
-    pin_nodes, pin_force, pin_mu, pin_radius, v_eps = (
-        wall[14],
-        wall[15],
-        wall[16],
-        wall[17],
-        wall[12],
-    )
+    pin_nodes, pin_force, pin_mu, pin_radius = (
+        wall.pin_nodes, wall.pin_force, wall.pin_friction, wall.pin_radius,
+    )  # fmt: skip
+    v_eps = wall.regularisation
     for c in range(pin_nodes.shape[0]):
         jt = pos_t[pin_nodes[c]]
         if jt < 0 or pin_force[c] == 0.0:
@@ -163,7 +159,8 @@ def axial_lateral_terms(
     """The dynamic axial force's geometric stiffness −ΔN_e K_G,e(1 N) u_e (ΔN_e from the axial
     strain of the step) and the gyroscopic term at each element's actual speed less the
     factorised one, −(Ω_e − Ω_f) G₁,e u̇_e, on the lateral loads (N)."""
-    kax, kg, pm, parametric, gyro, omega_f = elem[0], elem[1], elem[2], elem[3], elem[4], elem[5]
+    kax, kg, pm = elem.axial_stiffness, elem.geometric, elem.polar_mass
+    parametric, gyro, omega_f = elem.parametric, elem.gyro, elem.omega_f
     ne = kax.shape[0]
     for e in range(ne):
         dn = 0.0

@@ -66,14 +66,13 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
     pos_a,
     pos_l,
     laws,  # (kind_t, lp_t, st, sv, kind_a, lp_a, F_t[3], F_a[3])
-    rock,  # (profile, state[2], dw[4] = [d, W_f, W, T])
-    wall,  # (nodes, clear, k, damp, mass, mu, radius, p0y, p0z, f0y, f0z, law, v_eps, on,
-    #          pin nodes, pin force, pin μ, pin radius, δ⁺ history (m, 2))
-    guard,  # (minv_lat, minv_tors) per contact node
-    elem,  # (kax, kg (ne,4,4), pm (ne,4,4), parametric on, gyro on, omega_f)
+    rock,  # RockState (:mod:`.coupled_inputs`, as the four below)
+    wall,  # WallArrays
+    guard,  # ContactGuard
+    elem,  # ElementTerms
     unb,  # (elements, me, phase, pattern (ne,4), nodes, amp, nphase)
     out,  # sampling arrays
-    stats,  # contact stats
+    stats,  # ContactStats
     status,  # [code, step, index]: step the one reached (or that failed)
     sizes,  # (contact step set, free step set): (B, p, q, A1, A0) ×3 blocks, z_t, z_a, (Rx, Rv) ×3
     adapt,  # [spacings h1, h2, last step's span, hold until, steps, contact steps]
@@ -84,12 +83,12 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
      j_a) = axial  # fmt: skip
     (_, _, _, _, _, x_l, xp_l, v_l, fp_l, fc_l, M_l, K_l, _, energy) = lat
     kind_t, lp_t, st, sv, kind_a, lp_a, F_t, F_a = laws
-    profile, pstate, dw = rock[0], rock[1], rock[2]
-    contact_on = wall[13]
-    parametric, gyro, omega_f = elem[3], elem[4], elem[5]
+    profile, pstate, dw = rock.profile, rock.state, rock.bit
+    contact_on = wall.on
+    parametric, gyro, omega_f = elem.parametric, elem.gyro, elem.omega_f
     (every, out_t, out_lat, out_rpm, out_tacc, out_ax, out_bit, probe_nodes, fine,
      fine_stride) = out  # fmt: skip
-    bit_stats = stats[5]  # [W min, W max, steps W ≤ 0, steps, d sum]
+    bit_stats = stats.bit  # [W min, W max, steps W ≤ 0, steps, d sum]
 
     spin_up, hook_speed, hook_ramp, summary_step = ref[1], ref[2], ref[3], int(ref[4])
     last, m_free, hold, look = int(ref[5]), int(ref[6]), int(ref[7]), ref[8]
@@ -177,7 +176,7 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
             if code >= 0:
                 status[0], status[1], status[2] = AT_THE_WALL, n, code
                 return
-            pin_torques(w_ref, theta_v, pos_t, wall, guard[2], step, g_t)
+            pin_torques(w_ref, theta_v, pos_t, wall, guard.minv_pin, step, g_t)
         if parametric or gyro:
             axial_lateral_terms(x_a, x_l, ve_l, theta_v, pos_a, pos_l, elem, w_ref, g_l)
         # ---- torsion

@@ -74,8 +74,8 @@ def _lateral_energy(x, v, M, K, wall, pos_l, work):  # pragma: no cover - compil
     csr_add_product(K[0], K[1], K[2], x, 0.5, work)
     for i in range(x.shape[0]):
         total += x[i] * work[i]
-    nodes, clear, kc, p0y, p0z, law = wall[0], wall[1], wall[2], wall[7], wall[8], wall[11]
-    f0y, f0z = wall[9], wall[10]
+    nodes, clear, kc, law = wall.nodes, wall.clearance, wall.stiffness, wall.law
+    p0y, p0z, f0y, f0z = wall.static_y, wall.static_z, wall.force_y, wall.force_z
     for c in range(nodes.shape[0]):
         jy = pos_l[4 * nodes[c]]
         jz = pos_l[4 * nodes[c] + 2]

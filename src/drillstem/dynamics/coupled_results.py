@@ -149,7 +149,8 @@ def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_
     fine = fine[:n_fine]
     u_static = wall.displacement if wall is not None else np.zeros(4 * mesh.n_nodes)
     contact_index = {int(j): c for c, j in enumerate(wall.nodes)} if wall is not None else {}
-    in_steps, max_force, impacts, max_pen = stats[1], stats[2], stats[3], stats[4]
+    in_steps, max_force, impacts = stats.contact_steps, stats.contact_max, stats.impacts
+    max_pen = stats.max_penetration
     clearance_all = _node_clearances(system, wall)
     shift = bit[:, 5]  # the hook's rigid-body shift s(t), m
     mask = t >= (sim.summary_start if sim.summary_start is not None else sim.spin_up) - 1e-12
@@ -214,7 +215,7 @@ def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_
     run: dict = {"wall_time_s": float(wall_time), "simulated_s": float(done * dt)}
     run["time_step_limits_s"] = {"contact": limits["contact_s"]}
     run["contact_frequency_rad_s"] = limits["omega_c"]
-    evaluations, clamped = stats[6]
+    evaluations, clamped = stats.friction
     run["friction_at_stick_limit_share"] = float(clamped / evaluations) if evaluations else 0.0
     if wall is not None and wall.size:
         worst = int(np.argmax(in_steps))
@@ -246,7 +247,7 @@ def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_
     outside = False
     if rgd:
         bit_series["depth_of_cut_m"] = bit[:, 2]
-        bs = stats[5]
+        bs = stats.bit
         counted = max(bs[3], 1.0)
         run["bit"] = {
             "wob_min_n": float(bs[0]),
