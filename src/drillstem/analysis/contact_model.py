@@ -230,7 +230,7 @@ def contact_problem(
     outer = 0.5 * np.maximum(
         np.append(contact_od, contact_od[-1]), np.insert(contact_od, 0, contact_od[0])
     )
-    top_mode = system._top()
+    top_mode = system.top_fixity()
     b = case.boundary
     pinned = []
     slope = []

@@ -63,15 +63,15 @@ class ContactState:
     warnings: list[str] = field(default_factory=list)
     wob_n: float = 0.0
     spans: list[dict] = field(default_factory=list)  # free span of each stabilizer interval
-    _problem: object = field(default=None, repr=False)
-    _displacement: np.ndarray | None = field(default=None, repr=False)
+    problem: object = field(default=None, repr=False)  # the ContactProblem it solved
+    dofs: np.ndarray | None = field(default=None, repr=False)  # the solution, 4 DOFs per node, m
 
     @property
     def wall_buckling_wob_n(self) -> float | None:
         """Eigen-buckling WOB of the tangent stiffness at the contact state (N): the WOB at
         which K_t − ΔW K_G(1 N) loses definiteness, contacts frozen with their normal and trough
         stiffness (WELLBORE.md §3); None when not stable or no WOB buckles it."""
-        if not self.stable or self._problem is None:
+        if not self.stable or self.problem is None:
             return None
         if "wall_buckling" not in self.__dict__:
             self.__dict__["wall_buckling"] = _wall_buckling_wob(self)
@@ -185,8 +185,8 @@ def _state(problem: ContactProblem, solution: ContactSolution) -> ContactState:
         inclination_rad=problem.inclination,
         wob_n=float(problem.system.case.operation.wob),
         spans=stabilizer_spans(found, float(mesh.x[bit]), stabilizers, tangent),
-        _problem=problem,
-        _displacement=u,
+        problem=problem,
+        dofs=u,
     )
 
 
@@ -225,8 +225,8 @@ def _wall_buckling_wob(state: ContactState) -> float | None:
     import scipy.sparse as sp
     import scipy.sparse.linalg as spla
 
-    problem = state._problem
-    u = state._displacement
+    problem = state.problem
+    u = state.dofs
     wall = type(problem.wall)(problem.wall.nodes, problem.wall.clearance, state.wall_stiffness)
     kvv, kww, kvw = wall.tangent_blocks(u)
     iv, iw = 4 * wall.nodes, 4 * wall.nodes + 2

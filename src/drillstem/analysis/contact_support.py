@@ -73,7 +73,7 @@ def lateral_support(system) -> LateralSupport | None:
     full_index = _match(state.depth_m, mesh.x)
     to_local = {int(j): i for i, j in enumerate(full_index) if j >= 0}
     case = system.case
-    top = system._top()
+    top = system.top_fixity()
     pins, slopes = [], []
     if top["lateral"] == "fixed":
         pins.append(0)

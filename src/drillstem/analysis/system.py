@@ -142,7 +142,8 @@ class StringSystem:
     def bit_node(self) -> int:
         return self.mesh.n_nodes - 1
 
-    def _top(self) -> dict[str, str]:
+    def top_fixity(self) -> dict[str, str]:
+        """The top's fixity per motion (axial, lateral, slope, torsion: 'fixed' or 'free')."""
         if self.top_pinned:
             return {"axial": "free", "lateral": "fixed", "slope": "free", "torsion": "free"}
         return self.case.boundary.top.model_dump()
@@ -151,7 +152,7 @@ class StringSystem:
         """Nodes with lateral displacement fixed (top, stabilizers, bit as configured)."""
         b = self.case.boundary
         nodes = []
-        if self._top()["lateral"] == "fixed":
+        if self.top_fixity()["lateral"] == "fixed":
             nodes.append(self.top_node)
         if b.stabilizer.lateral == "fixed":
             nodes += self.mesh.tags.get("stabilizer", [])
@@ -162,7 +163,7 @@ class StringSystem:
     def slope_fixed_nodes(self) -> list[int]:
         b = self.case.boundary
         nodes = []
-        if self._top()["slope"] == "fixed":
+        if self.top_fixity()["slope"] == "fixed":
             nodes.append(self.top_node)
         if b.stabilizer.slope == "fixed":
             nodes += self.mesh.tags.get("stabilizer", [])
@@ -172,7 +173,7 @@ class StringSystem:
 
     def axial_constraints(self) -> Constraints:
         fixed = []
-        if self._top()["axial"] == "fixed":
+        if self.top_fixity()["axial"] == "fixed":
             fixed.append(self.top_node)
         if self.case.boundary.bit.axial == "fixed":
             fixed.append(self.bit_node)
@@ -180,7 +181,7 @@ class StringSystem:
 
     def torsion_constraints(self) -> Constraints:
         fixed = []
-        if self._top()["torsion"] == "fixed":
+        if self.top_fixity()["torsion"] == "fixed":
             fixed.append(self.top_node)
         if self.case.boundary.bit.torsion == "fixed":
             fixed.append(self.bit_node)

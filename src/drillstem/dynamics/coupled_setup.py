@@ -107,7 +107,7 @@ def build_blocks(system, wall: Wall | None, rgd: bool) -> Blocks:
         fixed_t.append(bit)
     drive = sim.top_drive
     if drive is None:
-        if system._top()["torsion"] == "fixed":
+        if system.top_fixity()["torsion"] == "fixed":
             fixed_t.append(top)
     else:
         e = sp.csr_matrix(([1.0], ([top], [top])), shape=kt.shape)
@@ -141,7 +141,7 @@ def build_blocks(system, wall: Wall | None, rgd: bool) -> Blocks:
             kl, cons_l = kl + system.support.stiffness, system.support.constraints
     else:
         pins = [int(j) for j in wall.pin_nodes if int(j) not in wall.springs]
-        if system._top()["lateral"] == "fixed":
+        if system.top_fixity()["lateral"] == "fixed":
             pins.append(top)
         if case.boundary.bit.lateral == "fixed":
             pins.append(bit)

@@ -99,11 +99,11 @@ def wall_and_system(case: Case, contact: bool = True) -> tuple[StringSystem, Wal
                 f"simulation.model: coupled needs the contact statics to start from, which did "
                 f"not converge ({exc})"
             ) from None
-    system = state._problem.system if state is not None else full_system(case)
-    problem = state._problem if state is not None else contact_problem(system)
+    system = state.problem.system if state is not None else full_system(case)
+    problem = state.problem if state is not None else contact_problem(system)
     n = system.mesh.n_nodes
-    u_static = np.zeros(4 * n) if state is None else np.asarray(state._displacement, float)
-    lateral = system._top()["lateral"] == "fixed"
+    u_static = np.zeros(4 * n) if state is None else np.asarray(state.dofs, float)
+    lateral = system.top_fixity()["lateral"] == "fixed"
     excluded = {n - 1} if case.boundary.bit.lateral == "fixed" else set()
     if lateral:
         excluded.add(0)
