@@ -159,10 +159,10 @@ def test_a_non_finite_number_never_reaches_the_json(capsys):
     printed as ``Infinity`` and not a traceback."""
     import typer
 
-    from drillstem.cli.main import _emit_json
+    from drillstem.cli.common import emit_json
 
     with pytest.raises(typer.Exit) as caught:
-        _emit_json({"calibration": {"rms_hook_load_n": float("inf")}, "points": [1.0]})
+        emit_json({"calibration": {"rms_hook_load_n": float("inf")}, "points": [1.0]})
     assert caught.value.exit_code == 1
     captured = capsys.readouterr()
     assert captured.out == "" and "calibration.rms_hook_load_n" in captured.err

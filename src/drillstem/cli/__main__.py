@@ -1,5 +1,5 @@
 """``python -m drillstem.cli``: the same as the ``drillstem`` command."""
 
-from .main import app
+from .main import main
 
-app()
+main()

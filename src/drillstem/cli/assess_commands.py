@@ -6,7 +6,7 @@ from typing import Annotated
 
 import typer
 
-from .main import CaseArg, JsonOpt, _emit_json, _load, _run, app, out, parse_range, warn
+from .common import CaseArg, JsonOpt, app, emit_json, load, out, parse_range, run, warn
 from .units_option import with_units
 
 
@@ -36,8 +36,8 @@ def assess_command(
     from ..study.assess import assess
 
     grid = parse_range(depths, "--depths", "length") if depths is not None else None
-    case = _load(case_file)
-    result = _run(
+    case = load(case_file)
+    result = run(
         lambda: assess(
             case,
             depths=grid,
@@ -47,7 +47,7 @@ def assess_command(
     )
     warn(result.warnings)
     if json_out:
-        _emit_json(result.to_dict())
+        emit_json(result.to_dict())
         return
     out.print(assessment_table(result))
     for line in along_well_lines(result):

@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from .main import _run, app, out
+from .common import app, out, run
 from .units_option import with_units
 
 case_app = typer.Typer(help="Build case files.", no_args_is_help=True)
@@ -45,12 +45,12 @@ def from_tally(
     from ..case.loader import MAX_FILE_BYTES, load_case, parse_text
     from ..case.tally import MAX_NAME_CHARS, tally_to_case
     from ..report.tables import string_table
-    from .main import _check_outputs, fail
+    from .common import check_outputs, fail
 
-    _check_outputs(("--output", output, (".yaml", ".yml")))
+    check_outputs(("--output", output, (".yaml", ".yml")))
     if name is not None and not 0 < len(name.strip()) <= MAX_NAME_CHARS:
         fail(f"--name: {shown(name)} — expected a case name of 1 to {MAX_NAME_CHARS} characters")
-    case = _run(lambda: tally_to_case(tally, name=name))
+    case = run(lambda: tally_to_case(tally, name=name))
     text = case_yaml(case, tally)
     size = len(text.encode("utf-8"))
     if size > MAX_FILE_BYTES:
@@ -59,7 +59,7 @@ def from_tally(
             "KiB a case file may be; give repeated joints as one row with their total length"
         )
     # checked before it is written: a tally that makes no valid case leaves no file
-    checked = _run(lambda: load_case(parse_text(text, ".yaml", str(output))))
+    checked = run(lambda: load_case(parse_text(text, ".yaml", str(output))))
     write_text_atomically(output, text)
     out.print(string_table(checked))
     out.print(f"case written to {output}")

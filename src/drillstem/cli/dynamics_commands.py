@@ -9,21 +9,21 @@ from typing import Annotated
 import typer
 
 from ..case.output_units import active_units
-from .main import (
+from .common import (
     CaseArg,
     JsonOpt,
     PlotOpt,
-    _check_outputs,
-    _deliver,
-    _emit_json,
-    _load,
-    _plot_out,
-    _run,
     app,
+    check_outputs,
+    deliver,
+    emit_json,
     err,
     fail,
+    load,
     out,
     parse_range,
+    plot_out,
+    run,
     warn,
 )
 from .study_simulate import AllowLongOpt
@@ -46,15 +46,15 @@ def response_command(
     from ..analysis.response import harmonic_response
     from ..report.tables import peaks_table
 
-    _check_outputs(_plot_out(plot))
+    check_outputs(plot_out(plot))
     speeds = parse_range(rpm, "--rpm")
     probes = [float(parse_range(p, "--probe", "length")[0]) for p in probe or []]
-    case = _load(case_file)
-    result = _run(lambda: harmonic_response(case, speeds, probes=probes or None))
+    case = load(case_file)
+    result = run(lambda: harmonic_response(case, speeds, probes=probes or None))
     from ..analysis.plots import plot_response
 
     draw = lambda path: plot_response(result, path, case=case)  # noqa: E731
-    if _deliver(result, result.warnings, plot, json_out, draw=draw):
+    if deliver(result, result.warnings, plot, json_out, draw=draw):
         return
     out.print(peaks_table(result))
     if plot is not None:
@@ -77,12 +77,12 @@ def simulate_command(
     from ..report.tables import simulation_table, verdict_table
     from .outputs import SERIES_SUFFIXES
 
-    _check_outputs(("--out", out_file, SERIES_SUFFIXES), _plot_out(plot))
-    case = _load(case_file)
+    check_outputs(("--out", out_file, SERIES_SUFFIXES), plot_out(plot))
+    case = load(case_file)
     try:
         with Progress(console=err, transient=True, disable=not sys.stderr.isatty()) as bar:
             task = bar.add_task("simulating", total=1.0)
-            result = _run(
+            result = run(
                 lambda: simulate(
                     case,
                     progress=lambda f: bar.update(task, completed=f),
@@ -104,11 +104,11 @@ def simulate_command(
         from .._atomic import write_atomically
 
         frame = series_in_units(result.to_frame())
-        _run(lambda: write_atomically(out_file, lambda p: frame.to_csv(p, index=False)))
+        run(lambda: write_atomically(out_file, lambda p: frame.to_csv(p, index=False)))
     else:
-        _run(lambda: result.write(out_file))
+        run(lambda: result.write(out_file))
     if plot is not None:
-        _run(lambda: result.plot(plot))
+        run(lambda: result.plot(plot))
     if stopped and not interrupted:  # a failed run has no summary: no classes, no verdict
         fail(f"{stopped}; the time series up to the stop is in {out_file}", code=1)
     if interrupted and not result.summary_mask.any():
@@ -118,7 +118,7 @@ def simulate_command(
             code=130,
         )
     if json_out:
-        _emit_json(result.to_dict())
+        emit_json(result.to_dict())
     else:
         out.print(simulation_table(result))
         out.print(verdict_table(result))

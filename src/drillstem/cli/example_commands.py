@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from .main import JsonOpt, _emit_json, _run, app, fail, out
+from .common import JsonOpt, app, emit_json, fail, out, run
 from .units_option import with_units
 
 examples_app = typer.Typer(help="The bundled example cases.", no_args_is_help=True)
@@ -28,7 +28,7 @@ def examples_list(json_out: JsonOpt = False) -> None:
         for name, file in EXAMPLES.items()
     ]
     if json_out:
-        _emit_json({"examples": rows})
+        emit_json({"examples": rows})
         return
     table = Table(title="bundled examples")
     table.add_column("name")
@@ -52,5 +52,5 @@ def examples_copy(
     problem = folder_problem(folder, "FOLDER")
     if problem is not None:
         fail(problem)
-    target = _run(lambda: copy_example(name, folder))
+    target = run(lambda: copy_example(name, folder))
     out.print(f"copied {name} to {target}")

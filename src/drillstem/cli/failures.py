@@ -4,11 +4,9 @@ one ``error:`` line naming the path (or ``stdout``) and the reason, exit 2, no t
 
 from __future__ import annotations
 
-import contextlib
 import errno
 import os
 import sys
-from collections.abc import Iterator
 
 from .._atomic import OutputError
 
@@ -50,7 +48,7 @@ def _stdout_error(exc: OSError) -> OutputError:
     return OutputError(exc.errno or errno.EIO, reason or type(exc).__name__, "stdout")
 
 
-def _silence_stdout() -> None:
+def silence_stdout() -> None:
     """Point file descriptor 1 at /dev/null so that the interpreter's own flush at exit does
     not fail a second time (and print a traceback of its own)."""
     try:
@@ -59,25 +57,3 @@ def _silence_stdout() -> None:
         os.close(devnull)
     except (OSError, ValueError, AttributeError):  # a test runner's stdout has no descriptor
         pass
-
-
-@contextlib.contextmanager
-def output_failures() -> Iterator[None]:
-    """Run a command body; flush stdout at its end; an ``OSError`` left over (the atomic
-    writer's :class:`OutputError`, stdout) becomes ``error: PATH: could not write it
-    (REASON)`` and exit 2; Ctrl-C not handled by the command, ``interrupted`` and exit 130
-    (the shell's code for it)."""
-    from .main import fail
-
-    try:
-        yield
-        STDOUT.flush()
-    except KeyboardInterrupt:  # Ctrl-C where a command has no use for the work done
-        fail("interrupted (Ctrl-C)", code=130)
-    except OSError as exc:
-        if isinstance(exc, OutputError) and exc.filename == "stdout":
-            _silence_stdout()
-        if isinstance(exc, OutputError):
-            fail(str(exc))
-        where = f"{exc.filename}: " if exc.filename else ""
-        fail(f"{where}{exc.strerror or exc}")

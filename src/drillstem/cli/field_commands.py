@@ -8,20 +8,20 @@ from typing import Annotated
 import typer
 
 from ..case.errors import shown
-from .main import (
+from .common import (
     CaseArg,
     JsonOpt,
     PlotOpt,
-    _check_outputs,
-    _deliver,
-    _emit_json,
-    _load,
-    _plot_out,
-    _run,
     app,
+    check_outputs,
+    deliver,
+    emit_json,
     fail,
+    load,
     out,
     parse_range,
+    plot_out,
+    run,
     warn,
 )
 from .units_option import with_units
@@ -47,7 +47,7 @@ def _bin_size(text: str | None) -> float | None:
 
     if text is None:
         return None
-    step = _run(lambda: to_si(text, "length"), "--bin")
+    step = run(lambda: to_si(text, "length"), "--bin")
     if not step > 0:
         fail(f"--bin: {shown(text)} — expected a positive depth step, e.g. '1 m' or '3 ft'")
     return step
@@ -72,7 +72,7 @@ def _bit_sizes(texts: list[str]):
     from ..case.units import to_si
 
     if len(texts) == 1 and "=" not in texts[0]:
-        return _run(lambda: to_si(texts[0], "length"), "--bit-diameter")
+        return run(lambda: to_si(texts[0], "length"), "--bit-diameter")
     sections = []
     for text in texts:
         where, sep, size = text.partition("=")
@@ -83,7 +83,7 @@ def _bit_sizes(texts: list[str]):
             )
         top, bottom = _interval(where.strip(), "--bit-diameter")
         sections.append(
-            (top, bottom, _run(lambda s=size: to_si(s.strip(), "length"), "--bit-diameter"))
+            (top, bottom, run(lambda s=size: to_si(s.strip(), "length"), "--bit-diameter"))
         )
     return sections
 
@@ -181,18 +181,18 @@ def field_command(
         fail(f"--section: {section} — expected a section number 1, 2, …")
     bin_m = _bin_size(bin_size)
     bit = _bit_sizes(bit_diameter) if bit_diameter else None
-    chosen = _run(lambda: parse_states(states))
-    limits = _run(lambda: RigStateThresholds.from_mapping(read_map_section(map_file, "rig_state")))
+    chosen = run(lambda: parse_states(states))
+    limits = run(lambda: RigStateThresholds.from_mapping(read_map_section(map_file, "rig_state")))
     options = {}
     if depth_tolerance is not None:
-        tolerance = _run(lambda: to_si(depth_tolerance, "length"), "--depth-tolerance")
+        tolerance = run(lambda: to_si(depth_tolerance, "length"), "--depth-tolerance")
         if not tolerance >= 0:
             fail(f"--depth-tolerance: {shown(depth_tolerance)} — expected a length ≥ 0")
         options["depth_tolerance_m"] = tolerance
     paths = ([log] if log is not None else []) + list(logs or [])
     if not paths:
         fail("field: no log — give the log file (and --log for more to join)")
-    data = _run(
+    data = run(
         lambda: read_logs(
             paths,
             mnemonic_map=map_file,
@@ -203,9 +203,9 @@ def field_command(
             **options,
         )
     )
-    formations = _run(lambda: read_tops(tops)) if tops is not None else None
+    formations = run(lambda: read_tops(tops)) if tops is not None else None
     bounds = _thresholds(thresholds) if thresholds is not None else None
-    results = _run(
+    results = run(
         lambda: analyse_sections(
             data,
             section=section,
@@ -221,9 +221,9 @@ def field_command(
     )
     warn(list(dict.fromkeys(w for r in results for w in r.warnings)))
     if report is not None:
-        _run(lambda: write_reports(results, report))
+        run(lambda: write_reports(results, report))
     if json_out:
-        _emit_json(sections_to_dict(results))
+        emit_json(sections_to_dict(results))
         return
     from ..report.field_tables import field_tables
 
@@ -286,14 +286,14 @@ def window_command(
 
     if margin is not None and not 0 < margin < 1:
         fail(f"--margin: {margin} — expected a fraction between 0 and 1")
-    _check_outputs(_plot_out(plot))
-    case = _load(case_file)
+    check_outputs(plot_out(plot))
+    case = load(case_file)
     zone_values = _interval(zone, "--zone") if zone else None
     wobs = parse_range(wob, "--wob", "force") if wob else None
     rpms = parse_range(rpm, "--rpm") if rpm else None
     strength = parse_rock_option(rock) if rock is not None else None
     bin_m = _bin_size(bin_size)
-    result = _run(
+    result = run(
         lambda: operating_window(
             case,
             log=log,
@@ -307,7 +307,7 @@ def window_command(
             read_options={"header_row": header_row, "depth_unit": depth_unit},
         )
     )
-    if _deliver(result, result.messages, plot, json_out):
+    if deliver(result, result.messages, plot, json_out):
         return
     from ..report.window_tables import window_tables
 

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .main import fail
+from .common import fail
 
 #: standard gravity, m/s², for a block weight given as a mass (t, lb)
 G = 9.80665

@@ -8,8 +8,18 @@ from typing import Annotated
 import typer
 
 from ..case.errors import shown
-from .failures import output_failures
-from .main import CaseArg, _check_outputs, _load, _run, app, fail, out, parse_range, warn
+from .common import (
+    CaseArg,
+    app,
+    check_outputs,
+    fail,
+    load,
+    out,
+    output_failures,
+    parse_range,
+    run,
+    warn,
+)
 
 
 @app.command("report")
@@ -45,18 +55,18 @@ def report_command(
         fail(f"-o: {shown(output.name)} — expected an .html file")
     if pdf is not None and pdf.suffix.lower() != ".pdf":
         fail(f"--pdf: {shown(pdf.name)} — expected a .pdf file")
-    _check_outputs(("-o", output, (".html", ".htm")), ("--pdf", pdf, (".pdf",)))
+    check_outputs(("-o", output, (".html", ".htm")), ("--pdf", pdf, (".pdf",)))
     rpm = parse_range(campbell_rpm, "--campbell-rpm") if campbell_rpm else None
     from ..case.output_units import use_units
 
     with use_units(units):
         grid = parse_range(depths, "--depths", "length") if depths else None
-    _load(case_file)  # a case that does not load: the loader's message, exit 2
+    load(case_file)  # a case that does not load: the loader's message, exit 2
     from ..report.html import write_report
 
     with output_failures():
         try:
-            written = _run(
+            written = run(
                 lambda: write_report(case_file, output, pdf, units, rpm, grid, include_pipe_modes)
             )
         except RuntimeError as exc:

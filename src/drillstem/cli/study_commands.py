@@ -10,21 +10,21 @@ import typer
 
 from ..case.output_units import active_units
 from . import study_simulate as sim
-from .main import (
+from .common import (
     CaseArg,
     JsonOpt,
     PlotOpt,
-    _check_outputs,
-    _check_rpm,
-    _csv_out,
-    _emit_json,
-    _load,
-    _plot_out,
-    _run,
-    _write_csv,
     app,
+    check_outputs,
+    check_rpm,
+    csv_out,
+    emit_json,
+    load,
     out,
+    plot_out,
+    run,
     warn,
+    write_csv,
 )
 from .units_option import vary_in_si, with_units
 
@@ -67,19 +67,19 @@ def study_command(
             allow_long,
         )  # fmt: skip
     csv = table and table[1]
-    _check_outputs(_csv_out(csv), _plot_out(plot))
-    _check_rpm(rpm)
-    case = _load(case_file)
-    vary = [_run(lambda s=spec: vary_in_si(s)) for spec in vary]
-    result = _run(lambda: study(case, vary, all_lateral=all_lateral, rpm=rpm))
+    check_outputs(csv_out(csv), plot_out(plot))
+    check_rpm(rpm)
+    case = load(case_file)
+    vary = [run(lambda s=spec: vary_in_si(s)) for spec in vary]
+    result = run(lambda: study(case, vary, all_lateral=all_lateral, rpm=rpm))
     warn([f"{p['values']}: {p['error']}" for p in result.points if p["error"]])
     frame = result.to_frame()
     if csv is not None:
-        _write_csv(csv, frame)
+        write_csv(csv, frame)
     if plot is not None:
         result.plot(plot)
     if json_out:
-        _emit_json(result.to_dict())
+        emit_json(result.to_dict())
         return
     first = frame[frame["mode"] == 1] if "mode" in frame else frame
     out.print(active_units().convert_frame(first).to_string(index=False), markup=False)

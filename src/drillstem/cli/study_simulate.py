@@ -81,7 +81,7 @@ def table_columns(frame_columns) -> list[str]:
 
 def table_path(csv: Path | None, out_file: Path | None) -> tuple[str, Path] | None:
     """The option and path of the CSV table (``--csv`` or ``--out``, not both)."""
-    from .main import fail
+    from .common import fail
 
     if csv is not None and out_file is not None:
         fail("--csv and --out: give one of them (both write the table)")
@@ -92,7 +92,7 @@ def table_path(csv: Path | None, out_file: Path | None) -> tuple[str, Path] | No
 
 def refuse_mode_options(simulate: bool, rpm, all_lateral: bool, workers, scheduler) -> None:
     """Options of one kind of study given to the other: a clear error, exit 2."""
-    from .main import fail
+    from .common import fail
 
     if simulate and rpm is not None:
         fail("--rpm: not with --simulate (vary operation.rpm or set it in the case)")
@@ -119,17 +119,17 @@ def simulation_study_command(
 
     from ..case.output_units import active_units
     from ..study.vary_simulate import simulation_study
-    from .main import (
-        _check_outputs,
-        _emit_json,
-        _load,
-        _plot_out,
-        _run,
-        _write_csv,
+    from .common import (
+        check_outputs,
+        emit_json,
         err,
         fail,
+        load,
         out,
+        plot_out,
+        run,
         warn,
+        write_csv,
     )
     from .outputs import CSV_SUFFIXES
     from .units_option import vary_in_si
@@ -140,12 +140,12 @@ def simulation_study_command(
         fail(f"--workers: {workers} — expected at least 1")
     if plot is not None and len(vary) > 2:
         fail(f"--plot: the map takes one or two --vary fields, not {len(vary)}")
-    _check_outputs(*([(table[0], table[1], CSV_SUFFIXES)] if table else []), _plot_out(plot))
-    case = _load(case_file)
-    vary = [_run(lambda s=spec: vary_in_si(s)) for spec in vary]
+    check_outputs(*([(table[0], table[1], CSV_SUFFIXES)] if table else []), plot_out(plot))
+    case = load(case_file)
+    vary = [run(lambda s=spec: vary_in_si(s)) for spec in vary]
     with Progress(console=err, transient=True, disable=not sys.stderr.isatty()) as bar:
         task = bar.add_task("time runs", total=1.0)
-        study = _run(
+        study = run(
             lambda: simulation_study(
                 case,
                 vary,
@@ -166,11 +166,11 @@ def simulation_study_command(
     )
     frame = study.to_frame()
     if table is not None:
-        _write_csv(table[1], frame)
+        write_csv(table[1], frame)
     if plot is not None:
-        _run(lambda: study.plot(plot))
+        run(lambda: study.plot(plot))
     if json_out:
-        _emit_json(study.to_dict())
+        emit_json(study.to_dict())
     else:
         shown = [*study.fields, *table_columns(frame.columns)]
         shown_frame = active_units().convert_frame(frame[shown])

@@ -16,7 +16,7 @@ from ..case.output_units import (
     output_units,
     use_units,
 )
-from .failures import output_failures
+from .common import fail, output_failures
 
 UNITS_HELP = (
     "Units of tables, CSV, JSON and figures: si (m, N, Pa …) or field (ft, in, klbf, ft·lbf, "
@@ -32,7 +32,7 @@ UnitsOpt = Annotated[
 def with_units(command):
     """Give a typer command the ``--units`` option; its body runs with those units active
     (``active_units()`` in tables, JSON, CSV and figures), and an output that cannot be
-    written ends in one message and exit 2 (:func:`.failures.output_failures`)."""
+    written ends in one message and exit 2 (:func:`.common.output_failures`)."""
     signature = inspect.signature(command, eval_str=True)
     parameter = inspect.Parameter(
         "units", inspect.Parameter.KEYWORD_ONLY, default=None, annotation=UnitsOpt
@@ -41,8 +41,6 @@ def with_units(command):
 
     @functools.wraps(command)
     def wrapper(*args, units: str | None = None, **kwargs):
-        from .main import fail
-
         try:
             system = output_units(units)
         except ValueError:

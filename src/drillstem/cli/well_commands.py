@@ -10,19 +10,19 @@ from rich.table import Table
 
 from ..case.errors import shown
 from ..case.output_units import active_units
-from .main import (
+from .common import (
     CaseArg,
     JsonOpt,
     PlotOpt,
-    _check_outputs,
-    _deliver,
-    _load,
-    _plot_out,
-    _run,
     app,
+    check_outputs,
+    deliver,
     fail,
+    load,
     out,
     parse_range,
+    plot_out,
+    run,
 )
 from .units_option import with_units
 
@@ -61,13 +61,13 @@ def survey_command(case_file: CaseArg, json_out: JsonOpt = False, plot: PlotOpt 
     """The well path: stations with TVD, north, east and dogleg severity; section and plan."""
     from ..well.survey_io import path_or_vertical, trajectory
 
-    _check_outputs(_plot_out(plot))
-    case = _load(case_file)
-    path = _run(lambda: path_or_vertical(case))
+    check_outputs(plot_out(plot))
+    case = load(case_file)
+    path = run(lambda: path_or_vertical(case))
     notes = []
-    if _run(lambda: trajectory(case)) is None:
+    if run(lambda: trajectory(case)) is None:
         notes.append("no survey: a vertical hole to the bit")
-    if _deliver(path, notes, plot, json_out):
+    if deliver(path, notes, plot, json_out):
         return
     out.print(_survey_table(path))
     if plot is not None:
@@ -222,14 +222,14 @@ def torque_drag_command(
     fixed = parse_fix(fix)
     given_block = parse_block_weight(block_weight) if block_weight is not None else None
     md_range = _interval(md, "--md") if md else None
-    bin_m = _run(lambda: to_si(bin_size, "length")) if bin_size is not None else None
-    _check_outputs(_plot_out(plot))
-    case = _load(case_file)
+    bin_m = run(lambda: to_si(bin_size, "length")) if bin_size is not None else None
+    check_outputs(plot_out(plot))
+    case = load(case_file)
     if map_file is not None and not map_file.is_file():
         fail(f"--map: {shown(str(map_file), 400)} is not a file")
     measured = None
     if log is not None:
-        measured = _run(lambda: read_measurements(log, map_file, bin_m, section, md_range), "--log")
+        measured = run(lambda: read_measurements(log, map_file, bin_m, section, md_range), "--log")
     if depths is None and measured is not None:
         md_values = measured["md_m"]
         finite = md_values[np.isfinite(md_values)]
@@ -243,8 +243,8 @@ def torque_drag_command(
     else:
         depth_values = None
     if depth_values is None:
-        result = _run(lambda: torque_drag(case))
-        if _deliver(result, result.notes, plot, json_out):
+        result = run(lambda: torque_drag(case))
+        if deliver(result, result.notes, plot, json_out):
             return
         out.print(_operations_table(result))
         if plot is not None:
@@ -267,7 +267,7 @@ def torque_drag_command(
                 " its rows' rig state cannot be told; every row is taken as drilling "
                 "(--log-operation to say otherwise)"
             )
-        fit = _run(
+        fit = run(
             lambda: calibrate_friction(
                 case,
                 measured["md_m"],
@@ -292,7 +292,7 @@ def torque_drag_command(
             fit.skipped[reason] = fit.skipped.get(reason, 0) + int(count)
         broom.calibration = fit
         broom.notes.extend(fit.warnings + fit.notes)
-    if _deliver(broom, broom.notes, plot, json_out):
+    if deliver(broom, broom.notes, plot, json_out):
         return
     out.print(_broomstick_table(broom))
     if broom.calibration is not None:
