@@ -109,7 +109,7 @@ def test_torque_drag_calibration_with_unphysical_hook_loads(tmp_path, hook):
     """1e300 kN squared in the fit would overflow to infinity; 2e7 kN (2e10 N) is beyond the
     case files' bound on forces: such a row is no reading. It is counted aside with the reason
     (never fitted, never lost silently) and the JSON stays finite."""
-    from drillstem.case.model import MAX_FORCE_N
+    from drillstem.case.schema_base import MAX_FORCE_N
 
     path = _log(tmp_path, f"1300,{hook},5\n1400,700,6\n1500,720,7\n")
     result = run("torque-drag", WELL_A, "--log", path, "--calibrate", "--json")
@@ -124,7 +124,7 @@ def test_torque_drag_calibration_with_unphysical_hook_loads(tmp_path, hook):
 
 def test_torque_drag_calibration_json_is_finite_at_the_bound(tmp_path):
     """Hook loads just inside the bound (0.9 of it): the JSON holds only finite numbers."""
-    from drillstem.case.model import MAX_FORCE_N
+    from drillstem.case.schema_base import MAX_FORCE_N
 
     big = 0.9 * MAX_FORCE_N
     path = tmp_path / "td.csv"

@@ -245,7 +245,7 @@ def test_calibration_warns_on_a_large_misfit_and_stays_finite(jwell, rig_rows, t
     assert any("above 10 %" in w for w in fit["warnings"])
     # hook loads beyond the case files' bound on forces (the log's 0.3–1 MN scaled by
     # MAX_FORCE_N / 1e4): no reading — every such row counted aside, none fitted, JSON finite
-    from drillstem.case.model import MAX_FORCE_N
+    from drillstem.case.schema_base import MAX_FORCE_N
 
     huge = run(
         "torque-drag", jwell, "--log", _rig_log(tmp_path, rig_rows, hook_scale=MAX_FORCE_N / 1e4),

@@ -14,13 +14,13 @@ import pytest
 import scipy.linalg as la
 import scipy.sparse as sp
 
-from drillstem.dynamics.integrators import (
-    Solution,
+from drillstem.dynamics.integrators import integrate
+from drillstem.dynamics.stability import (
     StabilityLimitError,
     central_difference_limit,
-    integrate,
     max_frequency,
 )
+from drillstem.dynamics.steppers import Solution
 
 STEPPERS = ["newmark", "central-difference"]
 
@@ -490,7 +490,7 @@ def test_stick_slip_methods_agree():
 def test_newton_safeguard_stops_cycling():
     """Plain Newton cycles between two points on a steep tanh law (ε = 1e-3 m/s, seen in a
     central-difference step of the stick–slip case); the safeguarded iteration converges."""
-    from drillstem.dynamics.integrators import _newton
+    from drillstem.dynamics.scalar_newton import _newton
 
     def law(t, x, v):
         e = math.exp(-abs(v) / V_S)

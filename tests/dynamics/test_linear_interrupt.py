@@ -16,9 +16,9 @@ import scipy.sparse as sp
 import drillstem.dynamics.block_runs as block_runs
 import drillstem.dynamics.simulation as simulation
 from drillstem.case import read_mapping
-from drillstem.dynamics.integrators import KnownLoads, integrate
+from drillstem.dynamics.integrators import integrate
 from drillstem.dynamics.simulation import simulate
-from drillstem.dynamics.stepping import BLOCK
+from drillstem.dynamics.stepping import BLOCK, KnownLoads
 from drillstem.examples import example_path
 
 #: the integrate calls of the C5 well A linear run, in order: torsion (0), the lateral block's

@@ -8,7 +8,8 @@ import numpy as np
 from scipy.optimize import brentq, linear_sum_assignment
 
 from ..case.loader import load_case
-from ..case.model import MAX_RPM, Case
+from ..case.model import Case
+from ..case.schema_base import MAX_RPM
 from .modal import RPM_TO_RAD_S, Mode, bar_modes, lateral_modes
 from .statics import static_state
 from .system import bha_system, full_system

@@ -6,7 +6,8 @@ import numpy as np
 import scipy.sparse as sp
 
 from ..case.loader import load_case
-from ..case.model import MAX_RPM, Case
+from ..case.model import Case
+from ..case.schema_base import MAX_RPM
 from .eigen import first_order_modes, undamped_modes
 from .mode_families import STRING_FAMILIES, lateral_location
 from .modes import ModalResult, Mode

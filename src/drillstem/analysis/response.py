@@ -9,7 +9,8 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from ..case.loader import load_case
-from ..case.model import MAX_RPM, Case
+from ..case.model import Case
+from ..case.schema_base import MAX_RPM
 from .excitation import bit_excitation_kind, has_unbalance, unbalance_amplitude
 from .modal import RPM_TO_RAD_S
 from .statics import require_stable, static_state

@@ -7,10 +7,16 @@ from .errors import CaseError
 
 if TYPE_CHECKING:  # pydantic and the schema load on first use
     from .loader import load_case, read_mapping
-    from .model import Case, Component
+    from .model import Case
+    from .string import Component
 
 __all__ = ["Case", "CaseError", "Component", "load_case", "read_mapping"]
-_LAZY = {"load_case": ".loader", "read_mapping": ".loader", "Case": ".model", "Component": ".model"}
+_LAZY = {
+    "load_case": ".loader",
+    "read_mapping": ".loader",
+    "Case": ".model",
+    "Component": ".string",
+}
 
 
 def __getattr__(name: str) -> Any:

@@ -12,80 +12,39 @@ from pydantic import (
 )
 
 from .bounds import AxialDashpot, BoundedTorque, HoleDiameter, SpringStiffness
-from .fluid import Bingham as Bingham
-from .fluid import Fluid as Fluid
-from .fluid import FluidModel as FluidModel
-from .fluid import HerschelBulkley as HerschelBulkley  # re-exported: the schema's public names
-from .fluid import Newtonian as Newtonian
-from .fluid import PowerLaw as PowerLaw
-from .fluid import Rheology as Rheology
+from .fluid import Fluid
 from .geometry import check_geometry
-from .runs import BitExcitation as BitExcitation  # re-exported: the schema's public names
-from .runs import BitTorqueExcitation as BitTorqueExcitation
-from .runs import DepthRange as DepthRange
-from .runs import HookDrive as HookDrive
-from .runs import LogSchedule as LogSchedule
-from .runs import Range as Range
-from .runs import RGDBitRock as RGDBitRock
-from .runs import RpmRange as RpmRange
-from .runs import RpmTable as RpmTable
-from .runs import Sensor as Sensor
-from .runs import Simulation as Simulation
-from .runs import SpeedController as SpeedController
-from .runs import Sweep as Sweep
-from .runs import TableSchedule as TableSchedule
-from .runs import TopDrive as TopDrive
-from .runs import TorqueOnBit as TorqueOnBit
-from .runs import Window as Window
-from .runs import WobRange as WobRange
-from .runs import WobTable as WobTable
-from .runs import Zone as Zone
-from .runs import _grid_size as _grid_size
-from .schema_base import (  # re-exported: the schema's public names
-    _BOOLEAN_FIELDS as _BOOLEAN_FIELDS,
+from .runs import (
+    Simulation,
+    Sweep,
+    Window,
 )
-from .schema_base import DEFAULT_ELEMENT_LENGTH as DEFAULT_ELEMENT_LENGTH
-from .schema_base import DEFAULT_ELEMENT_LENGTH_OTHER as DEFAULT_ELEMENT_LENGTH_OTHER
-from .schema_base import MAX_DENSITY_KG_M3 as MAX_DENSITY_KG_M3
-from .schema_base import MAX_ELEMENTS as MAX_ELEMENTS
-from .schema_base import MAX_FORCE_N as MAX_FORCE_N
-from .schema_base import MAX_GRID_POINTS as MAX_GRID_POINTS
-from .schema_base import MAX_LENGTH_M as MAX_LENGTH_M
-from .schema_base import MAX_MODULUS_PA as MAX_MODULUS_PA
-from .schema_base import MAX_RPM as MAX_RPM
-from .schema_base import MAX_SAMPLES as MAX_SAMPLES
-from .schema_base import ComponentKind as ComponentKind
-from .schema_base import Fixity as Fixity
-from .schema_base import Modulus as Modulus
-from .schema_base import NonNegativeLength as NonNegativeLength
-from .schema_base import Order as Order
-from .schema_base import PositiveLength as PositiveLength
-from .schema_base import SolidDensity as SolidDensity
-from .schema_base import Speed as Speed
-from .schema_base import Strict as Strict
-from .schema_base import _holds_boolean as _holds_boolean
-from .string import DEFAULT_TOOL_JOINT_SPACING as DEFAULT_TOOL_JOINT_SPACING  # re-exported
-from .string import Component as Component
-from .string import LumpedMass as LumpedMass
-from .string import ShearCoefficient as ShearCoefficient
-from .string import Stabilizer as Stabilizer
-from .string import ToolJoint as ToolJoint
+from .schema_base import (
+    MAX_ELEMENTS,
+    MAX_FORCE_N,
+    Fixity,
+    Modulus,
+    NonNegativeLength,
+    Order,
+    SolidDensity,
+    Speed,
+    Strict,
+)
+from .string import (
+    Component,
+    LumpedMass,
+    ShearCoefficient,
+    Stabilizer,
+)
 from .units import (
     Force,
     Frequency,
     Number,
     Time,
 )
-from .wellbore import Caliper as Caliper
-from .wellbore import Casing as Casing
-from .wellbore import Contact as Contact
-from .wellbore import ContactFriction as ContactFriction
-from .wellbore import FrictionFactor as FrictionFactor  # re-exported: the schema's public names
-from .wellbore import HoleInterval as HoleInterval
-from .wellbore import SurveyAngle as SurveyAngle
-from .wellbore import SurveyStation as SurveyStation
-from .wellbore import Wellbore as Wellbore
-from .wellbore import _survey_angle as _survey_angle
+from .wellbore import (
+    Wellbore,
+)
 
 
 class ExcitationOrders(Strict):

@@ -11,7 +11,8 @@ import math
 
 import numpy as np
 
-from .integrators import KnownLoads, integrate
+from .integrators import integrate
+from .stepping import KnownLoads
 
 RAMP_REFACTOR = 0.1  # refactor before Ω is more than this fraction of Ω_f off the factorised Ω
 

@@ -50,11 +50,11 @@ from .coupled_setup import (
     unit_response,
 )
 from .coupled_wall import wall_and_system
-from .integrators import StabilityLimitError
 from .interrupts import ctrl_c as ctrl_c  # re-exported: the run's Ctrl-C flag
 from .run_budget import check_run_size, estimate
 from .run_budget import total_steps as steps_of_run
 from .scalar_laws import NONE, RGD_AXIAL, torque_law
+from .stability import StabilityLimitError
 
 __all__ = ["coupled_run"]
 

@@ -51,41 +51,29 @@ import numpy as np
 import scipy.sparse.linalg as spla
 from scipy.integrate import BDF, DOP853, LSODA, RK45, Radau
 
-from .scalar_newton import (  # re-exported: the scalar law's implicit solve
-    NEWTON_MAX_ITER as NEWTON_MAX_ITER,
+from .scalar_newton import (
+    LawFn,
+    _diverged,
+    _newton,
 )
-from .scalar_newton import NEWTON_RTOL as NEWTON_RTOL
-from .scalar_newton import NEWTON_STEP_RTOL as NEWTON_STEP_RTOL
-from .scalar_newton import LawFn as LawFn
-from .scalar_newton import _diverged as _diverged
-from .scalar_newton import _law as _law
-from .scalar_newton import _newton as _newton
-from .scalar_newton import _newton_safeguarded as _newton_safeguarded
-from .stability import DENSE_LIMIT as DENSE_LIMIT  # re-exported: the stability limit
-from .stability import StabilityLimitError as StabilityLimitError
-from .stability import _csc as _csc
-from .stability import _fmt_floor as _fmt_floor
-from .stability import _stability_message as _stability_message
-from .stability import central_difference_limit as central_difference_limit
-from .stability import max_frequency as max_frequency
-from .steppers import ForceFn as ForceFn  # re-exported: the one-step loops and their result
-from .steppers import Solution as Solution
-from .steppers import _central_difference, _force_fn, _initial_acceleration, _newmark
-from .steppers import _eval_force as _eval_force
-from .steppers import _is_diagonal as _is_diagonal
-from .steppers import _operator as _operator
+from .stability import (
+    StabilityLimitError,
+    _csc,
+    _stability_message,
+    central_difference_limit,
+    max_frequency,
+)
+from .steppers import (
+    ForceFn,
+    Solution,
+    _central_difference,
+    _force_fn,
+    _initial_acceleration,
+    _newmark,
+)
 from .stepping import KnownLoads, two_step_run
 
-__all__ = [
-    "KnownLoads",
-    "METHODS",
-    "RK_METHODS",
-    "Solution",
-    "StabilityLimitError",
-    "central_difference_limit",
-    "integrate",
-    "max_frequency",
-]
+__all__ = ["METHODS", "RK_METHODS", "integrate"]
 
 METHODS = ("central-difference", "newmark", "runge-kutta")
 RK_METHODS = ("RK45", "DOP853", "Radau", "BDF", "LSODA")

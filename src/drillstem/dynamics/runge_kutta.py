@@ -10,18 +10,10 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from .integrators import (
-    _IMPLICIT_RK,
-    _SOLVERS,
-    DENSE_JACOBIAN_LIMIT,
-    DENSE_LIMIT,
-    Solution,
-    _diverged,
-    _eval_force,
-    _is_diagonal,
-    _law,
-    _operator,
-)
+from .integrators import _IMPLICIT_RK, _SOLVERS, DENSE_JACOBIAN_LIMIT
+from .scalar_newton import _diverged, _law
+from .stability import DENSE_LIMIT
+from .steppers import Solution, _eval_force, _is_diagonal, _operator
 
 
 def runge_kutta(

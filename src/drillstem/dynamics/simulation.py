@@ -27,7 +27,7 @@ from ..case.loader import load_case
 from ..case.model import Case
 from .block_runs import _lateral_run, _linear_run, _scaled
 from .clearance import FULL_CHECK_LIMIT, clearance_warning, first_exceedance, node_clearance
-from .integrators import AUTO_FRACTION, KnownLoads, central_difference_limit, integrate
+from .integrators import AUTO_FRACTION, integrate
 from .interrupts import ctrl_c
 from .run_budget import check_run_size, estimate
 from .run_budget import total_steps as steps_of_run
@@ -39,6 +39,8 @@ from .run_results import ProbeSeries as ProbeSeries
 from .run_results import SimulationResult
 from .run_results import classify as classify
 from .scalar_laws import NONE, law_value, torque_law
+from .stability import central_difference_limit
+from .stepping import KnownLoads
 
 
 def _speed_profile(rpm: float, spin_up: float):

@@ -6,7 +6,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..case.model import Case, Component, Material
+from ..case.model import Case, Material
+from ..case.string import Component
 from ..case.units import GRAVITY  # noqa: F401  (re-exported)
 
 

@@ -7,7 +7,8 @@ import numpy as np
 from ..case.errors import CaseError
 from ..case.file_limits import MAX_WHOLE_LOG_BYTES, check_file_size, check_lines
 from ..case.file_reference import case_file
-from ..case.model import Case, LogSchedule, TableSchedule
+from ..case.model import Case
+from ..case.runs import LogSchedule, TableSchedule
 
 DEPTH_NAMES = ("dept", "depth", "depth_m", "md")
 

@@ -19,7 +19,7 @@ import numpy as np
 from ..case.errors import CaseError
 from ..case.file_reference import case_file
 from ..case.loader import load_case
-from ..case.model import Range
+from ..case.runs import Range
 from .sweep import _si_mapping
 from .window_bands import critical_speed_bands
 from .window_check import PLANNING_NOTE, rop_check

@@ -140,7 +140,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         """The kinds a string component may have (the page's table offers these)."""
         from typing import get_args
 
-        from ..case.model import ComponentKind
+        from ..case.schema_base import ComponentKind
 
         return list(get_args(ComponentKind))
 

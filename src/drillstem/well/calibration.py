@@ -18,7 +18,8 @@ import math
 import numpy as np
 
 from ..case.errors import CaseError
-from ..case.model import MAX_FORCE_N, Case
+from ..case.model import Case
+from ..case.schema_base import MAX_FORCE_N
 from .calibration_result import (
     BOUNDS,
     MISFIT_WARNING,

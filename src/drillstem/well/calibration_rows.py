@@ -9,7 +9,7 @@ import numpy as np
 
 from ..case.depth import case_at_depth
 from ..case.loader import load_case
-from ..case.model import MAX_FORCE_N
+from ..case.schema_base import MAX_FORCE_N
 from .calibration_result import finite
 from .grid import string_grid
 from .hole import is_cased
