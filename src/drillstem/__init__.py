@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING, Any
 from .case.errors import CaseError
 
 if TYPE_CHECKING:  # imported on first use (``drillstem --help`` stays fast)
-    from . import study  # the subpackage; calling it is the deprecated alias of parameter_study
+    from . import study  # the subpackage of studies
     from .analysis import assemble, campbell, modal, statics
     from .case import Case, load_case
     from .dynamics.coupled import coupled_run
@@ -39,7 +39,7 @@ _LAZY = {
 
 
 def __getattr__(name: str) -> Any:
-    if name == "study":  # the subpackage itself (callable: the deprecated parameter_study)
+    if name == "study":  # the subpackage itself
         return import_module(".study", __name__)
     if name in _LAZY:
         value = getattr(import_module(_LAZY[name], __name__), name)

@@ -18,22 +18,21 @@ import pytest
 
 from drillstem.case.errors import CaseError
 from drillstem.field_data import performance as perf
-from drillstem.performance import (
-    Calibration,
+from drillstem.field_data.calibration import Calibration, calibrate_warren
+from drillstem.field_data.calibration_bourgoyne_young import calibrate_bourgoyne_young
+from drillstem.field_data.mse import (
     adjusted_mse,
-    bourgoyne_young_rop,
-    calibrate_bourgoyne_young,
-    calibrate_warren,
     drilling_efficiency,
-    lithology_from_gamma_ray,
-    lithology_from_tops,
     mechanical_specific_energy,
     mse_profile,
+)
+from drillstem.field_data.rock_strength import (
+    lithology_from_gamma_ray,
+    lithology_from_tops,
     ucs_by_lithology,
     ucs_from_sonic,
-    warren_rock_strength,
-    warren_rop,
 )
+from drillstem.field_data.rop_models import bourgoyne_young_rop, warren_rock_strength, warren_rop
 
 # exact definitions, written out here independently of the module
 IN = 0.0254  # m
@@ -431,12 +430,6 @@ def test_calibrate_bourgoyne_young_refusals_and_fixed_terms(by_log):
     flat = dict(by_log, rpm=120.0)
     with pytest.raises(CaseError, match="no spread in RPM"):
         calibrate_bourgoyne_young(_by_rop(flat, 0.0, 0), **flat)
-
-
-def test_short_module_re_exports():
-    from drillstem.performance import mechanical_specific_energy as mse
-
-    assert mse is perf.mechanical_specific_energy
 
 
 def test_calibrate_warren_with_a_fixed_constant(drilling_log):

@@ -5,10 +5,7 @@ from __future__ import annotations
 import subprocess
 import sys
 
-import pytest
-
 import drillstem
-from drillstem.examples import example_path
 
 
 def test_subpackage_importable_after_top_level_import():
@@ -21,9 +18,8 @@ def test_subpackage_importable_after_top_level_import():
     subprocess.run([sys.executable, "-c", code], check=True)
 
 
-def test_deprecated_study_call_forwards_with_a_warning():
-    vary = ["operation.wob=0:150000:150000"]
-    expected = drillstem.parameter_study(example_path("C3"), vary, all_lateral=True, rpm=0)
-    with pytest.warns(DeprecationWarning, match="parameter_study"):
-        old = drillstem.study(example_path("C3"), vary, all_lateral=True, rpm=0)
-    assert old.to_frame().equals(expected.to_frame())
+def test_the_study_package_is_a_plain_package():
+    """``drillstem.study`` is the subpackage only: not callable (the parameter study is
+    ``drillstem.parameter_study``)."""
+    assert not callable(drillstem.study)
+    assert callable(drillstem.parameter_study)
