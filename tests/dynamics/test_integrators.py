@@ -490,7 +490,7 @@ def test_stick_slip_methods_agree():
 def test_newton_safeguard_stops_cycling():
     """Plain Newton cycles between two points on a steep tanh law (ε = 1e-3 m/s, seen in a
     central-difference step of the stick–slip case); the safeguarded iteration converges."""
-    from drillstem.dynamics.scalar_newton import _newton
+    from drillstem.dynamics.scalar_newton import newton_solve
 
     def law(t, x, v):
         e = math.exp(-abs(v) / V_S)
@@ -500,7 +500,7 @@ def test_newton_safeguard_stops_cycling():
         return -NORMAL * mu * th, -NORMAL * (dmu * th + mu * (1 - th * th) / 1e-3)
 
     va, cv = 0.00339624181091569, 0.005
-    d = _newton(law, 26.3, 2.3748, 0.0, va, cv, -0.9885635534070456)
+    d = newton_solve(law, 26.3, 2.3748, 0.0, va, cv, -0.9885635534070456)
     assert d == pytest.approx(law(0, 0, va + cv * d)[0], abs=1e-12)
     assert -0.6 < d < -0.5
 

@@ -110,6 +110,20 @@ def parse_range(text: str, name: str, quantity: str = "rotary_speed") -> np.ndar
         fail(str(exc))
 
 
+def parse_interval(text: str, name: str) -> tuple[float, float]:
+    """``TOP:BOTTOM [UNIT]`` in the active units (m or ft) → SI metres."""
+    from ..case.output_units import split_unit
+
+    numbers, unit = split_unit(text)
+    parts = numbers.split(":")
+    if len(parts) != 2:
+        fail(f"{name}: {shown(text)} — expected TOP:BOTTOM, e.g. 2900:3100 or '9500:10200 ft'")
+    a, b = (float(parse_range(f"{p} {unit}", name, "length")[0]) for p in parts)
+    if b <= a:
+        fail(f"{name}: {shown(text)} — expected TOP:BOTTOM with BOTTOM > TOP")
+    return a, b
+
+
 def load(path: Path):
     from ..case.loader import load_case
 

@@ -19,26 +19,13 @@ from .common import (
     fail,
     load,
     out,
+    parse_interval,
     parse_range,
     plot_out,
     run,
     warn,
 )
 from .units_option import with_units
-
-
-def _interval(text: str, name: str) -> tuple[float, float]:
-    """``TOP:BOTTOM [UNIT]`` in the active units (m or ft) → SI metres."""
-    from ..case.output_units import split_unit
-
-    numbers, unit = split_unit(text)
-    parts = numbers.split(":")
-    if len(parts) != 2:
-        fail(f"{name}: {shown(text)} — expected TOP:BOTTOM, e.g. 2900:3100 or '9500:10200 ft'")
-    a, b = (float(parse_range(f"{p} {unit}", name, "length")[0]) for p in parts)
-    if b <= a:
-        fail(f"{name}: {shown(text)} — expected TOP:BOTTOM with BOTTOM > TOP")
-    return a, b
 
 
 def _bin_size(text: str | None) -> float | None:
@@ -81,7 +68,7 @@ def _bit_sizes(texts: list[str]):
                 f"--bit-diameter: {shown(text)} — with several, each is "
                 "'TOP:BOTTOM [UNIT]=DIAMETER'"
             )
-        top, bottom = _interval(where.strip(), "--bit-diameter")
+        top, bottom = parse_interval(where.strip(), "--bit-diameter")
         sections.append(
             (top, bottom, run(lambda s=size: to_si(s.strip(), "length"), "--bit-diameter"))
         )
@@ -174,9 +161,9 @@ def field_command(
         problem = folder_problem(report, "--report")
         if problem is not None:
             fail(problem)
-    intervals = tuple(_interval(c, "--compare") for c in compare) if compare else None
-    fit = _interval(rop_interval, "--rop-fit") if rop_interval else None
-    md_range = _interval(md, "--md") if md else None
+    intervals = tuple(parse_interval(c, "--compare") for c in compare) if compare else None
+    fit = parse_interval(rop_interval, "--rop-fit") if rop_interval else None
+    md_range = parse_interval(md, "--md") if md else None
     if section is not None and section < 1:
         fail(f"--section: {section} — expected a section number 1, 2, …")
     bin_m = _bin_size(bin_size)
@@ -288,7 +275,7 @@ def window_command(
         fail(f"--margin: {margin} — expected a fraction between 0 and 1")
     check_outputs(plot_out(plot))
     case = load(case_file)
-    zone_values = _interval(zone, "--zone") if zone else None
+    zone_values = parse_interval(zone, "--zone") if zone else None
     wobs = parse_range(wob, "--wob", "force") if wob else None
     rpms = parse_range(rpm, "--rpm") if rpm else None
     strength = parse_rock_option(rock) if rock is not None else None

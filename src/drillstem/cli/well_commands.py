@@ -202,7 +202,7 @@ def torque_drag_command(
 
     from ..case.units import to_si
     from ..well.torque_drag import torque_drag
-    from .field_commands import _interval
+    from .common import parse_interval
     from .friction_log import (
         parse_block_weight,
         parse_fix,
@@ -221,7 +221,7 @@ def torque_drag_command(
     selected = parse_states(rig_state)
     fixed = parse_fix(fix)
     given_block = parse_block_weight(block_weight) if block_weight is not None else None
-    md_range = _interval(md, "--md") if md else None
+    md_range = parse_interval(md, "--md") if md else None
     bin_m = run(lambda: to_si(bin_size, "length")) if bin_size is not None else None
     check_outputs(plot_out(plot))
     case = load(case_file)

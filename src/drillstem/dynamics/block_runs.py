@@ -17,13 +17,13 @@ from .stepping import KnownLoads
 RAMP_REFACTOR = 0.1  # refactor before Ω is more than this fraction of Ω_f off the factorised Ω
 
 
-def _scaled(progress, lo: float, hi: float):
+def scaled_progress(progress, lo: float, hi: float):
     if progress is None:
         return None
     return lambda f: progress(lo + (hi - lo) * f)
 
 
-def _linear_run(
+def linear_run(
     M,
     D,
     K,
@@ -63,7 +63,7 @@ def _linear_run(
     return (sol.x, sol.a), sol.final
 
 
-def _lateral_run(
+def lateral_run(
     M,
     C,
     K,
@@ -127,7 +127,9 @@ def _lateral_run(
             **solver,
             output_every=every,
             output_dofs=output_dofs,
-            progress=_scaled(progress, 0.4 + 0.4 * s0 / total_steps, 0.4 + 0.4 * s1 / total_steps),
+            progress=scaled_progress(
+                progress, 0.4 + 0.4 * s0 / total_steps, 0.4 + 0.4 * s1 / total_steps
+            ),
             stop=stop,
         )
         start = 0 if not xs else 1
@@ -139,7 +141,7 @@ def _lateral_run(
     if ramp_steps < until:
         if xs and stop is not None and stop():
             return np.concatenate(xs), np.concatenate(as_)
-        (x, a), _ = _linear_run(
+        (x, a), _ = linear_run(
             M,
             C + (final if has_g else 0.0) * G1,
             K,
@@ -152,7 +154,7 @@ def _lateral_run(
             dt,
             solver,
             every,
-            _scaled(progress, 0.4 + 0.4 * ramp_steps / total_steps, 0.8),
+            scaled_progress(progress, 0.4 + 0.4 * ramp_steps / total_steps, 0.8),
             output_dofs,
             stop,
         )

@@ -22,7 +22,7 @@ free step m·h, taken while no contact node is within reach of the wall's surfac
 close or a contact that may open within the look-ahead time, :func:`.coupled_forces.near_wall`)
 and for a hold time after the last such state. The step index n counts contact steps: a free
 step advances it by m. A change of step restarts the two-step form by its one-step form from
-x_n and the Newmark velocity v_n (:func:`.coupled_parts._step_rhs`); a chunk's end (``n1``)
+x_n and the Newmark velocity v_n (:func:`.coupled_parts.step_rhs`); a chunk's end (``n1``)
 that falls inside a free step is reached by contact steps.
 """
 
@@ -37,12 +37,12 @@ from .band_kernels import band_solve, csr_add_product
 from .bit_rock import depth_of_cut, profile_advance, rgd_axial
 from .coupled_forces import axial_lateral_terms, near_wall, pin_torques, wall_forces
 from .coupled_parts import (
-    _advance,
-    _lateral_energy,
-    _law_history,
-    _reference,
-    _solve_bit_law,
-    _step_rhs,
+    lateral_energy,
+    law_history,
+    newmark_advance,
+    set_speed,
+    solve_bit_law,
+    step_rhs,
     unbalance_load,
 )
 from .scalar_laws import RGD_AXIAL, RGD_TORQUE, law_value
@@ -130,7 +130,7 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
         for i in range(n_a):
             ve_a[i] = v_a[i] if first else (x_a[i] - xp_a[i]) / h_prev
         t = n * dt
-        w_ref, _, _ = _reference(t, omega_f, spin_up)
+        w_ref, _, _ = set_speed(t, omega_f, spin_up)
         for i in range(n_nodes):
             jt = pos_t[i]
             theta_v[i] = 0.0
@@ -157,7 +157,7 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
             h_prev = step
         restart = first or span != int(adapt[2])
         t1 = t + step
-        w_ref1, wdot_ref1, ang_ref1 = _reference(t1, omega_f, spin_up)
+        w_ref1, wdot_ref1, ang_ref1 = set_speed(t1, omega_f, spin_up)
         ramp = w_ref / omega_f if (hook_ramp > 0 and omega_f > 0) else 1.0
         ramp1 = w_ref1 / omega_f if (hook_ramp > 0 and omega_f > 0) else 1.0
         wdot1 = wdot_ref1 / omega_f if (hook_ramp > 0 and omega_f > 0) else 0.0
@@ -182,19 +182,19 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
         # ---- torsion
         for i in range(n_t):
             fn_t[i] = inertia[i] * wdot_ref1
-        _step_rhs(rhs_t, A1_t, A0_t, x_t, xp_t, v_t, Rx_t, Rv_t, fn_t, fc_t, fp_t, g_t, restart)
-        _law_history(rhs_t, j_t, F_t, restart)
+        step_rhs(rhs_t, A1_t, A0_t, x_t, xp_t, v_t, Rx_t, Rv_t, fn_t, fc_t, fp_t, g_t, restart)
+        law_history(rhs_t, j_t, F_t, restart)
         band_solve(B_t, p_t, q_t, rhs_t, new_t)
         if j_t >= 0 and kind_t > 0:
             aux[0] = w_ref1
             aux[2] = dw[0]
             aux[3] = dw[1]
-            if not _solve_bit_law(
+            if not solve_bit_law(
                 kind_t, lp_t, st, sv, t1, step, new_t, x_t, v_t, z_t, j_t, F_t, aux
             ):
                 status[0], status[1], status[2] = NON_FINITE, n, -1
                 return
-        _advance(new_t, x_t, xp_t, v_t, step)
+        newmark_advance(new_t, x_t, xp_t, v_t, step)
         # torsional accelerations from the equilibrium at n+1 (they drive the unbalance)
         for i in range(n_t):
             tmp_t[i] = fn_t[i] + g_t[i]
@@ -224,15 +224,15 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
         for i in range(n_a):
             fn_a[i] = top_load[i] - hook_speed * (mass1[i] * wdot1 + damp1[i] * ramp1)
             fn_a[i] -= stiff1[i] * s_hook
-        _step_rhs(rhs_a, A1_a, A0_a, x_a, xp_a, v_a, Rx_a, Rv_a, fn_a, fc_a, fp_a, g_a, restart)
-        _law_history(rhs_a, j_a, F_a, restart)
+        step_rhs(rhs_a, A1_a, A0_a, x_a, xp_a, v_a, Rx_a, Rv_a, fn_a, fc_a, fp_a, g_a, restart)
+        law_history(rhs_a, j_a, F_a, restart)
         band_solve(B_a, p_a, q_a, rhs_a, new_a)
         bit = n_nodes - 1
         phi0 = 0.0
         phi1 = 0.0
         x_bit0 = 0.0
         if kind_a == RGD_AXIAL:
-            _, _, ang_ref0 = _reference(t, omega_f, spin_up)
+            _, _, ang_ref0 = set_speed(t, omega_f, spin_up)
             jb = pos_t[bit]
             phi0 = ang_ref0 + (xp_t[jb] if jb >= 0 else 0.0)
             phi1 = ang_ref1 + theta[bit]
@@ -241,12 +241,12 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
             aux[0] = s_hook
             aux[1] = hook_speed * ramp1
             aux[2] = surface
-            if not _solve_bit_law(
+            if not solve_bit_law(
                 kind_a, lp_a, st, sv, t1, step, new_a, x_a, v_a, z_a, j_a, F_a, aux
             ):
                 status[0], status[1], status[2] = NON_FINITE, n, -2
                 return
-        _advance(new_a, x_a, xp_a, v_a, step)
+        newmark_advance(new_a, x_a, xp_a, v_a, step)
         for i in range(n_a):
             fp_a[i] = fc_a[i]
             fc_a[i] = fn_a[i]
@@ -266,7 +266,7 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
             dw[3] = -F_t[1]
         # ---- lateral: unbalance at each node's new angle
         unbalance_load(fn_l, pos_l, unb, ang_ref1, w_ref1, wdot_ref1, theta, theta_v, theta_a)
-        _step_rhs(rhs_l, A1_l, A0_l, x_l, xp_l, v_l, Rx_l, Rv_l, fn_l, fc_l, fp_l, g_l, restart)
+        step_rhs(rhs_l, A1_l, A0_l, x_l, xp_l, v_l, Rx_l, Rv_l, fn_l, fc_l, fp_l, g_l, restart)
         band_solve(B_l, p_l, q_l, rhs_l, new_l)
         for i in range(n_l):
             if not math.isfinite(new_l[i]):
@@ -295,7 +295,7 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
                 hits += 1
         if record or hits > 0:
             k = n // every
-            w_n, wdot_n, ang_n = _reference(t, omega_f, spin_up)
+            w_n, wdot_n, ang_n = set_speed(t, omega_f, spin_up)
             for pi in range(n_probes):
                 node = probe_nodes[pi]
                 jy = pos_l[4 * node]
@@ -331,9 +331,9 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
             if record and k < out_t.shape[0]:
                 out_t[k] = t
                 if energy.shape[0] > 0:
-                    energy[k] = _lateral_energy(x_l, v_l, M_l, K_l, wall, pos_l, rhs_l)
+                    energy[k] = lateral_energy(x_l, v_l, M_l, K_l, wall, pos_l, rhs_l)
         # the lateral state moves on
-        _advance(new_l, x_l, xp_l, v_l, step)
+        newmark_advance(new_l, x_l, xp_l, v_l, step)
         for i in range(n_l):
             fp_l[i] = fc_l[i]
             fc_l[i] = fn_l[i]

@@ -15,7 +15,7 @@ from .scalar_laws import solve_law
 
 
 @njit(cache=True)
-def _reference(t, omega_f, spin_up):  # pragma: no cover - compiled
+def set_speed(t, omega_f, spin_up):  # pragma: no cover - compiled
     """(Ω, Ω̇, ∫Ω) of the set speed at t: a linear ramp over spin_up, then constant."""
     if spin_up > 0.0:
         if t < spin_up:
@@ -61,7 +61,7 @@ def unbalance_load(out, pos_l, unb, ang, w, wdot, theta, theta_v, theta_a):  # p
 
 
 @njit(cache=True)
-def _lateral_energy(x, v, M, K, wall, pos_l, work):  # pragma: no cover - compiled
+def lateral_energy(x, v, M, K, wall, pos_l, work):  # pragma: no cover - compiled
     """The lateral block's energy about the static state (J): ½vᵀMv + ½xᵀKx + Σ over the contact
     nodes of V(u_s + x) − V(u_s) + f₀·x, V the wall's elastic energy and f₀ its static force (the
     potential of the constant load −f₀ the run subtracts); see :func:`.coupled.coupled_run`."""
@@ -97,14 +97,14 @@ def _wall_energy(delta, k, law):  # pragma: no cover - compiled
 
 
 @njit(cache=True)
-def _law_history(rhs, j, F, first):  # pragma: no cover - compiled
+def law_history(rhs, j, F, first):  # pragma: no cover - compiled
     """The bit law's known values on the right-hand side: ½F_n + ¼F_{n−1} (first step: ¼F_0)."""
     if j >= 0:
         rhs[j] += 0.25 * F[1] if first else 0.5 * F[1] + 0.25 * F[0]
 
 
 @njit(cache=True)
-def _solve_bit_law(kind, lp, st, sv, t1, dt, new, x, v, z, j, F, aux):  # pragma: no cover
+def solve_bit_law(kind, lp, st, sv, t1, dt, new, x, v, z, j, F, aux):  # pragma: no cover
     """The law's newest value F_{n+1} (weight ¼ through z = A₂⁻¹e_j) added to ``new``; False if
     it diverged."""
     xj = new[j]
@@ -120,7 +120,7 @@ def _solve_bit_law(kind, lp, st, sv, t1, dt, new, x, v, z, j, F, aux):  # pragma
 
 
 @njit(cache=True)
-def _advance(new, x, xp, v, dt):  # pragma: no cover - compiled
+def newmark_advance(new, x, xp, v, dt):  # pragma: no cover - compiled
     """x_{n+1} in, x_n to the history, Newmark's v_{n+1} = 2(x_{n+1} − x_n)/Δt − v_n."""
     for i in range(new.shape[0]):
         vn = 2.0 * (new[i] - x[i]) / dt - v[i]
@@ -130,7 +130,7 @@ def _advance(new, x, xp, v, dt):  # pragma: no cover - compiled
 
 
 @njit(cache=True)
-def _step_rhs(rhs, a1, a0, x, xp, v, rx, rv, f_next, f_cur, f_prev, g, restart):  # pragma: no cover
+def step_rhs(rhs, a1, a0, x, xp, v, rx, rv, f_next, f_cur, f_prev, g, restart):  # pragma: no cover
     """The step's right-hand side. The two-step form ¼f_{n+1} + ½f_n + ¼f_{n−1} + g_n − A₁x_n −
     A₀x_{n−1}; a (re)start (the first step, or a change of the step Δt) the one-step form of the
     same average acceleration from x_n and the Newmark velocity v_n, ¼(f_{n+1} + f_n) + ½g_n +

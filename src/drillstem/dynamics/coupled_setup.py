@@ -27,7 +27,7 @@ from .band_kernels import band_factor, band_solve, csr
 from .bit_rock import initial_profile, rgd_parameters, steady_depth_of_cut
 from .coupled_wall import Wall
 from .scalar_laws import law_value
-from .stepping import _coefficients
+from .stepping import step_coefficients
 
 __all__ = [
     "Blocks",
@@ -183,7 +183,7 @@ def build_blocks(system, wall: Wall | None, rgd: bool) -> Blocks:
 
 def newmark_step(K, M, D, dt: float, name: str):
     """(factor of A₂, CSR A₁, CSR A₀) of the Newmark two-step form."""
-    A2, A1, A0, _ = _coefficients(M, D, K, dt, "newmark")
+    A2, A1, A0, _ = step_coefficients(M, D, K, dt, "newmark")
     return band_factor(A2, name), csr(A1), csr(A0)
 
 
@@ -200,7 +200,7 @@ def unit_response(factor, size: int, j: int) -> np.ndarray:
 def step_set(blocks: Blocks, dt: float) -> tuple:
     """What the kernel needs of one step size dt (s): per block the factor of A₂ with A₁, A₀ of
     the two-step form, the bit's z = A₂⁻¹e of torsion and axial, and per block the one-step
-    form's (M/Δt² + D/(2Δt) − K/4, M/Δt) that restarts it (:func:`.coupled_parts._step_rhs`)."""
+    form's (M/Δt² + D/(2Δt) − K/4, M/Δt) that restarts it (:func:`.coupled_parts.step_rhs`)."""
     out, restart = [], []
     zs = []
     for (K, M, D), name, j in (

@@ -53,23 +53,23 @@ from scipy.integrate import BDF, DOP853, LSODA, RK45, Radau
 
 from .scalar_newton import (
     LawFn,
-    _diverged,
-    _newton,
+    diverged_error,
+    newton_solve,
 )
 from .stability import (
     StabilityLimitError,
-    _csc,
-    _stability_message,
+    as_csc,
     central_difference_limit,
     max_frequency,
+    stability_message,
 )
 from .steppers import (
     ForceFn,
     Solution,
-    _central_difference,
-    _force_fn,
-    _initial_acceleration,
-    _newmark,
+    central_difference_run,
+    force_function,
+    initial_acceleration,
+    newmark_run,
 )
 from .stepping import KnownLoads, two_step_run
 
@@ -77,8 +77,8 @@ __all__ = ["METHODS", "RK_METHODS", "integrate"]
 
 METHODS = ("central-difference", "newmark", "runge-kutta")
 RK_METHODS = ("RK45", "DOP853", "Radau", "BDF", "LSODA")
-_IMPLICIT_RK = ("Radau", "BDF", "LSODA")
-_SOLVERS = {"RK45": RK45, "DOP853": DOP853, "Radau": Radau, "BDF": BDF, "LSODA": LSODA}
+IMPLICIT_RK = ("Radau", "BDF", "LSODA")
+RK_SOLVERS = {"RK45": RK45, "DOP853": DOP853, "Radau": Radau, "BDF": BDF, "LSODA": LSODA}
 
 AUTO_FRACTION = 0.9  # dt="auto" is this fraction of the central-difference limit
 DENSE_JACOBIAN_LIMIT = 1500  # DOFs: a consistent (non-diagonal) M gives an exact dense Jacobian
@@ -186,10 +186,10 @@ def integrate(
     FloatingPointError
         NaN or inf in the state; the message gives the time at which the solution diverged.
     """
-    M = _csc(M)
+    M = as_csc(M)
     n = M.shape[0]
-    K = _csc(K)
-    D = _csc(D, n)
+    K = as_csc(K)
+    D = as_csc(D, n)
     if K.shape != (n, n) or D.shape != (n, n):
         raise ValueError(f"M {M.shape}, D {D.shape} and K {K.shape} must be the same size")
     x0 = np.array(x0, dtype=float).reshape(-1)
@@ -235,16 +235,16 @@ def integrate(
             w_max = max_frequency(K, M)
             limit = 2.0 / w_max if w_max > 0 else math.inf
             if dt > limit * (1 + 1e-12):
-                raise StabilityLimitError(_stability_message(dt, limit, w_max))
+                raise StabilityLimitError(stability_message(dt, limit, w_max))
     steps = max(1, math.ceil(duration / dt - 1e-9))
 
     known = force if isinstance(force, KnownLoads) else None
     if known is not None and method == "runge-kutta":
         force, known = known.as_function(dt), None
     if known is None and method != "runge-kutta" and not callable(force):
-        constant = _force_fn(force, n)[1]  # None or a constant vector: known in advance
+        constant = force_function(force, n)[1]  # None or a constant vector: known in advance
         known = KnownLoads(lambda i0, i1: np.broadcast_to(constant, (i1 - i0, n)))
-    fn, fconst = _force_fn(None if known is not None else force, n)
+    fn, fconst = force_function(None if known is not None else force, n)
     prog = _Progress(progress, steps)
     common = dict(
         M=M,
@@ -281,15 +281,15 @@ def integrate(
         if known is not None:
             return _two_step(known, **common)
         if method == "newmark":
-            return _newmark(**common)
-        return _central_difference(**common)
+            return newmark_run(**common)
+        return central_difference_run(**common)
 
 
 def _two_step(known, M, D, K, x0, v0, dt, steps, every, out, j, law, prog, method, stop=None, **_):
     """Loads known in advance: the two-step form of :mod:`.stepping`."""
     f0 = known.at_start(v0)
     lu_M = spla.splu(M)  # for a0 here and the sampled accelerations of Newmark
-    a0, f_nl = _initial_acceleration(M, D, K, None, f0, x0, v0, j, law, lu_M)
+    a0, f_nl = initial_acceleration(M, D, K, None, f0, x0, v0, j, law, lu_M)
     t, x, v, a, final = two_step_run(
         M,
         D,
@@ -306,8 +306,8 @@ def _two_step(known, M, D, K, x0, v0, dt, steps, every, out, j, law, prog, metho
         method=method,
         j=j,
         law=law,
-        newton=_newton,
-        diverged=_diverged,
+        newton=newton_solve,
+        diverged=diverged_error,
         prog=prog,
         mass=lu_M,
         stop=stop,

@@ -10,10 +10,10 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from .integrators import _IMPLICIT_RK, _SOLVERS, DENSE_JACOBIAN_LIMIT
-from .scalar_newton import _diverged, _law
+from .integrators import DENSE_JACOBIAN_LIMIT, IMPLICIT_RK, RK_SOLVERS
+from .scalar_newton import diverged_error, law_derivatives
 from .stability import DENSE_LIMIT
-from .steppers import Solution, _eval_force, _is_diagonal, _operator
+from .steppers import Solution, eval_force, is_diagonal, sparse_operator
 
 
 def runge_kutta(
@@ -40,7 +40,7 @@ def runge_kutta(
     """solve_ivp on y = [x, v], ẏ = [v, M⁻¹(f − D v − K x) + M⁻¹ e_j F]."""
     n = M.shape[0]
     lu_M = spla.splu(M)
-    Kr, Dr = _operator(K), _operator(D)
+    Kr, Dr = sparse_operator(K), sparse_operator(D)
     w = None
     if law is not None:
         e = np.zeros(n)
@@ -48,20 +48,20 @@ def runge_kutta(
         w = lu_M.solve(e)  # M⁻¹ e_j
 
     def accel(t: float, x: np.ndarray, v: np.ndarray) -> np.ndarray:
-        f = _eval_force(fn, fconst, t, x, v, n)
+        f = eval_force(fn, fconst, t, x, v, n)
         a = lu_M.solve(f - Dr @ v - Kr @ x)
         if w is not None:
-            a += _law(law, t, float(x[j]), float(v[j]))[0] * w
+            a += law_derivatives(law, t, float(x[j]), float(v[j]))[0] * w
         return a
 
     def rhs(t: float, y: np.ndarray) -> np.ndarray:
         if not math.isfinite(y.sum()):
-            raise _diverged(t)
+            raise diverged_error(t)
         x, v = y[:n], y[n:]
         return np.concatenate((v, accel(t, x, v)))
 
     kwargs: dict[str, Any] = {}
-    if rk_method in _IMPLICIT_RK and not (rk_method == "LSODA" and n > DENSE_JACOBIAN_LIMIT):
+    if rk_method in IMPLICIT_RK and not (rk_method == "LSODA" and n > DENSE_JACOBIAN_LIMIT):
         kwargs["jac"] = _rk_jacobian(
             M, D, K, lu_M, n, j, law, w, dense=rk_method == "LSODA" or n <= DENSE_LIMIT
         )
@@ -86,18 +86,21 @@ def runge_kutta(
     t_eval = t_eval[: Y.shape[1]]  # a run stopped early: the samples done
     if not np.all(np.isfinite(Y)):
         bad = int(np.argmin(np.all(np.isfinite(Y), axis=0)))
-        raise _diverged(float(t_eval[bad]))
+        raise diverged_error(float(t_eval[bad]))
     X, V = Y[:n], Y[n:]
     if fn is None:
         R = fconst[:, None] - Dr @ V - Kr @ X
     else:
         R = np.column_stack(
-            [_eval_force(fn, None, float(t), X[:, i], V[:, i], n) for i, t in enumerate(t_eval)]
+            [eval_force(fn, None, float(t), X[:, i], V[:, i], n) for i, t in enumerate(t_eval)]
         )
         R = R.reshape(n, -1) - Dr @ V - Kr @ X
     A = lu_M.solve(np.asfortranarray(R))
     if w is not None:
-        F = [_law(law, float(t), float(X[j, i]), float(V[j, i]))[0] for i, t in enumerate(t_eval)]
+        F = [
+            law_derivatives(law, float(t), float(X[j, i]), float(V[j, i]))[0]
+            for i, t in enumerate(t_eval)
+        ]
         A += np.outer(w, F)
     prog.finish()
     return Solution(
@@ -119,7 +122,7 @@ def _adaptive_run(
     dense output as each step passes them. Returns (Y (n, samples), accepted steps);
     ``on_sample(k)`` is called with the number of samples done, once per step that adds some;
     ``stop()``, asked then, ends the run early when true (Y keeps the samples done)."""
-    solver_class = _SOLVERS[rk_method]
+    solver_class = RK_SOLVERS[rk_method]
     solver = solver_class(
         rhs, float(t_eval[0]), y0, float(t_end), rtol=rtol, atol=atol, max_step=max_step,
         **kwargs,
@@ -158,7 +161,7 @@ def _rk_jacobian(M, D, K, lu_M, n, j, law, w, dense: bool):
     A constant matrix without a law, otherwise a callable adding the law's slopes. The load's
     dependence on the state is not included.
     """
-    diagonal = _is_diagonal(M)
+    diagonal = is_diagonal(M)
     if diagonal:
         Minv = sp.diags(1.0 / M.diagonal())
         MK, MD = Minv @ K, Minv @ D
@@ -182,7 +185,7 @@ def _rk_jacobian(M, D, K, lu_M, n, j, law, w, dense: bool):
     if dense:
 
         def jac_dense(t: float, y: np.ndarray) -> np.ndarray:
-            _, sv, sx = _law(law, t, float(y[j]), float(y[n + j]))
+            _, sv, sx = law_derivatives(law, t, float(y[j]), float(y[n + j]))
             J = J0.copy()
             J[n:, n + j] += sv * w
             if sx != 0.0:
@@ -195,7 +198,7 @@ def _rk_jacobian(M, D, K, lu_M, n, j, law, w, dense: bool):
     Px = sp.hstack([sp.csc_matrix((2 * n, j)), col, sp.csc_matrix((2 * n, 2 * n - j - 1))]).tocsc()
 
     def jac_sparse(t: float, y: np.ndarray) -> sp.csc_matrix:
-        _, sv, sx = _law(law, t, float(y[j]), float(y[n + j]))
+        _, sv, sx = law_derivatives(law, t, float(y[j]), float(y[n + j]))
         J = J0 + sv * Pv
         if sx != 0.0:
             J = J + sx * Px

@@ -17,7 +17,7 @@ NEWTON_STEP_RTOL = 1e-10  # a Newton step below this (relative) ends the iterati
 NEWTON_MAX_ITER = 100
 
 
-def _law(fn: LawFn, t: float, x: float, v: float) -> tuple[float, float, float]:
+def law_derivatives(fn: LawFn, t: float, x: float, v: float) -> tuple[float, float, float]:
     """Evaluate the scalar law: (value, d/dv, d/dx)."""
     out = fn(t, x, v)
     value = float(out[0])
@@ -26,7 +26,9 @@ def _law(fn: LawFn, t: float, x: float, v: float) -> tuple[float, float, float]:
     return value, sv, sx
 
 
-def _newton(fn: LawFn, t: float, xa: float, cx: float, va: float, cv: float, guess: float) -> float:
+def newton_solve(
+    fn: LawFn, t: float, xa: float, cx: float, va: float, cv: float, guess: float
+) -> float:
     """Root Δ of r(Δ) = Δ − F(t, xa + cx Δ, va + cv Δ): two plain Newton steps from ``guess``,
     and the safeguarded iteration of :func:`_newton_safeguarded` when they do not converge."""
     d = guess
@@ -90,7 +92,7 @@ def _newton_safeguarded(
     )
 
 
-def _diverged(t: float) -> FloatingPointError:
+def diverged_error(t: float) -> FloatingPointError:
     return FloatingPointError(
         f"solution diverged at t = {t:.6g} s: non-finite displacement (NaN or inf); "
         "check the time step, the loads and the system's stability"

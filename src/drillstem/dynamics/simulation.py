@@ -25,7 +25,7 @@ from ..analysis.system import StringSystem, full_system
 from ..case.errors import CaseError
 from ..case.loader import load_case
 from ..case.model import Case
-from .block_runs import _lateral_run, _linear_run, _scaled
+from .block_runs import lateral_run, linear_run, scaled_progress
 from .clearance import FULL_CHECK_LIMIT, clearance_warning, first_exceedance, node_clearance
 from .integrators import AUTO_FRACTION, integrate
 from .interrupts import ctrl_c
@@ -183,7 +183,7 @@ def _linear_simulate(case: Case, progress, allow_long: bool, stop) -> Simulation
         output_every=1,
         nonlinear_dof=j_bit if law is not None else None,
         nonlinear_force=law,
-        progress=_scaled(progress, 0.0, 0.4),
+        progress=scaled_progress(progress, 0.0, 0.4),
         stop=stop,
     )
     run_steps = total_steps  # the steps the other blocks cover (fewer when stopped)
@@ -272,7 +272,7 @@ def _linear_simulate(case: Case, progress, allow_long: bool, stop) -> Simulation
         every_dof = position[[4 * node + plane for node in range(n_nodes) for plane in (0, 2)]]
         lateral_out = np.unique(np.concatenate([lateral_out, every_dof[every_dof >= 0]]))
     if has_lateral_load:
-        lat_x, lat_a = _lateral_run(
+        lat_x, lat_a = lateral_run(
             Ml,
             Cl,
             Kl,
@@ -330,7 +330,7 @@ def _linear_simulate(case: Case, progress, allow_long: bool, stop) -> Simulation
                 psi = angle(t_all[i0:i1]) + theta_bit[i0:i1]
                 return (case.operation.wob * exc.amplitude * np.sin(order * psi))[:, None]
 
-        (ax_x, _), _ = _linear_run(
+        (ax_x, _), _ = linear_run(
             Ma,
             Ca,
             Ka,
@@ -343,7 +343,7 @@ def _linear_simulate(case: Case, progress, allow_long: bool, stop) -> Simulation
             dt,
             solver,
             every,
-            _scaled(progress, 0.8, 1.0),
+            scaled_progress(progress, 0.8, 1.0),
             None,
             stop,
         )

@@ -21,7 +21,7 @@ class StabilityLimitError(ValueError):
     """A time step above the central-difference stability limit 2/ω_max was asked for."""
 
 
-def _csc(A: Any, n: int | None = None) -> sp.csc_matrix:
+def as_csc(A: Any, n: int | None = None) -> sp.csc_matrix:
     """A square matrix as CSC (None → zeros of size n)."""
     if A is None:
         if n is None:
@@ -41,8 +41,8 @@ def max_frequency(K: Any, M: Any) -> float:
     of M) if Lanczos does not converge. K is symmetrised, M must be positive definite. Returns 0
     when no eigenvalue is positive.
     """
-    K = _csc(K)
-    M = _csc(M)
+    K = as_csc(K)
+    M = as_csc(M)
     n = K.shape[0]
     if M.shape != K.shape:
         raise ValueError(f"K {K.shape} and M {M.shape} differ in size")
@@ -86,7 +86,7 @@ def _fmt_floor(value: float, digits: int = 4) -> str:
     return _fmt(math.floor(value / 10.0**e) * 10.0**e, digits)
 
 
-def _stability_message(dt: float, limit: float, w_max: float) -> str:
+def stability_message(dt: float, limit: float, w_max: float) -> str:
     return (
         f"Δt = {_fmt(dt)} s is above the central-difference stability limit {_fmt(limit)} s "
         f"(2/ω_max, ω_max = {_fmt(w_max)} rad/s); use dt ≤ {_fmt_floor(limit)} s or dt: auto"

@@ -16,7 +16,7 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from .scalar_newton import _diverged, _law, _newton
+from .scalar_newton import diverged_error, law_derivatives, newton_solve
 
 SMALL_DENSE = 32  # DOFs: mat-vecs of smaller systems use dense arrays (less call overhead)
 # Newmark average acceleration
@@ -44,7 +44,7 @@ class Solution:
     final: tuple[np.ndarray, np.ndarray] | None = None  # full (x, v) at the end, all DOFs
 
 
-def _force_fn(force: Any, n: int) -> tuple[ForceFn | None, np.ndarray | None]:
+def force_function(force: Any, n: int) -> tuple[ForceFn | None, np.ndarray | None]:
     """(callable, None) for a callable load, (None, constant vector) otherwise."""
     if force is None:
         return None, np.zeros(n)
@@ -56,7 +56,7 @@ def _force_fn(force: Any, n: int) -> tuple[ForceFn | None, np.ndarray | None]:
     return None, f
 
 
-def _eval_force(fn: ForceFn | None, const: np.ndarray | None, t: float, x, v, n: int) -> np.ndarray:
+def eval_force(fn: ForceFn | None, const: np.ndarray | None, t: float, x, v, n: int) -> np.ndarray:
     if fn is None:
         return const  # type: ignore[return-value]
     f = np.asarray(fn(t, x, v), dtype=float)
@@ -67,41 +67,41 @@ def _eval_force(fn: ForceFn | None, const: np.ndarray | None, t: float, x, v, n:
     return f
 
 
-def _initial_acceleration(
+def initial_acceleration(
     M, D, K, fn, fconst, x0, v0, j, law, lu_M=None
 ) -> tuple[np.ndarray, float]:
     """a0 from M a0 = f(0) − D v0 − K x0 (+ e_j F(0)); returns (a0, F(0))."""
     n = M.shape[0]
-    r = _eval_force(fn, fconst, 0.0, x0, v0, n) - D @ v0 - K @ x0
+    r = eval_force(fn, fconst, 0.0, x0, v0, n) - D @ v0 - K @ x0
     f_nl = 0.0
     if law is not None:
-        f_nl = _law(law, 0.0, float(x0[j]), float(v0[j]))[0]
+        f_nl = law_derivatives(law, 0.0, float(x0[j]), float(v0[j]))[0]
         r = r.copy()
         r[j] += f_nl
     if lu_M is None:
         lu_M = spla.splu(M)
     a0 = lu_M.solve(r)
     if not np.all(np.isfinite(a0)):
-        raise _diverged(0.0)
+        raise diverged_error(0.0)
     return a0, f_nl
 
 
-def _operator(A: sp.spmatrix) -> sp.csr_matrix | np.ndarray:
+def sparse_operator(A: sp.spmatrix) -> sp.csr_matrix | np.ndarray:
     """A for repeated mat-vecs: dense below SMALL_DENSE DOFs (less call overhead), else CSR."""
     return A.toarray() if A.shape[0] <= SMALL_DENSE else A.tocsr()
 
 
-def _is_diagonal(A: sp.spmatrix) -> bool:
+def is_diagonal(A: sp.spmatrix) -> bool:
     coo = A.tocoo()
     return bool(np.all((coo.row == coo.col) | (coo.data == 0)))
 
 
 def _matvec(A: sp.spmatrix) -> Callable[[np.ndarray], np.ndarray]:
     """u ↦ A u as fast as the structure allows: diagonal, small dense or CSR."""
-    if A.shape[0] > SMALL_DENSE and _is_diagonal(A):
+    if A.shape[0] > SMALL_DENSE and is_diagonal(A):
         diag = A.diagonal().copy()
         return lambda u: diag * u
-    op = _operator(A)
+    op = sparse_operator(A)
     return op.__matmul__
 
 
@@ -122,10 +122,10 @@ def _unit_response(lu, n: int, j, law):
     return z, float(z[j])
 
 
-def _central_difference(M, D, K, fn, fconst, x0, v0, dt, steps, every, out, j, law, prog):
+def central_difference_run(M, D, K, fn, fconst, x0, v0, dt, steps, every, out, j, law, prog):
     """Implicit-velocity central difference (MODEL.md §10)."""
     n = M.shape[0]
-    a0, f_nl = _initial_acceleration(M, D, K, fn, fconst, x0, v0, j, law)
+    a0, f_nl = initial_acceleration(M, D, K, fn, fconst, x0, v0, j, law)
     idt2 = 1.0 / (dt * dt)
     i2dt = 0.5 / dt
     A = (M * idt2 + D * i2dt).tocsc()
@@ -149,17 +149,17 @@ def _central_difference(M, D, K, fn, fconst, x0, v0, dt, steps, every, out, j, l
             f = fconst
         else:
             v_lag = v0 if step == 0 else (x_cur - x_prev) * (1.0 / dt)
-            f = _eval_force(fn, None, t, x_cur, v_lag, n)
+            f = eval_force(fn, None, t, x_cur, v_lag, n)
         rhs = B1(x_cur)
         rhs += B0(x_prev)
         rhs += f
         x_new = lu.solve(rhs)
         if z is not None:
             va = (x_new[j] - x_prev[j]) * i2dt
-            delta = _newton(law, t, float(x_cur[j]), 0.0, float(va), zj * i2dt, delta)
+            delta = newton_solve(law, t, float(x_cur[j]), 0.0, float(va), zj * i2dt, delta)
             x_new += delta * z
         if not math.isfinite(np.add.reduce(x_new)):
-            raise _diverged(t + dt)
+            raise diverged_error(t + dt)
         if step == steps:
             final = (x_cur.copy(), (x_new - x_prev) * i2dt)
         if step > 0 and step % every == 0:
@@ -174,7 +174,7 @@ def _central_difference(M, D, K, fn, fconst, x0, v0, dt, steps, every, out, j, l
     return Solution(ts, xs_out, vs_out, as_out, dt, steps, "central-difference", final)
 
 
-def _newmark(M, D, K, fn, fconst, x0, v0, dt, steps, every, out, j, law, prog):
+def newmark_run(M, D, K, fn, fconst, x0, v0, dt, steps, every, out, j, law, prog):
     """Newmark average acceleration, displacement form, one LU of the effective stiffness.
 
     With the predictors p = c0 x_n + c2 v_n + c3 a_n and q = c1 x_n + c4 v_n + c5 a_n a step is
@@ -182,7 +182,7 @@ def _newmark(M, D, K, fn, fconst, x0, v0, dt, steps, every, out, j, law, prog):
     v_{n+1} = c1 x_{n+1} − q: a dozen vector operations besides the solve and two mat-vecs.
     """
     n = M.shape[0]
-    a_cur, f_nl = _initial_acceleration(M, D, K, fn, fconst, x0, v0, j, law)
+    a_cur, f_nl = initial_acceleration(M, D, K, fn, fconst, x0, v0, j, law)
     beta, gamma = _BETA, _GAMMA
     c0 = 1.0 / (beta * dt * dt)
     c1 = gamma / (beta * dt)
@@ -205,7 +205,7 @@ def _newmark(M, D, K, fn, fconst, x0, v0, dt, steps, every, out, j, law, prog):
     k = 1
     for step in range(steps):
         t1 = (step + 1) * dt
-        f = fconst if fn is None else _eval_force(fn, None, t1, x_cur, v_cur, n)
+        f = fconst if fn is None else eval_force(fn, None, t1, x_cur, v_cur, n)
         np.multiply(x_cur, c0, out=p)
         np.multiply(v_cur, c2, out=tmp)
         p += tmp
@@ -226,10 +226,10 @@ def _newmark(M, D, K, fn, fconst, x0, v0, dt, steps, every, out, j, law, prog):
         x_new = lu.solve(rhs)
         if z is not None:
             vs = c1 * x_new[j] - q[j]
-            delta = _newton(law, t1, float(x_new[j]), zj, float(vs), c1 * zj, delta)
+            delta = newton_solve(law, t1, float(x_new[j]), zj, float(vs), c1 * zj, delta)
             x_new += delta * z
         if not math.isfinite(np.add.reduce(x_new)):
-            raise _diverged(t1)
+            raise diverged_error(t1)
         np.multiply(x_new, c0, out=a_next)
         a_next -= p
         np.multiply(x_new, c1, out=v_next)

@@ -99,7 +99,7 @@ class KnownLoads:
         return force
 
 
-def _coefficients(M, D, K, dt: float, method: str):
+def step_coefficients(M, D, K, dt: float, method: str):
     idt2 = 1.0 / (dt * dt)
     i2dt = 0.5 / dt
     if method == "newmark":
@@ -231,7 +231,7 @@ class _Run:
     def __init__(self, M, D, K, loads: KnownLoads, dt, method, j, law, newton, mass=None) -> None:
         self.M, self.D, self.K, self.loads, self.dt = M, D, K, loads, dt
         self.newmark = method == "newmark"
-        A2, A1, A0, self.w = _coefficients(M, D, K, dt, method)
+        A2, A1, A0, self.w = step_coefficients(M, D, K, dt, method)
         self.solver = Factor(A2)
         self.step_terms = accumulator(-sp.hstack([A0, A1]).tocsr())  # −A₀ x_{n−1} − A₁ x_n
         self.mass = None
