@@ -96,3 +96,4 @@ nav:
       - Wells: reference/well.md
       - Hydraulics: reference/hydraulics.md
       - Studies and time runs: reference/study.md
+  - Contributing: contributing.md
