@@ -49,8 +49,8 @@ from typing import Any
 
 import numpy as np
 import scipy.sparse.linalg as spla
-from scipy.integrate import BDF, DOP853, LSODA, RK45, Radau
 
+from .runge_kutta import RK_METHODS, runge_kutta
 from .scalar_newton import (
     LawFn,
     diverged_error,
@@ -73,15 +73,11 @@ from .steppers import (
 )
 from .stepping import KnownLoads, two_step_run
 
-__all__ = ["METHODS", "RK_METHODS", "integrate"]
+__all__ = ["METHODS", "integrate"]
 
 METHODS = ("central-difference", "newmark", "runge-kutta")
-RK_METHODS = ("RK45", "DOP853", "Radau", "BDF", "LSODA")
-IMPLICIT_RK = ("Radau", "BDF", "LSODA")
-RK_SOLVERS = {"RK45": RK45, "DOP853": DOP853, "Radau": Radau, "BDF": BDF, "LSODA": LSODA}
 
 AUTO_FRACTION = 0.9  # dt="auto" is this fraction of the central-difference limit
-DENSE_JACOBIAN_LIMIT = 1500  # DOFs: a consistent (non-diagonal) M gives an exact dense Jacobian
 PROGRESS_CALLS = 100  # progress() is called about this many times
 
 # --------------------------------------------------------------------------------------------
@@ -273,8 +269,6 @@ def integrate(
     # overflow on the way to inf/NaN is reported as FloatingPointError, not as numpy warnings
     with np.errstate(over="ignore", invalid="ignore"):
         if method == "runge-kutta":
-            from .runge_kutta import runge_kutta  # its helpers come from this module
-
             return runge_kutta(
                 **common, rk_method=rk_method, rtol=rtol, atol=atol, max_step=max_step
             )

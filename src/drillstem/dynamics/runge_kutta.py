@@ -9,11 +9,16 @@ from typing import Any
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
+from scipy.integrate import BDF, DOP853, LSODA, RK45, Radau
 
-from .integrators import DENSE_JACOBIAN_LIMIT, IMPLICIT_RK, RK_SOLVERS
 from .scalar_newton import diverged_error, law_derivatives
 from .stability import DENSE_LIMIT
 from .steppers import Solution, eval_force, is_diagonal, sparse_operator
+
+RK_METHODS = ("RK45", "DOP853", "Radau", "BDF", "LSODA")
+IMPLICIT_RK = ("Radau", "BDF", "LSODA")
+RK_SOLVERS = {"RK45": RK45, "DOP853": DOP853, "Radau": Radau, "BDF": BDF, "LSODA": LSODA}
+DENSE_JACOBIAN_LIMIT = 1500  # DOFs: a consistent (non-diagonal) M gives an exact dense Jacobian
 
 
 def runge_kutta(
