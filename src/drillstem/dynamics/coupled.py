@@ -25,14 +25,22 @@ from ..fem.elements import series_stiffness
 from .band_kernels import band_factor, band_solve, csr
 from .bit_rock import depth_of_cut, rgd_parameters
 from .coupled_inputs import (
+    AxialBlock,
+    BitLaws,
     ContactGuard,
     ContactStats,
     ElementTerms,
+    LateralBlock,
     RockState,
+    Samples,
+    StepSizes,
+    TorsionBlock,
+    Unbalance,
     WallArrays,
     no_wall,
 )
-from .coupled_kernel import AT_THE_WALL, NON_FINITE, run_steps, unbalance_load
+from .coupled_kernel import AT_THE_WALL, NON_FINITE, run_steps
+from .coupled_parts import unbalance_load
 from .coupled_results import assemble_result
 from .coupled_setup import (
     FREE_STEP_DAMPING_RATIO,
@@ -177,7 +185,7 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     me_elem, phase, node_me = unbalance_sources(system)
     loaded_e = np.flatnonzero(me_elem)
     loaded_n = np.flatnonzero(node_me)
-    unb = (
+    unb = Unbalance(
         loaded_e.astype(np.int64),
         me_elem[loaded_e].astype(float),
         phase[loaded_e].astype(float),
@@ -204,12 +212,12 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     ramp0 = 0.0 if sim.spin_up > 0 else 1.0
     wdot_ramp0 = 1.0 / sim.spin_up if sim.spin_up > 0 else 0.0
     fc_a = blocks.top_load - hook_speed * (blocks.mass1 * wdot_ramp0 + blocks.damp1 * ramp0)
-    tors = (
+    tors = TorsionBlock(
         tors_f[0].band, tors_f[0].lower, tors_f[0].upper, tors_f[1], tors_f[2],
         np.zeros(n_t), np.zeros(n_t), np.zeros(n_t), a_t, fc_t.copy(), fc_t,
         inertia, mass_t.band, mass_t.lower, mass_t.upper, csr(Ct), csr(Kt), z_t, blocks.bit_t,
     )  # fmt: skip
-    axial = (
+    axial = AxialBlock(
         axial_f[0].band, axial_f[0].lower, axial_f[0].upper, axial_f[1], axial_f[2],
         np.zeros(n_a), np.zeros(n_a), np.zeros(n_a), fc_a.copy(), fc_a,
         blocks.mass1, blocks.damp1, blocks.stiff1, blocks.top_load, z_a, blocks.bit_a,
@@ -219,11 +227,11 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
         v0_l = np.asarray(lateral_velocity, float)[blocks.free_l].copy()
     kick = (Ml @ v0_l) / dt  # the one-step form's start with a velocity
     energy = np.zeros(total // every + 1 if record_energy else 0)
-    lat = (
+    lat = LateralBlock(
         lat_f[0].band, lat_f[0].lower, lat_f[0].upper, lat_f[1], lat_f[2],
         np.zeros(n_l), np.zeros(n_l), v0_l, fc_l.copy(), fc_l, csr(Ml), csr(Kl), kick, energy,
     )  # fmt: skip
-    laws = (kind_t, lp_t, st, sv, kind_a, lp_a, F_t, F_a)
+    laws = BitLaws(kind_t, lp_t, st, sv, kind_a, lp_a, F_t, F_a)
     rock = RockState(profile, profile_state, dw)
     if wall is not None and wall.size:
         minv_l, minv_t = limits["minv"]
@@ -267,7 +275,7 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     n_p = probe_nodes.size
     fine_steps = total - summary_step
     stride = max(1, math.ceil(fine_steps * n_p / FINE_LIMIT))
-    out = (
+    out = Samples(
         every,
         np.zeros(samples),
         np.zeros((samples, n_p, 5)),  # y, z, ÿ, z̈, the node's angle ψ
@@ -279,7 +287,7 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
         np.zeros((fine_steps // stride + 1, n_p, 5)),
         stride,
     )
-    out[6][0] = [dw[2], dw[3], dw[0], 0.0, 0.0, 0.0]
+    out.bit[0] = [dw[2], dw[3], dw[0], 0.0, 0.0, 0.0]
     m = wall.size if wall is not None else 0
     stats = ContactStats(
         np.zeros(m, np.int64), np.zeros(m, np.int64), np.zeros(m), np.zeros(m, np.int64),
@@ -287,7 +295,7 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     )  # fmt: skip
     status = np.zeros(3, np.int64)
     contact_set = step_set(blocks, dt)
-    sizes = (contact_set, step_set(blocks, ratio * dt) if ratio > 1 else contact_set)
+    sizes = StepSizes(contact_set, step_set(blocks, ratio * dt) if ratio > 1 else contact_set)
     hold = math.ceil(HOLD_CONTACTS * math.pi / (limits["omega_c"] * dt)) if ratio > 1 else 0
     look = LOOK_AHEAD_STEPS * ratio * dt
     ref = np.array([omega_f, sim.spin_up, hook_speed, hook_ramp, summary_step, total, ratio,

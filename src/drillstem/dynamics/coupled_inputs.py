@@ -91,3 +91,143 @@ class RockState(NamedTuple):
     profile: np.ndarray  # the bottom-hole profile
     state: np.ndarray  # [profile index, its angle]
     bit: np.ndarray  # [d, W_f, W, T, bit axial position] (m, N, N, N·m, m)
+
+
+class TorsionBlock(NamedTuple):
+    """The torsional block: its factorised step, its state and loads (rad, rad/s, N·m)."""
+
+    band: np.ndarray  # the banded factor of A₂ (first step size; the kernel takes StepSet's)
+    lower: int
+    upper: int
+    a1: tuple  # A₁ of the two-step form (CSR)
+    a0: tuple  # A₀ (CSR)
+    x: np.ndarray  # x_n
+    xp: np.ndarray  # x_{n−1}
+    v: np.ndarray  # Newmark velocity v_n
+    a: np.ndarray  # acceleration a_n (drives the unbalance)
+    f_prev: np.ndarray  # f_{n−1}
+    f_cur: np.ndarray  # f_n
+    inertia: np.ndarray  # −M·1: the load of a unit set-speed acceleration
+    mass_band: np.ndarray  # the banded factor of M
+    mass_lower: int
+    mass_upper: int
+    damping: tuple  # C (CSR)
+    stiffness: tuple  # K (CSR)
+    z: np.ndarray  # A₂⁻¹ e_j of the bit DOF
+    bit: int  # the bit DOF, −1 if none
+
+
+class AxialBlock(NamedTuple):
+    """The axial block (m, m/s, N)."""
+
+    band: np.ndarray
+    lower: int
+    upper: int
+    a1: tuple
+    a0: tuple
+    x: np.ndarray
+    xp: np.ndarray
+    v: np.ndarray
+    f_prev: np.ndarray
+    f_cur: np.ndarray
+    mass1: np.ndarray  # M·1: the hook's rigid-body inertia load per unit acceleration
+    damp1: np.ndarray  # D·1
+    stiff1: np.ndarray  # K·1
+    top_load: np.ndarray  # the constant load, N
+    z: np.ndarray
+    bit: int
+
+
+class LateralBlock(NamedTuple):
+    """The lateral block (m, m/s, N)."""
+
+    band: np.ndarray
+    lower: int
+    upper: int
+    a1: tuple
+    a0: tuple
+    x: np.ndarray
+    xp: np.ndarray
+    v: np.ndarray
+    f_prev: np.ndarray
+    f_cur: np.ndarray
+    mass: tuple  # M (CSR)
+    stiffness: tuple  # K (CSR)
+    kick: np.ndarray  # M v₀ / Δt: the one-step form's start with a velocity
+    energy: np.ndarray  # the lateral energy per output sample, J (empty: not recorded)
+
+
+class BitLaws(NamedTuple):
+    """The bit's torque and axial laws (:mod:`.scalar_laws`)."""
+
+    kind_t: int
+    params_t: np.ndarray
+    stribeck_t: float
+    stribeck_v: float
+    kind_a: int
+    params_a: np.ndarray
+    force_t: np.ndarray  # the torque law's [F_{n−1}, F_n, …]
+    force_a: np.ndarray  # the axial law's
+
+
+class Unbalance(NamedTuple):
+    """The mass unbalance: per loaded element, and per node (:func:`.coupled_parts
+    .unbalance_load`)."""
+
+    elements: np.ndarray  # int64
+    me: np.ndarray  # m·e per element, kg·m
+    phase: np.ndarray  # rad
+    pattern: np.ndarray  # the plane load pattern (ne, 4)
+    nodes: np.ndarray  # int64
+    amplitude: np.ndarray  # |m·e| per node, kg·m
+    node_phase: np.ndarray  # rad
+
+
+class Samples(NamedTuple):
+    """What the kernel records: every ``every`` contact steps, and the fine records."""
+
+    every: int
+    t: np.ndarray  # s
+    lateral: np.ndarray  # (samples, probes, 5): y, z, ÿ, z̈, the node's angle ψ
+    rpm: np.ndarray  # (samples, probes)
+    torsional_acceleration: np.ndarray  # (samples, probes), rad/s²
+    axial: np.ndarray  # (samples, probes), m
+    bit: np.ndarray  # (samples, 6): W, T, d, top twist, bit axial, the hook's shift s
+    probe_nodes: np.ndarray  # int64
+    fine: np.ndarray  # (fine samples, probes, 5): ÿ, z̈, ψ, Ω, Ω̇
+    fine_stride: int
+
+
+class StepSet(NamedTuple):
+    """What the kernel needs of one step size (:func:`.coupled_setup.step_set`)."""
+
+    band_t: np.ndarray
+    lower_t: int
+    upper_t: int
+    a1_t: tuple
+    a0_t: tuple
+    band_a: np.ndarray
+    lower_a: int
+    upper_a: int
+    a1_a: tuple
+    a0_a: tuple
+    band_l: np.ndarray
+    lower_l: int
+    upper_l: int
+    a1_l: tuple
+    a0_l: tuple
+    z_t: np.ndarray
+    z_a: np.ndarray
+    rx_t: tuple  # the one-step form's M/Δt² + D/(2Δt) − K/4 (CSR)
+    rv_t: tuple  # M/Δt (CSR)
+    rx_a: tuple
+    rv_a: tuple
+    rx_l: tuple
+    rv_l: tuple
+
+
+class StepSizes(NamedTuple):
+    """The contact step's set and the free step's (the same where there is no free step)."""
+
+    contact: StepSet
+    free: StepSet

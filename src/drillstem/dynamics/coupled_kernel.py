@@ -47,7 +47,7 @@ from .coupled_parts import (
 )
 from .scalar_laws import RGD_AXIAL, RGD_TORQUE, law_value
 
-__all__ = ["AT_THE_WALL", "NON_FINITE", "OK", "run_steps", "unbalance_load"]
+__all__ = ["AT_THE_WALL", "NON_FINITE", "OK", "run_steps"]
 
 OK, NON_FINITE, AT_THE_WALL = 0, 1, 2
 
@@ -59,35 +59,40 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
     dt,
     ref,  # [Ω_f, spin_up, hook speed, hook ramps (1/0), summary step, last step, m, hold steps,
     #        look-ahead s]
-    tors,  # (B, p, q, A1, A0, x, xp, v, a, f_prev, f_cur, inertia, M_lu, Mp, Mq, C, K, z, j)
-    axial,  # (B, p, q, A1, A0, x, xp, v, f_prev, f_cur, mass1, damp1, stiff1, top_load, z, j)
-    lat,  # (B, p, q, A1, A0, x, xp, v, f_prev, f_cur, M, K, kick, energy)
+    tors,  # TorsionBlock (:mod:`.coupled_inputs`, as every tuple below)
+    axial,  # AxialBlock
+    lat,  # LateralBlock
     pos_t,
     pos_a,
     pos_l,
-    laws,  # (kind_t, lp_t, st, sv, kind_a, lp_a, F_t[3], F_a[3])
-    rock,  # RockState (:mod:`.coupled_inputs`, as the four below)
+    laws,  # BitLaws
+    rock,  # RockState
     wall,  # WallArrays
     guard,  # ContactGuard
     elem,  # ElementTerms
-    unb,  # (elements, me, phase, pattern (ne,4), nodes, amp, nphase)
-    out,  # sampling arrays
+    unb,  # Unbalance
+    out,  # Samples
     stats,  # ContactStats
     status,  # [code, step, index]: step the one reached (or that failed)
-    sizes,  # (contact step set, free step set): (B, p, q, A1, A0) ×3 blocks, z_t, z_a, (Rx, Rv) ×3
+    sizes,  # StepSizes: the StepSet of the contact step and of the free step
     adapt,  # [spacings h1, h2, last step's span, hold until, steps, contact steps]
 ):  # pragma: no cover - compiled
-    (_, _, _, _, _, x_t, xp_t, v_t, a_t, fp_t, fc_t, inertia, Mlu, Mp, Mq, C_t, K_t,
-     _, j_t) = tors  # fmt: skip
-    (_, _, _, _, _, x_a, xp_a, v_a, fp_a, fc_a, mass1, damp1, stiff1, top_load, _,
-     j_a) = axial  # fmt: skip
-    (_, _, _, _, _, x_l, xp_l, v_l, fp_l, fc_l, M_l, K_l, _, energy) = lat
-    kind_t, lp_t, st, sv, kind_a, lp_a, F_t, F_a = laws
+    x_t, xp_t, v_t, a_t, fp_t, fc_t = tors.x, tors.xp, tors.v, tors.a, tors.f_prev, tors.f_cur
+    inertia, Mlu, Mp, Mq = tors.inertia, tors.mass_band, tors.mass_lower, tors.mass_upper
+    C_t, K_t, j_t = tors.damping, tors.stiffness, tors.bit
+    x_a, xp_a, v_a, fp_a, fc_a = axial.x, axial.xp, axial.v, axial.f_prev, axial.f_cur
+    mass1, damp1, stiff1, top_load = axial.mass1, axial.damp1, axial.stiff1, axial.top_load
+    j_a = axial.bit
+    x_l, xp_l, v_l, fp_l, fc_l = lat.x, lat.xp, lat.v, lat.f_prev, lat.f_cur
+    M_l, K_l, energy = lat.mass, lat.stiffness, lat.energy
+    kind_t, lp_t, st, sv = laws.kind_t, laws.params_t, laws.stribeck_t, laws.stribeck_v
+    kind_a, lp_a, F_t, F_a = laws.kind_a, laws.params_a, laws.force_t, laws.force_a
     profile, pstate, dw = rock.profile, rock.state, rock.bit
     contact_on = wall.on
     parametric, gyro, omega_f = elem.parametric, elem.gyro, elem.omega_f
-    (every, out_t, out_lat, out_rpm, out_tacc, out_ax, out_bit, probe_nodes, fine,
-     fine_stride) = out  # fmt: skip
+    every, out_t, out_lat, out_rpm = out.every, out.t, out.lateral, out.rpm
+    out_tacc, out_ax, out_bit = out.torsional_acceleration, out.axial, out.bit
+    probe_nodes, fine, fine_stride = out.probe_nodes, out.fine, out.fine_stride
     bit_stats = stats.bit  # [W min, W max, steps W ≤ 0, steps, d sum]
 
     spin_up, hook_speed, hook_ramp, summary_step = ref[1], ref[2], ref[3], int(ref[4])
@@ -147,11 +152,15 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
             if n >= adapt[3] and (n + m_free - 1) // every == n // every and n + m_free <= n1:
                 span = m_free  # no output sample falls inside it, nor the chunk's end
         if span == 1:
-            sizes_now = sizes[0]
+            now = sizes.contact
         else:
-            sizes_now = sizes[1]
-        (B_t, p_t, q_t, A1_t, A0_t, B_a, p_a, q_a, A1_a, A0_a, B_l, p_l, q_l, A1_l, A0_l,
-         z_t, z_a, Rx_t, Rv_t, Rx_a, Rv_a, Rx_l, Rv_l) = sizes_now  # fmt: skip
+            now = sizes.free
+        B_t, p_t, q_t, A1_t, A0_t = now.band_t, now.lower_t, now.upper_t, now.a1_t, now.a0_t
+        B_a, p_a, q_a, A1_a, A0_a = now.band_a, now.lower_a, now.upper_a, now.a1_a, now.a0_a
+        B_l, p_l, q_l, A1_l, A0_l = now.band_l, now.lower_l, now.upper_l, now.a1_l, now.a0_l
+        z_t, z_a = now.z_t, now.z_a
+        Rx_t, Rv_t, Rx_a, Rv_a = now.rx_t, now.rv_t, now.rx_a, now.rv_a
+        Rx_l, Rv_l = now.rx_l, now.rv_l
         step = span * dt
         if first:
             h_prev = step

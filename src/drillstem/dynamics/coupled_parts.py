@@ -28,7 +28,8 @@ def set_speed(t, omega_f, spin_up):  # pragma: no cover - compiled
 def unbalance_load(out, pos_l, unb, ang, w, wdot, theta, theta_v, theta_a):  # pragma: no cover
     """out = the unbalance loads (N) at reference angle ``ang``, speed ``w`` and acceleration
     ``wdot`` (rad, rad/s, rad/s²) with each node's twist, its rate and acceleration added."""
-    ub_e, ub_me, ub_ph, pattern, ub_n, ub_amp, ub_nph = unb
+    ub_e, ub_me, ub_ph, pattern = unb.elements, unb.me, unb.phase, unb.pattern
+    ub_n, ub_amp, ub_nph = unb.nodes, unb.amplitude, unb.node_phase
     out[:] = 0.0
     for k in range(ub_e.shape[0]):
         e = ub_e[k]

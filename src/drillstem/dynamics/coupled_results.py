@@ -136,13 +136,13 @@ def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_
     mesh = system.mesh
     n_samples = done // every + 1
     t = np.arange(n_samples) * every * dt
-    lat = out[2][:n_samples]
-    rpm = out[3][:n_samples]
-    tacc = out[4][:n_samples]
-    ax = out[5][:n_samples]
-    bit = out[6][:n_samples]
-    fine = out[8]
-    stride = out[9]
+    lat = out.lateral[:n_samples]
+    rpm = out.rpm[:n_samples]
+    tacc = out.torsional_acceleration[:n_samples]
+    ax = out.axial[:n_samples]
+    bit = out.bit[:n_samples]
+    fine = out.fine
+    stride = out.fine_stride
     # steps counted in the summary window (the run takes one step past its end)
     window_steps = max(done - summary_step + (1 if stopped is None else 0), 0)
     n_fine = min(fine.shape[0], window_steps // stride + (1 if window_steps else 0))

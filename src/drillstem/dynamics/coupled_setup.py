@@ -25,6 +25,7 @@ from ..fem.constraints import Constraints, nodal_constraints, plane_constraints
 from ..fem.elements import series_stiffness
 from .band_kernels import band_factor, band_solve, csr
 from .bit_rock import initial_profile, rgd_parameters, steady_depth_of_cut
+from .coupled_inputs import StepSet
 from .coupled_wall import Wall
 from .scalar_laws import law_value
 from .stepping import step_coefficients
@@ -197,7 +198,7 @@ def unit_response(factor, size: int, j: int) -> np.ndarray:
     return z
 
 
-def step_set(blocks: Blocks, dt: float) -> tuple:
+def step_set(blocks: Blocks, dt: float) -> StepSet:
     """What the kernel needs of one step size dt (s): per block the factor of A₂ with A₁, A₀ of
     the two-step form, the bit's z = A₂⁻¹e of torsion and axial, and per block the one-step
     form's (M/Δt² + D/(2Δt) − K/4, M/Δt) that restarts it (:func:`.coupled_parts.step_rhs`)."""
@@ -213,7 +214,7 @@ def step_set(blocks: Blocks, dt: float) -> tuple:
         if name != "lateral":
             zs.append(unit_response(factor, K.shape[0], j))
         restart += [csr(M / (dt * dt) + D * (0.5 / dt) - K * 0.25), csr(M / dt)]
-    return (*out, *zs, *restart)
+    return StepSet(*out, *zs, *restart)
 
 
 def free_step_ratio(limits: dict, dt: float, output_interval: float, every: int) -> int:
