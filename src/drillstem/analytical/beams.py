@@ -29,7 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .rods import _scan_roots
+from .rods import scan_roots
 
 __all__ = ["BeamSection", "beam_frequencies"]
 
@@ -319,6 +319,6 @@ def beam_frequencies(
         for seg in segments
     )
     omega_start = (_START_PHASE / rate) ** 2
-    elastic = _scan_roots(logdet, phase, omega_start, omega_start, count - n_rigid)
+    elastic = scan_roots(logdet, phase, omega_start, omega_start, count - n_rigid)
     out = np.concatenate((np.zeros(n_rigid), elastic))
     return out / (2.0 * math.pi)

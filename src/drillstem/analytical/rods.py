@@ -6,7 +6,7 @@ Section coefficients are coupled by boundary and joint conditions into one squar
 determinant is an entire function of ``omega**2``; its zeros are the natural frequencies.
 They are found by a sign-change scan on a fine grid followed by :func:`scipy.optimize.brentq`.
 
-The root scanner :func:`_scan_roots` is shared with :mod:`drillstem.analytical.beams`.
+The root scanner :func:`scan_roots` is shared with :mod:`drillstem.analytical.beams`.
 """
 
 from __future__ import annotations
@@ -112,7 +112,7 @@ def _pair_search(logdet: LogDet, a: float, b: float, sign: float, ref: float) ->
     ]
 
 
-def _scan_roots(
+def scan_roots(
     logdet: LogDet,
     phase: Phase,
     omega_start: float,
@@ -291,6 +291,6 @@ def rod_frequencies(
         found.append(0.0)  # rigid-body mode
         start = 1e-3 / travel  # det ~ omega**2 near 0: start just above it
     if count > len(found):
-        omegas = _scan_roots(logdet, phase, start, step, count - len(found))
+        omegas = scan_roots(logdet, phase, start, step, count - len(found))
         found.extend(omegas.tolist())
     return np.asarray(found[:count], dtype=float) / (2.0 * math.pi)

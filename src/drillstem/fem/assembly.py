@@ -162,7 +162,7 @@ class FEModel:
     @cached_property
     def _torque_pattern(self) -> np.ndarray:
         """∫ Nw'ᵀ Nφ' ds per element (ne, 4, 4): the pattern of the torque's lateral stiffness."""
-        from .elements import _integrate, shape_functions, shear_parameter
+        from .elements import element_integral, shape_functions, shear_parameter
 
         m = self.mesh
         phi = (
@@ -171,7 +171,7 @@ class FEModel:
             else np.zeros(m.n_elements)
         )
         sf = shape_functions(m.length, phi)
-        return _integrate(m.length, sf.dNw, sf.dNphi)
+        return element_integral(m.length, sf.dNw, sf.dNphi)
 
     def lateral_torque(self, torque: np.ndarray) -> sp.csr_matrix:
         """Greenhill's lateral stiffness of a torque M_t per element (N·m), both planes (N/m).

@@ -90,7 +90,7 @@ def shape_functions(length: np.ndarray, phi: np.ndarray, xi: np.ndarray = XI) ->
     return ShapeFunctions(Nw, dNw, Nphi, dNphi)
 
 
-def _integrate(length: np.ndarray, a: np.ndarray, b: np.ndarray, weight=None) -> np.ndarray:
+def element_integral(length: np.ndarray, a: np.ndarray, b: np.ndarray, weight=None) -> np.ndarray:
     """∫ aᵀ b ds over each element: ``a``, ``b`` of shape (ne, ng, 4); ``weight`` (ne, ng)."""
     w = WEIGHTS[None, :] * length[:, None]
     if weight is not None:
@@ -129,18 +129,18 @@ def bending_matrices(
     """Bending matrices of Euler–Bernoulli (``kGA=None``) or Timoshenko IIE elements."""
     phi = np.zeros_like(length) if kGA is None else shear_parameter(EI, kGA, length)
     sf = shape_functions(length, phi)
-    K = _integrate(length, sf.dNphi, sf.dNphi) * EI[:, None, None]
+    K = element_integral(length, sf.dNphi, sf.dNphi) * EI[:, None, None]
     if kGA is not None:
         gamma = sf.dNw - sf.Nphi
-        K = K + _integrate(length, gamma, gamma) * kGA[:, None, None]
-    NN = _integrate(length, sf.Nw, sf.Nw)
-    PP = _integrate(length, sf.Nphi, sf.Nphi)
+        K = K + element_integral(length, gamma, gamma) * kGA[:, None, None]
+    NN = element_integral(length, sf.Nw, sf.Nw)
+    PP = element_integral(length, sf.Nphi, sf.Nphi)
     M = NN * rhoA[:, None, None] + PP * rhoI[:, None, None]
     Gp = PP * rhoJ[:, None, None]
     xi = np.broadcast_to(XI[None, :], (len(length), len(XI)))
-    Kt = _integrate(length, sf.dNw, sf.dNw, weight=1.0 - xi)
-    Kb = _integrate(length, sf.dNw, sf.dNw, weight=xi)
-    C = _integrate(length, sf.Nw, sf.dNw)
+    Kt = element_integral(length, sf.dNw, sf.dNw, weight=1.0 - xi)
+    Kb = element_integral(length, sf.dNw, sf.dNw, weight=xi)
+    C = element_integral(length, sf.Nw, sf.dNw)
     return BendingMatrices(K, M, Gp, Kt, Kb, NN, C)
 
 
