@@ -14,16 +14,14 @@ from scipy.optimize import minimize_scalar
 
 from drillstem.case.errors import CaseError
 from drillstem.hydraulics.rheology import (
-    FANN_SHEAR_RATE,
-    FANN_STRESS_PA,
     PowerLawParameters,
     bingham_fit,
-    check_readings,
     herschel_bulkley_fit,
     power_law_fit,
     rheology_from_parameters,
     rheology_from_readings,
 )
+from drillstem.hydraulics.viscometer import FANN_SHEAR_RATE, FANN_STRESS_PA, check_readings
 
 C6 = {3: 8, 6: 10, 100: 32, 200: 46, 300: 58, 600: 92}
 C7 = {3: 6, 6: 7, 100: 20, 200: 30, 300: 40, 600: 70}

@@ -15,11 +15,14 @@ import numpy as np
 from scipy.optimize import least_squares
 
 from ..case.errors import CaseError
-from .viscometer import _FIELD, _dial_at, _show, _stress_and_rate
-from .viscometer import FANN_SHEAR_RATE as FANN_SHEAR_RATE  # re-exported: the instrument
-from .viscometer import FANN_STRESS_PA as FANN_STRESS_PA
-from .viscometer import LBF_PER_100FT2_PA as LBF_PER_100FT2_PA
-from .viscometer import check_readings as check_readings
+from .viscometer import (
+    FANN_STRESS_PA,
+    FIELD,
+    check_readings,
+    dial_at,
+    readings_text,
+    stress_and_rate,
+)
 
 MODELS = ("herschel-bulkley", "power-law", "bingham", "newtonian")
 METHODS = ("dissertation", "api", "least-squares")
@@ -87,25 +90,25 @@ def bingham_fit(readings: Mapping[float | str, float]) -> tuple[float, float]:
     ``PV = θ600 − θ300`` in cP, ``YP = θ300 − PV`` in dial units (× FANN_STRESS_PA for Pa).
     """
     rpm, dial = check_readings(readings)
-    t600, t300 = _dial_at(rpm, dial, (600.0, 300.0), "the Bingham fit")
+    t600, t300 = dial_at(rpm, dial, (600.0, 300.0), "the Bingham fit")
     pv_cp = t600 - t300
     return pv_cp * 1e-3, (t300 - pv_cp) * FANN_STRESS_PA
 
 
 def _pipe_power_law(rpm: np.ndarray, dial: np.ndarray) -> PowerLawParameters:
     """API RP 13D pipe pair: ``n_p = 3.32 log10(θ600/θ300)``, ``K_p = τ600 / 1022^n_p``."""
-    t600, t300 = _dial_at(rpm, dial, (600.0, 300.0), "the power-law pipe fit")
+    t600, t300 = dial_at(rpm, dial, (600.0, 300.0), "the power-law pipe fit")
     n = 3.32 * math.log10(t600 / t300)
     return PowerLawParameters(n, FANN_STRESS_PA * t600 / 1022.0**n)
 
 
 def _annulus_power_law(rpm: np.ndarray, dial: np.ndarray) -> PowerLawParameters:
     """API RP 13D annulus pair: ``n_a = 0.657 log10(θ100/θ3)``, ``K_a = τ100 / 170.2^n_a``."""
-    t100, t3 = _dial_at(rpm, dial, (100.0, 3.0), "the power-law annulus fit")
+    t100, t3 = dial_at(rpm, dial, (100.0, 3.0), "the power-law annulus fit")
     if t3 <= 0:
         raise CaseError(
-            f"{_FIELD}: the power-law annulus fit needs a positive 3-rpm reading; "
-            f"{_show(rpm, dial)} has {t3:g}"
+            f"{FIELD}: the power-law annulus fit needs a positive 3-rpm reading; "
+            f"{readings_text(rpm, dial)} has {t3:g}"
         )
     n = 0.657 * math.log10(t100 / t3)
     return PowerLawParameters(n, FANN_STRESS_PA * t100 / 170.2**n)
@@ -154,7 +157,7 @@ def dissertation_yield_stress(rate: np.ndarray, stress: np.ndarray) -> tuple[flo
 def _hb_api(rpm: np.ndarray, dial: np.ndarray) -> tuple[float, float, float, tuple[str, ...]]:
     """API RP 13D: ``τ_y = 2θ3 − θ6``, ``n = 3.32 log10((θ600 − τ_y)/(θ300 − τ_y))``,
     ``K = (θ300 − τ_y)/511ⁿ`` (dial units → Pa, Pa·sⁿ). A negative τ_y is set to 0, with a note."""
-    t3, t6, t300, t600 = _dial_at(rpm, dial, (3.0, 6.0, 300.0, 600.0), "the api yield stress")
+    t3, t6, t300, t600 = dial_at(rpm, dial, (3.0, 6.0, 300.0, 600.0), "the api yield stress")
     tau_y = 2.0 * t3 - t6
     notes: tuple[str, ...] = ()
     if tau_y < 0:
@@ -171,10 +174,10 @@ def _hb_dissertation(
     """Eq. 95–96 and the log-log fit of n and K; falls back to api (with a note) if Eq. 95 fails."""
     if rpm.size < 3:
         raise CaseError(
-            f"{_FIELD}: the dissertation yield stress needs at least 3 readings; "
-            f"{_show(rpm, dial)} has {rpm.size}"
+            f"{FIELD}: the dissertation yield stress needs at least 3 readings; "
+            f"{readings_text(rpm, dial)} has {rpm.size}"
         )
-    rate, stress = _stress_and_rate(rpm, dial)
+    rate, stress = stress_and_rate(rpm, dial)
     tau_y, why = dissertation_yield_stress(rate, stress)
     if tau_y is not None:
         k, n = _log_fit(rate, stress, tau_y)
@@ -191,10 +194,10 @@ def _hb_least_squares(rpm: np.ndarray, dial: np.ndarray) -> tuple[float, float, 
     """Non-linear least squares of τ = τ_y + K γ̇ⁿ over all readings (Pa), τ_y ≥ 0, K, n > 0."""
     if rpm.size < 3:
         raise CaseError(
-            f"{_FIELD}: the least-squares fit needs at least 3 readings; "
-            f"{_show(rpm, dial)} has {rpm.size}"
+            f"{FIELD}: the least-squares fit needs at least 3 readings; "
+            f"{readings_text(rpm, dial)} has {rpm.size}"
         )
-    rate, stress = _stress_and_rate(rpm, dial)
+    rate, stress = stress_and_rate(rpm, dial)
     guess_y = 0.5 * float(stress[0])
     above = stress > guess_y  # all but a zero lowest reading
     k0, n0 = _log_fit(rate[above], stress[above], guess_y)
@@ -286,8 +289,8 @@ def rheology_from_readings(
             raise CaseError(why_b)
         if bingham[1] < 0:
             raise CaseError(
-                f"{_FIELD}: Bingham yield point θ300 − PV = {bingham[1] / FANN_STRESS_PA:g} dial "
-                f"units is negative for {_show(rpm, dial)}; choose another model"
+                f"{FIELD}: Bingham yield point θ300 − PV = {bingham[1] / FANN_STRESS_PA:g} dial "
+                f"units is negative for {readings_text(rpm, dial)}; choose another model"
             )
     if model == "power-law" and (pipe is None or annulus is None):
         raise CaseError(why_p or why_a)

@@ -18,10 +18,10 @@ LBF_PER_100FT2_PA = 0.4788026  # Pa per lbf/100 ft²
 FANN_STRESS_PA = 1.0678 * LBF_PER_100FT2_PA  # Pa per dial degree (≈ 0.51127)
 FANN_SHEAR_RATE = 1.7034  # 1/s per rpm
 
-_FIELD = "fluid.viscometer"
+FIELD = "fluid.viscometer"  # the case field of the readings, named by every message
 
 
-def _show(rpm: np.ndarray | list, dial: np.ndarray | list) -> str:
+def readings_text(rpm: np.ndarray | list, dial: np.ndarray | list) -> str:
     """``{3: 8, 6: 10, ...}`` for messages."""
     return "{" + ", ".join(f"{r:g}: {d:g}" for r, d in zip(rpm, dial, strict=True)) + "}"
 
@@ -31,9 +31,9 @@ def _as_float(value: object, what: str, shown: str) -> float:
     try:
         number = float(value)  # type: ignore[arg-type]
     except (TypeError, ValueError):
-        raise CaseError(f"{_FIELD}: {what} {value!r} in {shown} is not a number") from None
+        raise CaseError(f"{FIELD}: {what} {value!r} in {shown} is not a number") from None
     if not math.isfinite(number):
-        raise CaseError(f"{_FIELD}: {what} {value!r} in {shown} is not finite")
+        raise CaseError(f"{FIELD}: {what} {value!r} in {shown} is not finite")
     return number
 
 
@@ -47,34 +47,34 @@ def check_readings(
     negative, or the readings do not increase strictly with speed.
     """
     if not isinstance(readings, Mapping):
-        raise CaseError(f"{_FIELD}: expected a mapping rpm → dial reading, not {readings!r}")
+        raise CaseError(f"{FIELD}: expected a mapping rpm → dial reading, not {readings!r}")
     shown = "{" + ", ".join(f"{k}: {v}" for k, v in readings.items()) + "}"
     pairs = [
         (_as_float(k, "speed", shown), _as_float(v, "reading", shown)) for k, v in readings.items()
     ]
     if len(pairs) < minimum:
-        raise CaseError(f"{_FIELD}: {len(pairs)} reading(s) {shown}; at least {minimum} needed")
+        raise CaseError(f"{FIELD}: {len(pairs)} reading(s) {shown}; at least {minimum} needed")
     pairs.sort()
     rpm = np.array([p[0] for p in pairs])
     dial = np.array([p[1] for p in pairs])
-    shown = _show(rpm, dial)
+    shown = readings_text(rpm, dial)
     if np.any(rpm <= 0):
-        raise CaseError(f"{_FIELD}: rotor speeds must be positive (rpm) in {shown}")
+        raise CaseError(f"{FIELD}: rotor speeds must be positive (rpm) in {shown}")
     if np.any(np.diff(rpm) == 0):
-        raise CaseError(f"{_FIELD}: a rotor speed appears twice in {shown}")
+        raise CaseError(f"{FIELD}: a rotor speed appears twice in {shown}")
     if np.any(dial < 0):
-        raise CaseError(f"{_FIELD}: dial readings must not be negative in {shown}")
+        raise CaseError(f"{FIELD}: dial readings must not be negative in {shown}")
     drops = np.flatnonzero(np.diff(dial) <= 0)
     if drops.size:
         i = int(drops[0])
         raise CaseError(
-            f"{_FIELD}: readings {shown} are not increasing with speed "
+            f"{FIELD}: readings {shown} are not increasing with speed "
             f"({dial[i]:g} at {rpm[i]:g} rpm, {dial[i + 1]:g} at {rpm[i + 1]:g} rpm)"
         )
     return rpm, dial
 
 
-def _dial_at(rpm: np.ndarray, dial: np.ndarray, speeds: tuple[float, ...], purpose: str) -> list:
+def dial_at(rpm: np.ndarray, dial: np.ndarray, speeds: tuple[float, ...], purpose: str) -> list:
     """The dial readings at ``speeds`` (rpm), or a CaseError saying which are missing."""
     found = []
     missing = []
@@ -87,13 +87,13 @@ def _dial_at(rpm: np.ndarray, dial: np.ndarray, speeds: tuple[float, ...], purpo
     if missing:
         need = ", ".join(f"{s:g}" for s in speeds)
         raise CaseError(
-            f"{_FIELD}: {purpose} needs readings at {need} rpm; {_show(rpm, dial)} lacks "
+            f"{FIELD}: {purpose} needs readings at {need} rpm; {readings_text(rpm, dial)} lacks "
             f"{', '.join(missing)} rpm"
         )
     return found
 
 
-def _stress_and_rate(rpm: np.ndarray, dial: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def stress_and_rate(rpm: np.ndarray, dial: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Shear rate (1/s) and shear stress (Pa) of each reading."""
     return FANN_SHEAR_RATE * rpm, FANN_STRESS_PA * dial
 
