@@ -12,8 +12,8 @@ from conftest import uniform_beam_case
 from drillstem.analysis import linear_buckling as lb
 from drillstem.analysis.system import full_system
 from drillstem.case import load_case
+from drillstem.case.units import GRAVITY
 from drillstem.examples import example_path
-from drillstem.fem.sections import GRAVITY
 
 E, OD, ID = 2.0e11, 0.2, 0.1
 EI = E * np.pi / 64 * (OD**4 - ID**4)

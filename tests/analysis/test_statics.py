@@ -11,7 +11,7 @@ from conftest import buoyancy_case, component
 from drillstem.analysis.statics import buckling_check
 from drillstem.analysis.system import full_system
 from drillstem.case import load_case
-from drillstem.fem.sections import GRAVITY
+from drillstem.case.units import GRAVITY
 
 
 def _simple(wob=50e3, fluid=None):

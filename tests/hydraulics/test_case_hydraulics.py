@@ -9,9 +9,9 @@ from typer.testing import CliRunner
 
 import drillstem as ds
 from drillstem.case import read_mapping
+from drillstem.case.units import GRAVITY
 from drillstem.cli.main import app
 from drillstem.examples import example_path
-from drillstem.fem.sections import GRAVITY
 from drillstem.hydraulics import hydraulics
 
 SECTION_KEYS = {

@@ -58,7 +58,7 @@ from .coupled_setup import (
     unit_response,
 )
 from .coupled_wall import wall_and_system
-from .interrupts import ctrl_c as ctrl_c  # re-exported: the run's Ctrl-C flag
+from .interrupts import ctrl_c
 from .run_budget import check_run_size, estimate
 from .run_budget import total_steps as steps_of_run
 from .scalar_laws import NONE, RGD_AXIAL, torque_law

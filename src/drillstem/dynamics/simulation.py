@@ -31,13 +31,11 @@ from .integrators import AUTO_FRACTION, integrate
 from .interrupts import ctrl_c
 from .run_budget import check_run_size, estimate
 from .run_budget import total_steps as steps_of_run
-from .run_results import G0 as G0  # re-exported: the time run's result and classes
-from .run_results import LATERAL_PEAK_CLASSES as LATERAL_PEAK_CLASSES
-from .run_results import LATERAL_RMS_CLASSES as LATERAL_RMS_CLASSES
-from .run_results import STICK_SLIP_CLASSES as STICK_SLIP_CLASSES
-from .run_results import ProbeSeries as ProbeSeries
-from .run_results import SimulationResult
-from .run_results import classify as classify
+from .run_results import (
+    G0,
+    ProbeSeries,
+    SimulationResult,
+)
 from .scalar_laws import NONE, law_value, torque_law
 from .stability import central_difference_limit
 from .stepping import KnownLoads

@@ -10,7 +10,7 @@ if TYPE_CHECKING:
     from .assembly import FULL_DOF, FEModel
     from .constraints import Constraints, nodal_constraints, plane_constraints
     from .mesh import Mesh, build_mesh
-    from .sections import GRAVITY, Section, case_sections, component_section
+    from .sections import Section, case_sections, component_section
 
 _LAZY = {
     "FULL_DOF": ".assembly",
@@ -20,14 +20,12 @@ _LAZY = {
     "plane_constraints": ".constraints",
     "Mesh": ".mesh",
     "build_mesh": ".mesh",
-    "GRAVITY": ".sections",
     "Section": ".sections",
     "case_sections": ".sections",
     "component_section": ".sections",
 }
 __all__ = [
     "FULL_DOF",
-    "GRAVITY",
     "Constraints",
     "FEModel",
     "Mesh",

@@ -8,7 +8,6 @@ import numpy as np
 
 from ..case.model import Case, Material
 from ..case.string import Component
-from ..case.units import GRAVITY  # noqa: F401  (re-exported)
 
 
 def cowper_shear_coefficient(poisson_ratio: float, inner_outer_ratio: float) -> float:
