@@ -10,7 +10,8 @@ from scipy.optimize import brentq, linear_sum_assignment
 
 from .._saved import Saved
 from ..case.loader import load_case
-from ..case.model import MAX_RPM, Case
+from ..case.model import Case
+from ..case.schema_base import MAX_RPM
 from .modal import RPM_TO_RAD_S, Mode, bar_modes, lateral_modes
 from .statics import static_state
 from .system import bha_system, full_system

@@ -64,8 +64,8 @@ class ContactState:
     warnings: list[str] = field(default_factory=list)
     wob_n: float = 0.0
     spans: list[dict] = field(default_factory=list)  # free span of each stabilizer interval
-    _problem: object = field(default=None, repr=False)
-    _displacement: np.ndarray | None = field(default=None, repr=False)
+    problem: object = field(default=None, repr=False)  # the ContactProblem it solved
+    dofs: np.ndarray | None = field(default=None, repr=False)  # the solution, 4 DOFs per node, m
 
     @property
     def wall_buckling_wob_n(self) -> float | None:
@@ -75,7 +75,7 @@ class ContactState:
         buckles it."""
         if "wall_buckling" in self.__dict__:  # computed once (and kept by a saved result)
             return self.__dict__["wall_buckling"]
-        if not self.stable or self._problem is None:
+        if not self.stable or self.problem is None:
             return None
         self.__dict__["wall_buckling"] = _wall_buckling_wob(self)
         return self.__dict__["wall_buckling"]
@@ -188,8 +188,8 @@ def _state(problem: ContactProblem, solution: ContactSolution) -> ContactState:
         inclination_rad=problem.inclination,
         wob_n=float(problem.system.case.operation.wob),
         spans=stabilizer_spans(found, float(mesh.x[bit]), stabilizers, tangent),
-        _problem=problem,
-        _displacement=u,
+        problem=problem,
+        dofs=u,
     )
 
 
@@ -228,8 +228,8 @@ def _wall_buckling_wob(state: ContactState) -> float | None:
     import scipy.sparse as sp
     import scipy.sparse.linalg as spla
 
-    problem = state._problem
-    u = state._displacement
+    problem = state.problem
+    u = state.dofs
     wall = type(problem.wall)(problem.wall.nodes, problem.wall.clearance, state.wall_stiffness)
     kvv, kww, kvw = wall.tangent_blocks(u)
     iv, iw = 4 * wall.nodes, 4 * wall.nodes + 2

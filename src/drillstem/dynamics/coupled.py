@@ -24,7 +24,23 @@ from ..case.model import Case
 from ..fem.elements import series_stiffness
 from .band_kernels import band_factor, band_solve, csr
 from .bit_rock import depth_of_cut, rgd_parameters
-from .coupled_kernel import AT_THE_WALL, NON_FINITE, run_steps, unbalance_load
+from .coupled_inputs import (
+    AxialBlock,
+    BitLaws,
+    ContactGuard,
+    ContactStats,
+    ElementTerms,
+    LateralBlock,
+    RockState,
+    Samples,
+    StepSizes,
+    TorsionBlock,
+    Unbalance,
+    WallArrays,
+    no_wall,
+)
+from .coupled_kernel import AT_THE_WALL, NON_FINITE, run_steps
+from .coupled_parts import unbalance_load
 from .coupled_results import assemble_result
 from .coupled_setup import (
     FREE_STEP_DAMPING_RATIO,
@@ -42,11 +58,11 @@ from .coupled_setup import (
     unit_response,
 )
 from .coupled_wall import wall_and_system
-from .integrators import StabilityLimitError
-from .interrupts import ctrl_c as ctrl_c  # re-exported: the run's Ctrl-C flag
+from .interrupts import ctrl_c
 from .run_budget import check_run_size, estimate
 from .run_budget import total_steps as steps_of_run
 from .scalar_laws import NONE, RGD_AXIAL, torque_law
+from .stability import StabilityLimitError
 
 __all__ = ["coupled_run"]
 
@@ -184,7 +200,7 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     me_elem, phase, node_me = unbalance_sources(system)
     loaded_e = np.flatnonzero(me_elem)
     loaded_n = np.flatnonzero(node_me)
-    unb = (
+    unb = Unbalance(
         loaded_e.astype(np.int64),
         me_elem[loaded_e].astype(float),
         phase[loaded_e].astype(float),
@@ -211,12 +227,12 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     ramp0 = 0.0 if sim.spin_up > 0 else 1.0
     wdot_ramp0 = 1.0 / sim.spin_up if sim.spin_up > 0 else 0.0
     fc_a = blocks.top_load - hook_speed * (blocks.mass1 * wdot_ramp0 + blocks.damp1 * ramp0)
-    tors = (
+    tors = TorsionBlock(
         tors_f[0].band, tors_f[0].lower, tors_f[0].upper, tors_f[1], tors_f[2],
         np.zeros(n_t), np.zeros(n_t), np.zeros(n_t), a_t, fc_t.copy(), fc_t,
         inertia, mass_t.band, mass_t.lower, mass_t.upper, csr(Ct), csr(Kt), z_t, blocks.bit_t,
     )  # fmt: skip
-    axial = (
+    axial = AxialBlock(
         axial_f[0].band, axial_f[0].lower, axial_f[0].upper, axial_f[1], axial_f[2],
         np.zeros(n_a), np.zeros(n_a), np.zeros(n_a), fc_a.copy(), fc_a,
         blocks.mass1, blocks.damp1, blocks.stiff1, blocks.top_load, z_a, blocks.bit_a,
@@ -226,37 +242,30 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
         v0_l = np.asarray(lateral_velocity, float)[blocks.free_l].copy()
     kick = (Ml @ v0_l) / dt  # the one-step form's start with a velocity
     energy = np.zeros(total // every + 1 if record_energy else 0)
-    lat = (
+    lat = LateralBlock(
         lat_f[0].band, lat_f[0].lower, lat_f[0].upper, lat_f[1], lat_f[2],
         np.zeros(n_l), np.zeros(n_l), v0_l, fc_l.copy(), fc_l, csr(Ml), csr(Kl), kick, energy,
     )  # fmt: skip
-    laws = (kind_t, lp_t, st, sv, kind_a, lp_a, F_t, F_a)
-    rock = (profile, profile_state, dw)
+    laws = BitLaws(kind_t, lp_t, st, sv, kind_a, lp_a, F_t, F_a)
+    rock = RockState(profile, profile_state, dw)
     if wall is not None and wall.size:
         minv_l, minv_t = limits["minv"]
-        wall_arrays = (
+        wall_arrays = WallArrays(
             wall.nodes, wall.clearance, wall.stiffness, wall.damping, wall.mass, wall.friction,
             wall.radius, wall.static_y, wall.static_z, wall.force_y, wall.force_z, wall.law,
             wall.regularisation, True, wall.pin_nodes, wall.pin_force, wall.pin_friction,
             wall.pin_radius, np.zeros((wall.size, 2)),
         )  # fmt: skip
     else:
-        e0 = np.zeros(0)
-        minv_l = minv_t = e0
-        i0 = np.zeros(0, np.int64)
-        h0 = np.zeros((0, 2))
-        wall_arrays = (i0, e0, e0, e0, e0, e0, e0, e0, e0, e0, e0, 0, 1.0, False, i0, e0, e0, e0,
-                       h0)  # fmt: skip
-        if wall is not None:
-            wall_arrays = wall_arrays[:13] + (True, wall.pin_nodes, wall.pin_force,
-                                              wall.pin_friction, wall.pin_radius, h0)  # fmt: skip
+        minv_l = minv_t = np.zeros(0)
+        wall_arrays = no_wall(wall)
     pin_minv = np.zeros(0)
     if wall is not None and wall.pin_nodes.size:
         jt = blocks.pos_t[wall.pin_nodes]
         pin_minv = np.where(
             jt >= 0, 1.0 / np.maximum(Mt.diagonal()[np.maximum(jt, 0)], 1e-300), 0.0
         )
-    guard = (
+    guard = ContactGuard(
         np.ascontiguousarray(minv_l, float),
         np.ascontiguousarray(minv_t, float),
         np.ascontiguousarray(pin_minv, float),
@@ -264,7 +273,7 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     mesh = system.mesh
     bending = system.fe.bending
     kax = np.asarray(series_stiffness(mesh.axial_rigidity / mesh.length, mesh.series_axial), float)
-    elem = (
+    elem = ElementTerms(
         kax,
         np.ascontiguousarray(bending.geometric_top + bending.geometric_bottom),
         np.ascontiguousarray(bending.polar_mass),
@@ -281,7 +290,7 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     n_p = probe_nodes.size
     fine_steps = total - summary_step
     stride = max(1, math.ceil(fine_steps * n_p / FINE_LIMIT))
-    out = (
+    out = Samples(
         every,
         np.zeros(samples),
         np.zeros((samples, n_p, 5)),  # y, z, ÿ, z̈, the node's angle ψ
@@ -293,15 +302,15 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
         np.zeros((fine_steps // stride + 1, n_p, 5)),
         stride,
     )
-    out[6][0] = [dw[2], dw[3], dw[0], 0.0, 0.0, 0.0]
+    out.bit[0] = [dw[2], dw[3], dw[0], 0.0, 0.0, 0.0]
     m = wall.size if wall is not None else 0
-    stats = (
+    stats = ContactStats(
         np.zeros(m, np.int64), np.zeros(m, np.int64), np.zeros(m), np.zeros(m, np.int64),
         np.full(m, -np.inf), np.array([np.inf, -np.inf, 0.0, 0.0, 0.0]), np.zeros(2),
     )  # fmt: skip
     status = np.zeros(3, np.int64)
     contact_set = step_set(blocks, dt)
-    sizes = (contact_set, step_set(blocks, ratio * dt) if ratio > 1 else contact_set)
+    sizes = StepSizes(contact_set, step_set(blocks, ratio * dt) if ratio > 1 else contact_set)
     hold = math.ceil(HOLD_CONTACTS * math.pi / (limits["omega_c"] * dt)) if ratio > 1 else 0
     look = LOOK_AHEAD_STEPS * ratio * dt
     ref = np.array([omega_f, sim.spin_up, hook_speed, hook_ramp, summary_step, total, ratio,

@@ -22,7 +22,7 @@ free step m·h, taken while no contact node is within reach of the wall's surfac
 close or a contact that may open within the look-ahead time, :func:`.coupled_forces.near_wall`)
 and for a hold time after the last such state. The step index n counts contact steps: a free
 step advances it by m. A change of step restarts the two-step form by its one-step form from
-x_n and the Newmark velocity v_n (:func:`.coupled_parts._step_rhs`); a chunk's end (``n1``)
+x_n and the Newmark velocity v_n (:func:`.coupled_parts.step_rhs`); a chunk's end (``n1``)
 that falls inside a free step is reached by contact steps.
 """
 
@@ -37,17 +37,17 @@ from .band_kernels import band_solve, csr_add_product
 from .bit_rock import depth_of_cut, profile_advance, rgd_axial
 from .coupled_forces import axial_lateral_terms, near_wall, pin_torques, wall_forces
 from .coupled_parts import (
-    _advance,
-    _lateral_energy,
-    _law_history,
-    _reference,
-    _solve_bit_law,
-    _step_rhs,
+    lateral_energy,
+    law_history,
+    newmark_advance,
+    set_speed,
+    solve_bit_law,
+    step_rhs,
     unbalance_load,
 )
 from .scalar_laws import RGD_AXIAL, RGD_TORQUE, law_value
 
-__all__ = ["AT_THE_WALL", "NON_FINITE", "OK", "run_steps", "unbalance_load"]
+__all__ = ["AT_THE_WALL", "NON_FINITE", "OK", "run_steps"]
 
 OK, NON_FINITE, AT_THE_WALL = 0, 1, 2
 
@@ -59,37 +59,41 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
     dt,
     ref,  # [Ω_f, spin_up, hook speed, hook ramps (1/0), summary step, last step, m, hold steps,
     #        look-ahead s]
-    tors,  # (B, p, q, A1, A0, x, xp, v, a, f_prev, f_cur, inertia, M_lu, Mp, Mq, C, K, z, j)
-    axial,  # (B, p, q, A1, A0, x, xp, v, f_prev, f_cur, mass1, damp1, stiff1, top_load, z, j)
-    lat,  # (B, p, q, A1, A0, x, xp, v, f_prev, f_cur, M, K, kick, energy)
+    tors,  # TorsionBlock (:mod:`.coupled_inputs`, as every tuple below)
+    axial,  # AxialBlock
+    lat,  # LateralBlock
     pos_t,
     pos_a,
     pos_l,
-    laws,  # (kind_t, lp_t, st, sv, kind_a, lp_a, F_t[3], F_a[3])
-    rock,  # (profile, state[2], dw[4] = [d, W_f, W, T])
-    wall,  # (nodes, clear, k, damp, mass, mu, radius, p0y, p0z, f0y, f0z, law, v_eps, on,
-    #          pin nodes, pin force, pin μ, pin radius, δ⁺ history (m, 2))
-    guard,  # (minv_lat, minv_tors) per contact node
-    elem,  # (kax, kg (ne,4,4), pm (ne,4,4), parametric on, gyro on, omega_f)
-    unb,  # (elements, me, phase, pattern (ne,4), nodes, amp, nphase)
-    out,  # sampling arrays
-    stats,  # contact stats
+    laws,  # BitLaws
+    rock,  # RockState
+    wall,  # WallArrays
+    guard,  # ContactGuard
+    elem,  # ElementTerms
+    unb,  # Unbalance
+    out,  # Samples
+    stats,  # ContactStats
     status,  # [code, step, index]: step the one reached (or that failed)
-    sizes,  # (contact step set, free step set): (B, p, q, A1, A0) ×3 blocks, z_t, z_a, (Rx, Rv) ×3
+    sizes,  # StepSizes: the StepSet of the contact step and of the free step
     adapt,  # [spacings h1, h2, last step's span, hold until, steps, contact steps]
 ):  # pragma: no cover - compiled
-    (_, _, _, _, _, x_t, xp_t, v_t, a_t, fp_t, fc_t, inertia, Mlu, Mp, Mq, C_t, K_t,
-     _, j_t) = tors  # fmt: skip
-    (_, _, _, _, _, x_a, xp_a, v_a, fp_a, fc_a, mass1, damp1, stiff1, top_load, _,
-     j_a) = axial  # fmt: skip
-    (_, _, _, _, _, x_l, xp_l, v_l, fp_l, fc_l, M_l, K_l, _, energy) = lat
-    kind_t, lp_t, st, sv, kind_a, lp_a, F_t, F_a = laws
-    profile, pstate, dw = rock[0], rock[1], rock[2]
-    contact_on = wall[13]
-    parametric, gyro, omega_f = elem[3], elem[4], elem[5]
-    (every, out_t, out_lat, out_rpm, out_tacc, out_ax, out_bit, probe_nodes, fine,
-     fine_stride) = out  # fmt: skip
-    bit_stats = stats[5]  # [W min, W max, steps W ≤ 0, steps, d sum]
+    x_t, xp_t, v_t, a_t, fp_t, fc_t = tors.x, tors.xp, tors.v, tors.a, tors.f_prev, tors.f_cur
+    inertia, Mlu, Mp, Mq = tors.inertia, tors.mass_band, tors.mass_lower, tors.mass_upper
+    C_t, K_t, j_t = tors.damping, tors.stiffness, tors.bit
+    x_a, xp_a, v_a, fp_a, fc_a = axial.x, axial.xp, axial.v, axial.f_prev, axial.f_cur
+    mass1, damp1, stiff1, top_load = axial.mass1, axial.damp1, axial.stiff1, axial.top_load
+    j_a = axial.bit
+    x_l, xp_l, v_l, fp_l, fc_l = lat.x, lat.xp, lat.v, lat.f_prev, lat.f_cur
+    M_l, K_l, energy = lat.mass, lat.stiffness, lat.energy
+    kind_t, lp_t, st, sv = laws.kind_t, laws.params_t, laws.stribeck_t, laws.stribeck_v
+    kind_a, lp_a, F_t, F_a = laws.kind_a, laws.params_a, laws.force_t, laws.force_a
+    profile, pstate, dw = rock.profile, rock.state, rock.bit
+    contact_on = wall.on
+    parametric, gyro, omega_f = elem.parametric, elem.gyro, elem.omega_f
+    every, out_t, out_lat, out_rpm = out.every, out.t, out.lateral, out.rpm
+    out_tacc, out_ax, out_bit = out.torsional_acceleration, out.axial, out.bit
+    probe_nodes, fine, fine_stride = out.probe_nodes, out.fine, out.fine_stride
+    bit_stats = stats.bit  # [W min, W max, steps W ≤ 0, steps, d sum]
 
     spin_up, hook_speed, hook_ramp, summary_step = ref[1], ref[2], ref[3], int(ref[4])
     last, m_free, hold, look = int(ref[5]), int(ref[6]), int(ref[7]), ref[8]
@@ -131,7 +135,7 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
         for i in range(n_a):
             ve_a[i] = v_a[i] if first else (x_a[i] - xp_a[i]) / h_prev
         t = n * dt
-        w_ref, _, _ = _reference(t, omega_f, spin_up)
+        w_ref, _, _ = set_speed(t, omega_f, spin_up)
         for i in range(n_nodes):
             jt = pos_t[i]
             theta_v[i] = 0.0
@@ -148,17 +152,21 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
             if n >= adapt[3] and (n + m_free - 1) // every == n // every and n + m_free <= n1:
                 span = m_free  # no output sample falls inside it, nor the chunk's end
         if span == 1:
-            sizes_now = sizes[0]
+            now = sizes.contact
         else:
-            sizes_now = sizes[1]
-        (B_t, p_t, q_t, A1_t, A0_t, B_a, p_a, q_a, A1_a, A0_a, B_l, p_l, q_l, A1_l, A0_l,
-         z_t, z_a, Rx_t, Rv_t, Rx_a, Rv_a, Rx_l, Rv_l) = sizes_now  # fmt: skip
+            now = sizes.free
+        B_t, p_t, q_t, A1_t, A0_t = now.band_t, now.lower_t, now.upper_t, now.a1_t, now.a0_t
+        B_a, p_a, q_a, A1_a, A0_a = now.band_a, now.lower_a, now.upper_a, now.a1_a, now.a0_a
+        B_l, p_l, q_l, A1_l, A0_l = now.band_l, now.lower_l, now.upper_l, now.a1_l, now.a0_l
+        z_t, z_a = now.z_t, now.z_a
+        Rx_t, Rv_t, Rx_a, Rv_a = now.rx_t, now.rv_t, now.rx_a, now.rv_a
+        Rx_l, Rv_l = now.rx_l, now.rv_l
         step = span * dt
         if first:
             h_prev = step
         restart = first or span != int(adapt[2])
         t1 = t + step
-        w_ref1, wdot_ref1, ang_ref1 = _reference(t1, omega_f, spin_up)
+        w_ref1, wdot_ref1, ang_ref1 = set_speed(t1, omega_f, spin_up)
         ramp = w_ref / omega_f if (hook_ramp > 0 and omega_f > 0) else 1.0
         ramp1 = w_ref1 / omega_f if (hook_ramp > 0 and omega_f > 0) else 1.0
         wdot1 = wdot_ref1 / omega_f if (hook_ramp > 0 and omega_f > 0) else 0.0
@@ -177,25 +185,25 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
             if code >= 0:
                 status[0], status[1], status[2] = AT_THE_WALL, n, code
                 return
-            pin_torques(w_ref, theta_v, pos_t, wall, guard[2], step, g_t)
+            pin_torques(w_ref, theta_v, pos_t, wall, guard.minv_pin, step, g_t)
         if parametric or gyro:
             axial_lateral_terms(x_a, x_l, ve_l, theta_v, pos_a, pos_l, elem, w_ref, g_l)
         # ---- torsion
         for i in range(n_t):
             fn_t[i] = inertia[i] * wdot_ref1
-        _step_rhs(rhs_t, A1_t, A0_t, x_t, xp_t, v_t, Rx_t, Rv_t, fn_t, fc_t, fp_t, g_t, restart)
-        _law_history(rhs_t, j_t, F_t, restart)
+        step_rhs(rhs_t, A1_t, A0_t, x_t, xp_t, v_t, Rx_t, Rv_t, fn_t, fc_t, fp_t, g_t, restart)
+        law_history(rhs_t, j_t, F_t, restart)
         band_solve(B_t, p_t, q_t, rhs_t, new_t)
         if j_t >= 0 and kind_t > 0:
             aux[0] = w_ref1
             aux[2] = dw[0]
             aux[3] = dw[1]
-            if not _solve_bit_law(
+            if not solve_bit_law(
                 kind_t, lp_t, st, sv, t1, step, new_t, x_t, v_t, z_t, j_t, F_t, aux
             ):
                 status[0], status[1], status[2] = NON_FINITE, n, -1
                 return
-        _advance(new_t, x_t, xp_t, v_t, step)
+        newmark_advance(new_t, x_t, xp_t, v_t, step)
         # torsional accelerations from the equilibrium at n+1 (they drive the unbalance)
         for i in range(n_t):
             tmp_t[i] = fn_t[i] + g_t[i]
@@ -225,15 +233,15 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
         for i in range(n_a):
             fn_a[i] = top_load[i] - hook_speed * (mass1[i] * wdot1 + damp1[i] * ramp1)
             fn_a[i] -= stiff1[i] * s_hook
-        _step_rhs(rhs_a, A1_a, A0_a, x_a, xp_a, v_a, Rx_a, Rv_a, fn_a, fc_a, fp_a, g_a, restart)
-        _law_history(rhs_a, j_a, F_a, restart)
+        step_rhs(rhs_a, A1_a, A0_a, x_a, xp_a, v_a, Rx_a, Rv_a, fn_a, fc_a, fp_a, g_a, restart)
+        law_history(rhs_a, j_a, F_a, restart)
         band_solve(B_a, p_a, q_a, rhs_a, new_a)
         bit = n_nodes - 1
         phi0 = 0.0
         phi1 = 0.0
         x_bit0 = 0.0
         if kind_a == RGD_AXIAL:
-            _, _, ang_ref0 = _reference(t, omega_f, spin_up)
+            _, _, ang_ref0 = set_speed(t, omega_f, spin_up)
             jb = pos_t[bit]
             phi0 = ang_ref0 + (xp_t[jb] if jb >= 0 else 0.0)
             phi1 = ang_ref1 + theta[bit]
@@ -242,12 +250,12 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
             aux[0] = s_hook
             aux[1] = hook_speed * ramp1
             aux[2] = surface
-            if not _solve_bit_law(
+            if not solve_bit_law(
                 kind_a, lp_a, st, sv, t1, step, new_a, x_a, v_a, z_a, j_a, F_a, aux
             ):
                 status[0], status[1], status[2] = NON_FINITE, n, -2
                 return
-        _advance(new_a, x_a, xp_a, v_a, step)
+        newmark_advance(new_a, x_a, xp_a, v_a, step)
         for i in range(n_a):
             fp_a[i] = fc_a[i]
             fc_a[i] = fn_a[i]
@@ -267,7 +275,7 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
             dw[3] = -F_t[1]
         # ---- lateral: unbalance at each node's new angle
         unbalance_load(fn_l, pos_l, unb, ang_ref1, w_ref1, wdot_ref1, theta, theta_v, theta_a)
-        _step_rhs(rhs_l, A1_l, A0_l, x_l, xp_l, v_l, Rx_l, Rv_l, fn_l, fc_l, fp_l, g_l, restart)
+        step_rhs(rhs_l, A1_l, A0_l, x_l, xp_l, v_l, Rx_l, Rv_l, fn_l, fc_l, fp_l, g_l, restart)
         band_solve(B_l, p_l, q_l, rhs_l, new_l)
         for i in range(n_l):
             if not math.isfinite(new_l[i]):
@@ -296,7 +304,7 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
                 hits += 1
         if record or hits > 0:
             k = n // every
-            w_n, wdot_n, ang_n = _reference(t, omega_f, spin_up)
+            w_n, wdot_n, ang_n = set_speed(t, omega_f, spin_up)
             for pi in range(n_probes):
                 node = probe_nodes[pi]
                 jy = pos_l[4 * node]
@@ -332,9 +340,9 @@ def run_steps(  # noqa: PLR0913, PLR0915 - one compiled loop over everything a s
             if record and k < out_t.shape[0]:
                 out_t[k] = t
                 if energy.shape[0] > 0:
-                    energy[k] = _lateral_energy(x_l, v_l, M_l, K_l, wall, pos_l, rhs_l)
+                    energy[k] = lateral_energy(x_l, v_l, M_l, K_l, wall, pos_l, rhs_l)
         # the lateral state moves on
-        _advance(new_l, x_l, xp_l, v_l, step)
+        newmark_advance(new_l, x_l, xp_l, v_l, step)
         for i in range(n_l):
             fp_l[i] = fc_l[i]
             fc_l[i] = fn_l[i]

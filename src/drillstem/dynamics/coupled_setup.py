@@ -25,9 +25,10 @@ from ..fem.constraints import Constraints, nodal_constraints, plane_constraints
 from ..fem.elements import series_stiffness
 from .band_kernels import band_factor, band_solve, csr
 from .bit_rock import initial_profile, rgd_parameters, steady_depth_of_cut
+from .coupled_inputs import StepSet
 from .coupled_wall import Wall
 from .scalar_laws import law_value
-from .stepping import _coefficients
+from .stepping import step_coefficients
 
 __all__ = [
     "Blocks",
@@ -107,7 +108,7 @@ def build_blocks(system, wall: Wall | None, rgd: bool) -> Blocks:
         fixed_t.append(bit)
     drive = sim.top_drive
     if drive is None:
-        if system._top()["torsion"] == "fixed":
+        if system.top_fixity()["torsion"] == "fixed":
             fixed_t.append(top)
     else:
         e = sp.csr_matrix(([1.0], ([top], [top])), shape=kt.shape)
@@ -141,7 +142,7 @@ def build_blocks(system, wall: Wall | None, rgd: bool) -> Blocks:
             kl, cons_l = kl + system.support.stiffness, system.support.constraints
     else:
         pins = [int(j) for j in wall.pin_nodes if int(j) not in wall.springs]
-        if system._top()["lateral"] == "fixed":
+        if system.top_fixity()["lateral"] == "fixed":
             pins.append(top)
         if case.boundary.bit.lateral == "fixed":
             pins.append(bit)
@@ -183,7 +184,7 @@ def build_blocks(system, wall: Wall | None, rgd: bool) -> Blocks:
 
 def newmark_step(K, M, D, dt: float, name: str):
     """(factor of A₂, CSR A₁, CSR A₀) of the Newmark two-step form."""
-    A2, A1, A0, _ = _coefficients(M, D, K, dt, "newmark")
+    A2, A1, A0, _ = step_coefficients(M, D, K, dt, "newmark")
     return band_factor(A2, name), csr(A1), csr(A0)
 
 
@@ -197,10 +198,10 @@ def unit_response(factor, size: int, j: int) -> np.ndarray:
     return z
 
 
-def step_set(blocks: Blocks, dt: float) -> tuple:
+def step_set(blocks: Blocks, dt: float) -> StepSet:
     """What the kernel needs of one step size dt (s): per block the factor of A₂ with A₁, A₀ of
     the two-step form, the bit's z = A₂⁻¹e of torsion and axial, and per block the one-step
-    form's (M/Δt² + D/(2Δt) − K/4, M/Δt) that restarts it (:func:`.coupled_parts._step_rhs`)."""
+    form's (M/Δt² + D/(2Δt) − K/4, M/Δt) that restarts it (:func:`.coupled_parts.step_rhs`)."""
     out, restart = [], []
     zs = []
     for (K, M, D), name, j in (
@@ -213,7 +214,7 @@ def step_set(blocks: Blocks, dt: float) -> tuple:
         if name != "lateral":
             zs.append(unit_response(factor, K.shape[0], j))
         restart += [csr(M / (dt * dt) + D * (0.5 / dt) - K * 0.25), csr(M / dt)]
-    return (*out, *zs, *restart)
+    return StepSet(*out, *zs, *restart)
 
 
 def free_step_ratio(limits: dict, dt: float, output_interval: float, every: int) -> int:

@@ -50,51 +50,35 @@ from typing import Any
 
 import numpy as np
 import scipy.sparse.linalg as spla
-from scipy.integrate import BDF, DOP853, LSODA, RK45, Radau
 
-from .scalar_newton import (  # re-exported: the scalar law's implicit solve
-    NEWTON_MAX_ITER as NEWTON_MAX_ITER,
+from .runge_kutta import RK_METHODS, runge_kutta
+from .scalar_newton import (
+    LawFn,
+    diverged_error,
+    newton_solve,
 )
-from .scalar_newton import NEWTON_RTOL as NEWTON_RTOL
-from .scalar_newton import NEWTON_STEP_RTOL as NEWTON_STEP_RTOL
-from .scalar_newton import LawFn as LawFn
-from .scalar_newton import _diverged as _diverged
-from .scalar_newton import _law as _law
-from .scalar_newton import _newton as _newton
-from .scalar_newton import _newton_safeguarded as _newton_safeguarded
-from .stability import DENSE_LIMIT as DENSE_LIMIT  # re-exported: the stability limit
-from .stability import StabilityLimitError as StabilityLimitError
-from .stability import _csc as _csc
-from .stability import _fmt_floor as _fmt_floor
-from .stability import _stability_message as _stability_message
-from .stability import central_difference_limit as central_difference_limit
-from .stability import max_frequency as max_frequency
-from .steppers import ForceFn as ForceFn  # re-exported: the one-step loops and their result
-from .steppers import Solution as Solution
-from .steppers import _central_difference, _force_fn, _initial_acceleration, _newmark
-from .steppers import _eval_force as _eval_force
-from .steppers import _is_diagonal as _is_diagonal
-from .steppers import _operator as _operator
+from .stability import (
+    StabilityLimitError,
+    as_csc,
+    central_difference_limit,
+    max_frequency,
+    stability_message,
+)
+from .steppers import (
+    ForceFn,
+    Solution,
+    central_difference_run,
+    force_function,
+    initial_acceleration,
+    newmark_run,
+)
 from .stepping import KnownLoads, two_step_run
 
-__all__ = [
-    "KnownLoads",
-    "METHODS",
-    "RK_METHODS",
-    "Solution",
-    "StabilityLimitError",
-    "central_difference_limit",
-    "integrate",
-    "max_frequency",
-]
+__all__ = ["METHODS", "integrate"]
 
 METHODS = ("central-difference", "newmark", "runge-kutta")
-RK_METHODS = ("RK45", "DOP853", "Radau", "BDF", "LSODA")
-_IMPLICIT_RK = ("Radau", "BDF", "LSODA")
-_SOLVERS = {"RK45": RK45, "DOP853": DOP853, "Radau": Radau, "BDF": BDF, "LSODA": LSODA}
 
 AUTO_FRACTION = 0.9  # dt="auto" is this fraction of the central-difference limit
-DENSE_JACOBIAN_LIMIT = 1500  # DOFs: a consistent (non-diagonal) M gives an exact dense Jacobian
 PROGRESS_CALLS = 100  # progress() is called about this many times
 
 # --------------------------------------------------------------------------------------------
@@ -199,10 +183,10 @@ def integrate(
     FloatingPointError
         NaN or inf in the state; the message gives the time at which the solution diverged.
     """
-    M = _csc(M)
+    M = as_csc(M)
     n = M.shape[0]
-    K = _csc(K)
-    D = _csc(D, n)
+    K = as_csc(K)
+    D = as_csc(D, n)
     if K.shape != (n, n) or D.shape != (n, n):
         raise ValueError(f"M {M.shape}, D {D.shape} and K {K.shape} must be the same size")
     x0 = np.array(x0, dtype=float).reshape(-1)
@@ -248,16 +232,16 @@ def integrate(
             w_max = max_frequency(K, M)
             limit = 2.0 / w_max if w_max > 0 else math.inf
             if dt > limit * (1 + 1e-12):
-                raise StabilityLimitError(_stability_message(dt, limit, w_max))
+                raise StabilityLimitError(stability_message(dt, limit, w_max))
     steps = max(1, math.ceil(duration / dt - 1e-9))
 
     known = force if isinstance(force, KnownLoads) else None
     if known is not None and method == "runge-kutta":
         force, known = known.as_function(dt), None
     if known is None and method != "runge-kutta" and not callable(force):
-        constant = _force_fn(force, n)[1]  # None or a constant vector: known in advance
+        constant = force_function(force, n)[1]  # None or a constant vector: known in advance
         known = KnownLoads(lambda i0, i1: np.broadcast_to(constant, (i1 - i0, n)))
-    fn, fconst = _force_fn(None if known is not None else force, n)
+    fn, fconst = force_function(None if known is not None else force, n)
     prog = _Progress(progress, steps)
     common = dict(
         M=M,
@@ -286,23 +270,21 @@ def integrate(
     # overflow on the way to inf/NaN is reported as FloatingPointError, not as numpy warnings
     with np.errstate(over="ignore", invalid="ignore"):
         if method == "runge-kutta":
-            from .runge_kutta import runge_kutta  # its helpers come from this module
-
             return runge_kutta(
                 **common, rk_method=rk_method, rtol=rtol, atol=atol, max_step=max_step
             )
         if known is not None:
             return _two_step(known, **common)
         if method == "newmark":
-            return _newmark(**common)
-        return _central_difference(**common)
+            return newmark_run(**common)
+        return central_difference_run(**common)
 
 
 def _two_step(known, M, D, K, x0, v0, dt, steps, every, out, j, law, prog, method, stop=None, **_):
     """Loads known in advance: the two-step form of :mod:`.stepping`."""
     f0 = known.at_start(v0)
     lu_M = spla.splu(M)  # for a0 here and the sampled accelerations of Newmark
-    a0, f_nl = _initial_acceleration(M, D, K, None, f0, x0, v0, j, law, lu_M)
+    a0, f_nl = initial_acceleration(M, D, K, None, f0, x0, v0, j, law, lu_M)
     t, x, v, a, final = two_step_run(
         M,
         D,
@@ -319,8 +301,8 @@ def _two_step(known, M, D, K, x0, v0, dt, steps, every, out, j, law, prog, metho
         method=method,
         j=j,
         law=law,
-        newton=_newton,
-        diverged=_diverged,
+        newton=newton_solve,
+        diverged=diverged_error,
         prog=prog,
         mass=lu_M,
         stop=stop,

@@ -25,20 +25,20 @@ from ..analysis.system import StringSystem, full_system
 from ..case.errors import CaseError
 from ..case.loader import load_case
 from ..case.model import Case
-from .block_runs import _lateral_run, _linear_run, _scaled
+from .block_runs import lateral_run, linear_run, scaled_progress
 from .clearance import FULL_CHECK_LIMIT, clearance_warning, first_exceedance, node_clearance
-from .integrators import AUTO_FRACTION, KnownLoads, central_difference_limit, integrate
+from .integrators import AUTO_FRACTION, integrate
 from .interrupts import ctrl_c
 from .run_budget import check_run_size, estimate
 from .run_budget import total_steps as steps_of_run
-from .run_results import G0 as G0  # re-exported: the time run's result and classes
-from .run_results import LATERAL_PEAK_CLASSES as LATERAL_PEAK_CLASSES
-from .run_results import LATERAL_RMS_CLASSES as LATERAL_RMS_CLASSES
-from .run_results import STICK_SLIP_CLASSES as STICK_SLIP_CLASSES
-from .run_results import ProbeSeries as ProbeSeries
-from .run_results import SimulationResult
-from .run_results import classify as classify
+from .run_results import (
+    G0,
+    ProbeSeries,
+    SimulationResult,
+)
 from .scalar_laws import NONE, law_value, torque_law
+from .stability import central_difference_limit
+from .stepping import KnownLoads
 
 
 def _speed_profile(rpm: float, spin_up: float):
@@ -195,7 +195,7 @@ def _linear_simulate(case: Case, progress, allow_long: bool, stop) -> Simulation
         output_every=1,
         nonlinear_dof=j_bit if law is not None else None,
         nonlinear_force=law,
-        progress=_scaled(progress, 0.0, 0.4),
+        progress=scaled_progress(progress, 0.0, 0.4),
         stop=stop,
     )
     run_steps = total_steps  # the steps the other blocks cover (fewer when stopped)
@@ -284,7 +284,7 @@ def _linear_simulate(case: Case, progress, allow_long: bool, stop) -> Simulation
         every_dof = position[[4 * node + plane for node in range(n_nodes) for plane in (0, 2)]]
         lateral_out = np.unique(np.concatenate([lateral_out, every_dof[every_dof >= 0]]))
     if has_lateral_load:
-        lat_x, lat_a = _lateral_run(
+        lat_x, lat_a = lateral_run(
             Ml,
             Cl,
             Kl,
@@ -342,7 +342,7 @@ def _linear_simulate(case: Case, progress, allow_long: bool, stop) -> Simulation
                 psi = angle(t_all[i0:i1]) + theta_bit[i0:i1]
                 return (case.operation.wob * exc.amplitude * np.sin(order * psi))[:, None]
 
-        (ax_x, _), _ = _linear_run(
+        (ax_x, _), _ = linear_run(
             Ma,
             Ca,
             Ka,
@@ -355,7 +355,7 @@ def _linear_simulate(case: Case, progress, allow_long: bool, stop) -> Simulation
             dt,
             solver,
             every,
-            _scaled(progress, 0.8, 1.0),
+            scaled_progress(progress, 0.8, 1.0),
             None,
             stop,
         )

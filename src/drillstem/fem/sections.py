@@ -6,8 +6,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..case.model import Case, Component, Material
-from ..case.units import GRAVITY  # noqa: F401  (re-exported)
+from ..case.model import Case, Material
+from ..case.string import Component
 
 
 def cowper_shear_coefficient(poisson_ratio: float, inner_outer_ratio: float) -> float:
