@@ -9,6 +9,7 @@ import scipy.sparse as sp
 
 from ..case.loader import load_case
 from ..case.model import Case
+from ..case.operating_point import OperatingPoint
 from .modal import RPM_TO_RAD_S
 from .system import full_system
 
@@ -60,11 +61,15 @@ def _place(block: sp.spmatrix, index: np.ndarray, size: int) -> sp.csr_matrix:
     return sp.coo_matrix((coo.data, (index[coo.row], index[coo.col])), shape=(size, size)).tocsr()
 
 
-def assemble(case: Case | dict | str, rpm: float | None = None) -> AssembledSystem:
-    """Assemble the full string (all DOFs) with its boundary conditions removed."""
+def assemble(
+    case: Case | dict | str, rpm: float | None = None, wob: float | None = None
+) -> AssembledSystem:
+    """Assemble the full string (all DOFs) with its boundary conditions removed, at ``rpm``
+    (rev/min) and ``wob`` (N); None: the case's own operating point."""
     case = load_case(case)
-    rpm = case.operation.rpm if rpm is None else rpm
-    system = full_system(case)
+    point = OperatingPoint.of(case, wob=wob, rpm=rpm)
+    rpm = point.rpm
+    system = full_system(case, point=point)
     force = system.axial_force()
     n = system.mesh.n_nodes
     size = 6 * n

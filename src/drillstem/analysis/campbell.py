@@ -9,6 +9,7 @@ from scipy.optimize import brentq, linear_sum_assignment
 
 from ..case.loader import load_case
 from ..case.model import MAX_RPM, Case
+from ..case.operating_point import OperatingPoint
 from .modal import RPM_TO_RAD_S, Mode, bar_modes, lateral_modes
 from .statics import static_state
 from .system import bha_system, full_system
@@ -35,6 +36,7 @@ class CampbellDiagram:
     crossings: list[dict]
     warnings: list[str] = field(default_factory=list)
     support: str = "pinned"  # contact: lateral branches about the wall-contact state
+    point: OperatingPoint | None = None  # the static state's point (its rpm: the operating one)
 
     def to_dict(self) -> dict:
         return {
@@ -105,10 +107,12 @@ def campbell(
     rpm: np.ndarray | list[float],
     modes_per_type: int | None = None,
     *,
+    wob: float | None = None,
     full_solve: bool = False,
     progress=None,
 ) -> CampbellDiagram:
-    """Campbell diagram of a case over the rotary speeds ``rpm`` (rev/min, ascending).
+    """Campbell diagram of a case over the rotary speeds ``rpm`` (rev/min, ascending), about the
+    static state at ``wob`` (N; None: the case's ``operation.wob``).
 
     The rotating BHA problem is solved in a basis of its non-rotating modes, checked against the
     full solve at the top speed (:mod:`.reduced`); ``full_solve=True`` solves the full sparse
@@ -128,7 +132,8 @@ def campbell(
         )
     count = modes_per_type or min(case.analysis.modes_per_type, 6)
     orders = case.excitation_orders()
-    full = full_system(case)
+    point = OperatingPoint.of(case, wob=wob)
+    full = full_system(case, point=point)
     state = static_state(full)
     warnings = list(state.warnings)
     branches: list[Branch] = []
@@ -150,11 +155,15 @@ def campbell(
                     )
     if state.buckled:
         warnings.append("the string is buckled: no lateral branches")
-        return CampbellDiagram(case.name, rpm, branches, _all_orders(orders), crossings, warnings)
+        return CampbellDiagram(
+            case.name, rpm, branches, _all_orders(orders), crossings, warnings, point=point
+        )
     if case.bha_top_depth >= case.total_length - 1e-9:
         warnings.append("the string has no BHA: no lateral branches")
-        return CampbellDiagram(case.name, rpm, branches, _all_orders(orders), crossings, warnings)
-    system = bha_system(case)
+        return CampbellDiagram(
+            case.name, rpm, branches, _all_orders(orders), crossings, warnings, point=point
+        )
+    system = bha_system(case, point=point)
     support = state.support
     solver = None
     if not full_solve:
@@ -186,7 +195,7 @@ def campbell(
                 crossings += _crossings(system, count, rpm, branch, n, solver)
     crossings.sort(key=lambda c: c["rpm"])
     return CampbellDiagram(
-        case.name, rpm, branches, _all_orders(orders), crossings, warnings, support
+        case.name, rpm, branches, _all_orders(orders), crossings, warnings, support, point
     )
 
 

@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._plotting import new_figure, save_figure
+from ..case.operating_point import OperatingPoint
 
 TYPE_STYLE = {  # colour and line width per mode type; line style per whirl
     "lateral": ("C0", 1.4),
@@ -92,8 +93,9 @@ def plot_campbell(diagram, path=None, case=None, operating_rpm=None):
                         fontsize=7,
                         color="C1",
                     )
-    if operating_rpm is None and case is not None:
-        operating_rpm = case.operation.rpm
+    if operating_rpm is None and case is not None:  # the case's figure: its operating speed
+        point = getattr(diagram, "point", None) or OperatingPoint.from_case(case)
+        operating_rpm = point.rpm
     if operating_rpm:
         ax.axvline(operating_rpm, color="k", lw=1.6, label=f"operating {operating_rpm:.0f} rpm")
     handles, labels = ax.get_legend_handles_labels()

@@ -88,7 +88,7 @@ def missing_hole(case: Case) -> bool:
 def span_refinement(system: StringSystem, wob: float | None = None) -> int:
     """How many times finer the mesh must be so that no span between two nodal contacts buckles
     on its own: elements no longer than ½ π √(E I / C) under a compression C (N)."""
-    force = system.axial_force(system.case.operation.wob if wob is None else wob)
+    force = system.axial_force(system.point.wob_n if wob is None else wob)
     compression = np.maximum(-np.minimum(force.top, force.bottom) + system.fluid.softening, 0.0)
     mesh = system.mesh
     limit = 0.5 * np.pi * np.sqrt(mesh.bending_rigidity / np.maximum(compression, 1e-300))
@@ -190,7 +190,7 @@ def contact_problem(
     of Lubinski and Woods); the load steps then keep it fixed.
     """
     case, mesh, fe = system.case, system.mesh, system.fe
-    wob = case.operation.wob if wob is None else wob
+    wob = system.point.wob_n if wob is None else wob
     n = mesh.n_nodes
     if force is None:
         force = system.axial_force(wob)

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..case.model import Case
+from ..case.operating_point import OperatingPoint
 from .contact_model import (
     ContactProblem,
     contact_problem,
@@ -183,7 +184,7 @@ def _state(problem: ContactProblem, solution: ContactSolution) -> ContactState:
         pinned_nodes=problem.pinned_nodes,
         springs=problem.springs,
         inclination_rad=problem.inclination,
-        wob_n=float(problem.system.case.operation.wob),
+        wob_n=float(problem.system.point.wob_n),
         spans=stabilizer_spans(found, float(mesh.x[bit]), stabilizers, tangent),
         _problem=problem,
         _displacement=u,
@@ -253,40 +254,44 @@ def _wall_buckling_wob(state: ContactState) -> float | None:
     return float(state.wob_n + 1.0 / nu)
 
 
-def solve_contact_state(system: StringSystem, wob: float | None = None) -> ContactState:
-    """Contact statics of ``system`` (a full string) at ``wob`` (N; None: the case's)."""
-    problem = contact_problem(system, wob)
+def solve_contact_state(system: StringSystem) -> ContactState:
+    """Contact statics of ``system`` (a full string) at its operating point's WOB."""
+    problem = contact_problem(system)
     return _state(problem, solve_contact(problem))
 
 
-def contact_state(case: Case, refine: float = 1.0) -> ContactState | None:
-    """The case's contact state at its WOB (cached on the case); None where the pins of
-    today hold (a vertical hole with full-gauge rigid stabilizers) or no hole size is known."""
+def contact_state(
+    case: Case, refine: float = 1.0, point: OperatingPoint | None = None
+) -> ContactState | None:
+    """The case's contact state at ``point``'s WOB (None: the case's own point; cached on the
+    case); None where the pins of today hold (a vertical hole with full-gauge rigid
+    stabilizers) or no hole size is known."""
     if not uses_contact(case) or missing_hole(case):
         return None
-    key = ("contact_state", case.operation.wob, refine)
+    point = OperatingPoint.from_case(case) if point is None else point
+    key = ("contact_state", point.wob_n, refine)
     failed = case._derived.get(("contact_failed",) + key[1:])
     if failed is not None:
         raise ContactConvergenceError(failed)
     if key not in case._derived:
         try:
-            case._derived[key] = _solve_cached(case, refine)
+            case._derived[key] = _solve_cached(case, refine, point)
         except ContactConvergenceError as exc:
             case._derived[("contact_failed",) + key[1:]] = str(exc)
             raise
     return case._derived[key]
 
 
-def _solve_cached(case: Case, refine: float) -> ContactState:
+def _solve_cached(case: Case, refine: float, point: OperatingPoint) -> ContactState:
     """The full string's contact state, on a mesh fine enough that no span buckles alone."""
-    system = full_system(case, refine=refine)
+    system = full_system(case, refine=refine, point=point)
     finer = span_refinement(system)
     if finer > MAX_REFINEMENT:
         raise ContactConvergenceError(
-            f"operation.wob: {case.operation.wob:.0f} N compresses spans of the mesh beyond "
+            f"operation.wob: {point.wob_n:.0f} N compresses spans of the mesh beyond "
             f"their own buckling load; the contact statics needs elements {finer}× shorter "
             f"(string[i].element_length), more than the {MAX_REFINEMENT}× it refines itself"
         )
     if finer > 1:
-        system = full_system(case, refine=refine * finer)
+        system = full_system(case, refine=refine * finer, point=point)
     return solve_contact_state(system)

@@ -63,7 +63,7 @@ def held_stiffness(force: float, stiffness: float, amplitude: float) -> float:
 def lateral_support(system) -> LateralSupport | None:
     """The contact support of ``system`` (full string or BHA sub-model); None: today's pins."""
     try:
-        state = contact_state(system.case, system.refine)
+        state = contact_state(system.case, system.refine, system.point)
     except ContactConvergenceError:
         return None  # statics has said so, and falls back to the free string's check
     if state is None:

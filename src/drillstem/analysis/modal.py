@@ -6,7 +6,8 @@ import numpy as np
 import scipy.sparse as sp
 
 from ..case.loader import load_case
-from ..case.model import MAX_RPM, Case
+from ..case.model import Case
+from ..case.operating_point import OperatingPoint
 from .eigen import first_order_modes, undamped_modes
 from .mode_families import STRING_FAMILIES, lateral_location
 from .modes import ModalResult, Mode
@@ -246,17 +247,26 @@ def _translations(mode: Mode, nodes: np.ndarray) -> np.ndarray:
     return mode.shape[nodes][:, [1, 3]].ravel()
 
 
-def bha_lateral_modes(case: Case, count: int, spin: float, refine: float = 1.0) -> list[Mode]:
-    """Lateral critical-speed modes of the BHA sub-model, with ``boundary_sensitive`` marked."""
+def bha_lateral_modes(
+    case: Case,
+    count: int,
+    spin: float,
+    refine: float = 1.0,
+    point: OperatingPoint | None = None,
+) -> list[Mode]:
+    """Lateral critical-speed modes of the BHA sub-model at ``point`` (None: the case's own),
+    with ``boundary_sensitive`` marked."""
     orders = case.excitation_orders()["lateral"]
     stub = case.analysis.bha_model.pipe_length
-    base = bha_system(case, refine=refine)
+    base = bha_system(case, refine=refine, point=point)
     modes = lateral_modes(base, count, spin, "bha", orders)
     if base.top == 0.0:
         return modes  # the sub-model is the whole string: no pin to be sensitive to
     if not modes:
         return modes
-    alternative = bha_system(case, pipe_length=2 * stub if stub > 0 else 28.0, refine=refine)
+    alternative = bha_system(
+        case, pipe_length=2 * stub if stub > 0 else 28.0, refine=refine, point=point
+    )
     # the candidates: the alternative's modes up to PARTNER_COVER above the highest base mode
     top = max(m.frequency_hz for m in modes)
     asked = count + 4
@@ -301,11 +311,13 @@ def modal(
     case: Case | dict | str,
     *,
     rpm: float | None = None,
+    wob: float | None = None,
     modes_per_type: int | None = None,
     all_lateral: bool = False,
     theory: str | None = None,
 ) -> ModalResult:
-    """Modes of a case at ``rpm`` (None: the case's ``operation.rpm``; 0: not rotating).
+    """Modes of a case at ``rpm`` (None: the case's ``operation.rpm``; 0: not rotating) and
+    ``wob`` (N; None: the case's ``operation.wob``).
 
     Axial and torsional modes come from the full string; lateral critical speeds from the BHA
     sub-model (``scope: bha``); ``all_lateral`` adds the full string's lateral modes
@@ -313,12 +325,11 @@ def modal(
     """
     case = _with_theory(load_case(case), theory)
     count = modes_per_type or case.analysis.modes_per_type
-    rpm = case.operation.rpm if rpm is None else float(rpm)
-    if not 0 <= rpm <= MAX_RPM:  # NaN and inf fail too
-        raise ValueError(f"rpm: {rpm:g} — expected a rotary speed from 0 to {MAX_RPM:g}")
+    point = OperatingPoint.of(case, wob=wob, rpm=rpm)  # a speed out of range is refused here
+    rpm = point.rpm
     spin = rpm * RPM_TO_RAD_S
     orders = case.excitation_orders()
-    system = full_system(case)
+    system = full_system(case, point=point)
     state = static_state(system)
     warnings = list(state.warnings)
     modes = bar_modes(system, "axial", count, orders["axial"])
@@ -331,7 +342,7 @@ def modal(
                 "the string has no BHA below its drill pipe: no lateral critical speeds"
             )
         else:
-            modes += bha_lateral_modes(case, count, spin)
+            modes += bha_lateral_modes(case, count, spin, point=point)
         if all_lateral and case.has_drill_pipe:
             modes += lateral_modes(system, count, spin, "string", orders["lateral"])
     modes.sort(key=lambda m: (m.frequency_hz, m.type))
@@ -351,4 +362,5 @@ def modal(
         modes,
         warnings,
         reference_amplitude_m=float(case.wellbore.contact.reference_amplitude),
+        point=point,
     )

@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..case.operating_point import OperatingPoint
 from .statics import StaticsResult
 
 
@@ -82,6 +83,7 @@ class ModalResult:
     warnings: list[str] = field(default_factory=list)
     # about the contact state: the amplitude (m) at which a node's preload must hold the wall
     reference_amplitude_m: float | None = None
+    point: OperatingPoint | None = None  # the operating point it was solved at
 
     def of_type(self, kind: str, scope: str | None = None) -> list[Mode]:
         return [m for m in self.modes if m.type == kind and (scope is None or m.scope == scope)]

@@ -10,6 +10,7 @@ import scipy.sparse.linalg as spla
 
 from ..case.loader import load_case
 from ..case.model import MAX_RPM, Case
+from ..case.operating_point import OperatingPoint
 from .excitation import bit_excitation_kind, has_unbalance, unbalance_amplitude
 from .modal import RPM_TO_RAD_S
 from .statics import require_stable, static_state
@@ -34,6 +35,7 @@ class ResponseResult:
     probes: list[ProbeResponse]
     sources: list[str]
     warnings: list[str] = field(default_factory=list)
+    point: OperatingPoint | None = None  # the static state's point (WOB; rpm is the sweep's)
 
     def peaks(self) -> list[dict]:
         """Local maxima of each response curve: depth, rpm and response type."""
@@ -107,8 +109,11 @@ def _orbit(v: complex, w: complex) -> float:
     return float(np.sqrt(a))
 
 
-def harmonic_response(case: Case | dict | str, rpm, probes=None) -> ResponseResult:
-    """Steady-state amplitudes at the probe depths over the rotary speeds ``rpm`` (rev/min).
+def harmonic_response(
+    case: Case | dict | str, rpm, probes=None, *, wob: float | None = None
+) -> ResponseResult:
+    """Steady-state amplitudes at the probe depths over the rotary speeds ``rpm`` (rev/min),
+    about the static state at ``wob`` (N; None: the case's ``operation.wob``).
 
     Lateral: synchronous unbalance (IVS, component eccentricity) on the BHA sub-model for probes
     inside it, on the full string above it. Axial: the bit excitation of ``simulation``; torsional:
@@ -118,7 +123,8 @@ def harmonic_response(case: Case | dict | str, rpm, probes=None) -> ResponseResu
     rpm = np.asarray(rpm, dtype=float)
     if not np.all((rpm >= 0) & (rpm <= MAX_RPM)):  # NaN and inf fail too
         raise ValueError(f"rpm: expected rotary speeds from 0 to {MAX_RPM:g}")
-    full = full_system(case)
+    point = OperatingPoint.of(case, wob=wob)
+    full = full_system(case, point=point)
     state = static_state(full)
     require_stable(state, "a forced response")
     sim = case.simulation
@@ -137,7 +143,7 @@ def harmonic_response(case: Case | dict | str, rpm, probes=None) -> ResponseResu
     torsion = {d: np.zeros(n) for d in depths}
     force = full.axial_force()
     # lateral: BHA sub-model inside it, the full string above it
-    sub = bha_system(case)
+    sub = bha_system(case, point=point)
     if has_unbalance(full):
         sources.append("unbalance")
         for system, chosen in (
@@ -181,7 +187,7 @@ def harmonic_response(case: Case | dict | str, rpm, probes=None) -> ResponseResu
                 f = -(col(K) - nu**2 * col(M) + 1j * nu * col(C)) * u_b
             else:
                 f = np.zeros(full.mesh.n_nodes, complex)
-                f[bit] = -1j * case.operation.wob * exc.amplitude
+                f[bit] = -1j * point.wob_n * exc.amplitude
                 f = f[cons.free]
             x = cons.expand(_solve(Kr, Mr, Cr, f, nu)[:, None])[:, 0]
             if kind == "displacement":
@@ -214,4 +220,6 @@ def harmonic_response(case: Case | dict | str, rpm, probes=None) -> ResponseResu
         ProbeResponse(float(d), lateral[d], axial[d], torsion[d], float(t))
         for d, t in zip(depths, tvd, strict=True)
     ]
-    return ResponseResult(case.name, rpm, probes_out, sources, warnings + state.warnings)
+    return ResponseResult(
+        case.name, rpm, probes_out, sources, warnings + state.warnings, point=point
+    )

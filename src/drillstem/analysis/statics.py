@@ -9,6 +9,7 @@ import numpy as np
 from ..case.errors import CaseError
 from ..case.loader import load_case
 from ..case.model import Case
+from ..case.operating_point import OperatingPoint
 from .linear_buckling import (  # noqa: F401  (re-exported: the statics' buckling check)
     WOB_RELATIVE_TOLERANCE,
     BucklingCheck,
@@ -47,6 +48,7 @@ class StaticsResult:
     buckling_sections: list = field(default_factory=list)  # well.buckling.BucklingSection
     contact: object | None = None  # contact_statics.ContactState: the string on the wall
     buckling_wob_searched_up_to_n: float | None = None  # the WOB search's top (None: none)
+    point: OperatingPoint | None = None  # the operating point it was solved at
 
     def buckling_wob_text(self, show=None) -> str:
         """The buckling WOB for a message, or why there is none (``buckling_wob_text``)."""
@@ -157,13 +159,13 @@ def neutral_point(depths: np.ndarray, force: np.ndarray) -> float | None:
 def static_state(
     system: StringSystem, force: AxialForce | None = None, find_buckling_wob: bool = True
 ) -> StaticsResult:
-    """The static state of ``system`` (a full string) at the case's WOB.
+    """The static state of ``system`` (a full string) at its point's WOB.
 
     ``find_buckling_wob=False`` leaves ``buckling_wob_n`` None (not computed) for a string that is
     stable at its WOB, for callers that only need to refuse a buckled one.
     """
     case = system.case
-    wob = case.operation.wob
+    wob = system.point.wob_n
     force = system.axial_force(wob) if force is None else force
     depth = system.mesh.x
     values = force.at_nodes()
@@ -233,6 +235,7 @@ def static_state(
         contact=contact,
         free_string_buckled=None if contact is None else check.buckled,
         buckling_wob_searched_up_to_n=check.searched_up_to,
+        point=system.point,
     )
 
 
@@ -252,7 +255,7 @@ def _contact(system: StringSystem, warnings: list[str]):
     from .contact_solver import ContactConvergenceError
 
     try:
-        return contact_state(system.case, system.refine)
+        return contact_state(system.case, system.refine, system.point)
     except ContactConvergenceError as exc:
         warnings.append(f"{exc} — the free-string check stands in for the wall")
         return None
@@ -293,10 +296,11 @@ def _bore_pressure_at_top(system: StringSystem, warnings: list[str]) -> float:
     return float(result.inside_pressure(0.0))
 
 
-def statics(case: Case | dict | str) -> StaticsResult:
-    """Static state of a case (path, mapping or ``Case``) at its operating WOB."""
+def statics(case: Case | dict | str, wob: float | None = None) -> StaticsResult:
+    """Static state of a case (path, mapping or ``Case``) at ``wob`` (N; None: the case's
+    operating WOB)."""
     case = load_case(case)
-    return static_state(full_system(case))
+    return static_state(full_system(case, point=OperatingPoint.of(case, wob=wob)))
 
 
 def buckling_wob_text(value: float | None, searched_up_to: float | None, show=None) -> str:

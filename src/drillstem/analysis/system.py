@@ -9,6 +9,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from ..case.model import AxialSpring, Case
+from ..case.operating_point import OperatingPoint
 from ..case.units import GRAVITY
 from ..fem.assembly import FEModel
 from ..fem.constraints import Constraints, nodal_constraints, plane_constraints
@@ -39,15 +40,21 @@ class StringSystem:
     """The string (or its BHA sub-model, ``top > 0``) ready to assemble.
 
     ``top_pinned`` gives the sub-model's top end: lateral fixed, slope free, axial and torsion
-    free. Depths are from the top of the full string, m.
+    free. Depths are from the top of the full string, m. ``point`` is the operating point the
+    system is solved at (None: the case's own ``operation``).
     """
 
     case: Case
+    point: OperatingPoint | None = None
     top: float = 0.0
     top_pinned: bool = False
     refine: float = 1.0
     min_elements_top: int = 1
     _cache: dict = field(default_factory=dict, repr=False)
+
+    def __post_init__(self) -> None:
+        if self.point is None:
+            self.point = OperatingPoint.from_case(self.case)
 
     @cached_property
     def mesh(self) -> Mesh:
@@ -67,15 +74,15 @@ class StringSystem:
     @cached_property
     def torque(self) -> np.ndarray | None:
         """Drilling torque per element (N·m) for Greenhill's lateral stiffness: the torque-and-
-        drag profile on bottom from ``operation.bit_torque``; None where no bit torque is given
-        (a time run's bit law does not count: its torque is not a static state) or
+        drag profile on bottom from the point's ``bit_torque_nm``; None where no bit torque is
+        given (a time run's bit law does not count: its torque is not a static state) or
         ``analysis.greenhill`` is off."""
         case = self.case
-        if not case.analysis.greenhill or not case.operation.bit_torque:
+        if not case.analysis.greenhill or not self.point.bit_torque_nm:
             return None
         from ..well.torque_drag import torque_drag
 
-        drilling = torque_drag(case, ("drilling",)).operations["drilling"]
+        drilling = torque_drag(case, ("drilling",), point=self.point).operations["drilling"]
         return np.interp(self.mesh.element_midpoints, drilling.md_m, drilling.torque_nm)
 
     @cached_property
@@ -100,9 +107,10 @@ class StringSystem:
         return AxialForce(force.top - load_top, force.bottom - load_bottom)
 
     def effective_tension(self, wob: float | None = None) -> AxialForce:
-        """Effective axial force N(x) = −WOB + ∫ₓᴸ q ds (MODEL.md §4), per element."""
+        """Effective axial force N(x) = −WOB + ∫ₓᴸ q ds (MODEL.md §4), per element; ``wob``
+        (N) defaults to the system's point."""
         case, mesh, fluid = self.case, self.mesh, self.fluid
-        wob = case.operation.wob if wob is None else wob
+        wob = self.point.wob_n if wob is None else wob
         rho_f = fluid.density
         a_o = np.pi / 4 * mesh.od**2
         a_i = np.pi / 4 * mesh.id**2
@@ -254,16 +262,24 @@ class StringSystem:
         return np.asarray(M.sum(axis=1)).ravel()[0::2]
 
 
-def full_system(case: Case, refine: float = 1.0) -> StringSystem:
-    return StringSystem(case, refine=refine)
+def full_system(
+    case: Case, refine: float = 1.0, point: OperatingPoint | None = None
+) -> StringSystem:
+    """The whole string at ``point`` (None: the case's own)."""
+    return StringSystem(case, point, refine=refine)
 
 
-def bha_system(case: Case, pipe_length: float | None = None, refine: float = 1.0) -> StringSystem:
+def bha_system(
+    case: Case,
+    pipe_length: float | None = None,
+    refine: float = 1.0,
+    point: OperatingPoint | None = None,
+) -> StringSystem:
     """The lateral BHA sub-model of MODEL.md §6: BHA plus a drill-pipe stub, top pinned."""
     stub = case.analysis.bha_model.pipe_length if pipe_length is None else pipe_length
     if not case.has_drill_pipe:
-        return StringSystem(case, refine=refine)
+        return StringSystem(case, point, refine=refine)
     top = case.bha_top_depth - stub
     if top <= 1e-6:
-        return StringSystem(case, refine=refine)
-    return StringSystem(case, top=top, top_pinned=True, refine=refine, min_elements_top=2)
+        return StringSystem(case, point, refine=refine)
+    return StringSystem(case, point, top=top, top_pinned=True, refine=refine, min_elements_top=2)

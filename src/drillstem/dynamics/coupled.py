@@ -21,6 +21,7 @@ from ..analysis.statics import require_stable, static_state
 from ..case.errors import CaseError
 from ..case.loader import load_case
 from ..case.model import Case
+from ..case.operating_point import OperatingPoint
 from ..fem.elements import series_stiffness
 from .band_kernels import band_factor, band_solve, csr
 from .bit_rock import depth_of_cut, rgd_parameters
@@ -72,8 +73,12 @@ def _check(case: Case) -> None:
 def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool = True,
                 lateral_velocity: np.ndarray | None = None, record_energy: bool = False,
                 progress=None, interruptible: bool = False,
-                allow_long: bool = False):  # fmt: skip
+                allow_long: bool = False, wob: float | None = None, rpm: float | None = None,
+                point: OperatingPoint | None = None):  # fmt: skip
     """Run the case's simulation section as a coupled run; see the module docstring.
+
+    The run is made at ``point``, or the case's own operating point with ``wob`` (N) and ``rpm``
+    (rev/min) replaced where given.
 
     ``interruptible``: Ctrl-C stops the run between two chunks of steps and the result keeps
     the steps done (``interrupted`` set, ``stopped`` says where); otherwise Ctrl-C raises
@@ -93,7 +98,8 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     if sim is None:
         raise CaseError("simulation: the case has no simulation section (see docs/casefile.md)")
     _check(case)
-    system, wall = wall_and_system(case, contact)
+    point = OperatingPoint.of(case, wob=wob, rpm=rpm) if point is None else point
+    system, wall = wall_and_system(case, contact, point)
     state = static_state(system, find_buckling_wob=False)
     require_stable(state, "a time run")
     warnings = list(state.warnings)
@@ -140,16 +146,18 @@ def coupled_run(case: Case | dict | str, *, contact: bool = True, coupling: bool
     mass_t = band_factor(Mt, "torsional inertia")
 
     n_t, n_a, n_l = Kt.shape[0], Ka.shape[0], Kl.shape[0]
-    kind_t, lp_t, st, sv = torque_law(case, blocks.bit_t, rgd_params)
+    kind_t, lp_t, st, sv = torque_law(case, blocks.bit_t, rgd_params, system.point)
     z_t = unit_response(tors_f, n_t, blocks.bit_t)
     kind_a, lp_a = NONE, np.zeros(11)
     profile, profile_state = np.zeros(8), np.array([-1.0, 0.0])
     dw = np.zeros(5)
     hook_speed = 0.0
     if rgd:
-        lp_a, (profile, profile_state), d0, w_f0, hook_speed = rock_start(case, blocks)
+        lp_a, (profile, profile_state), d0, w_f0, hook_speed = rock_start(
+            case, blocks, system.point.wob_n
+        )
         kind_a = RGD_AXIAL
-        dw[:] = [d0, w_f0, case.operation.wob, 0.0, 0.0]
+        dw[:] = [d0, w_f0, system.point.wob_n, 0.0, 0.0]
     z_a = unit_response(axial_f, n_a, blocks.bit_a)
     omega_f = blocks.omega_f
     w0 = omega_f if sim.spin_up <= 0 else 0.0

@@ -258,7 +258,7 @@ def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_
             "wob_mean_n": float(np.mean(bit[mask, 0])) if mask.any() else 0.0,
             "static_hook_load_n": blocks.static_hook_load,
         }
-        wob = case.operation.wob
+        wob = system.point.wob_n
         outside = bool(bs[1] > 2.0 * wob)
         if outside:
             held = "held at a speed" if hook_speed else "held at a load"
@@ -274,7 +274,7 @@ def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_
         "min": float(np.min(surface_torque[mask])) if mask.any() else 0.0,
         "max": float(np.max(surface_torque[mask])) if mask.any() else 0.0,
     }
-    bit_probe = probes[-1].summary(mask, case.operation.rpm) if mask.any() else {}
+    bit_probe = probes[-1].summary(mask, system.point.rpm) if mask.any() else {}
     moving = [
         p for p in probes if "whirl" in p.details and p.details["whirl"]["direction"] != "none"
     ]
@@ -319,9 +319,9 @@ def assemble_result(case, system, wall, blocks, dt, total, every, done, summary_
         warnings.append(stopped)
     start = sim.summary_start if sim.summary_start is not None else sim.spin_up
     result = CoupledResult(
-        case.name, "newmark", float(dt), int(done), t, probes, start, case.operation.rpm,
+        case.name, "newmark", float(dt), int(done), t, probes, start, system.point.rpm,
         warnings, run=run, bit_series=bit_series, stopped=stopped,
-        stall_threshold=sim.stall_threshold,
+        stall_threshold=sim.stall_threshold, point=system.point,
     )  # fmt: skip
     return result
 

@@ -152,7 +152,7 @@ def build_blocks(system, wall: Wall | None, rgd: bool) -> Blocks:
             for node, k in wall.springs.items():
                 diag[4 * node] = diag[4 * node + 2] = k
             kl = kl + sp.diags(diag)
-    omega_f = case.operation.rpm * RPM_TO_RAD_S
+    omega_f = system.point.rpm * RPM_TO_RAD_S
     g1 = system.fe.lateral_gyroscopic()
     lateral = tuple(cons_l.reduce(a) for a in (kl, ml, dl + omega_f * g1))
     ones = np.ones(n)
@@ -234,11 +234,10 @@ def free_step_ratio(limits: dict, dt: float, output_interval: float, every: int)
     return m
 
 
-def rock_start(case: Case, blocks: Blocks):
+def rock_start(case: Case, blocks: Blocks, wob: float):
     """(axial law parameters, (profile, its state), d₀, W_f0, hook speed) of a free bit under
-    the RGD law."""
+    the RGD law at the weight on bit ``wob`` (N)."""
     params = rgd_parameters(case)
-    wob = case.operation.wob
     d0 = steady_depth_of_cut(params, wob)
     hook = case.simulation.hook
     speed = d0 * blocks.omega_f / (2 * math.pi)

@@ -23,6 +23,7 @@ from ..analysis.contact_statics import contact_state
 from ..analysis.system import StringSystem, full_system
 from ..case.errors import CaseError
 from ..case.model import Case
+from ..case.operating_point import OperatingPoint
 from ..well.hole import wall_friction
 from .contact_law import HERTZ, LINEAR, wall_force
 
@@ -77,14 +78,17 @@ def lumped_mass(system: StringSystem) -> np.ndarray:
     return out + mesh.point_mass
 
 
-def wall_and_system(case: Case, contact: bool = True) -> tuple[StringSystem, Wall | None]:
-    """The full-string system of the run (the contact statics' mesh when there is one) and its
-    wall; None where the run has no wall (``contact=False``, no hole size, support: pinned)."""
+def wall_and_system(
+    case: Case, contact: bool = True, point: OperatingPoint | None = None
+) -> tuple[StringSystem, Wall | None]:
+    """The full-string system of the run at ``point`` (None: the case's own; the contact
+    statics' mesh when there is one) and its wall; None where the run has no wall
+    (``contact=False``, no hole size, support: pinned)."""
     if not contact or case.wellbore is None or missing_hole(case):
-        return full_system(case), None
+        return full_system(case, point=point), None
     settings = case.wellbore.contact
     if settings.support == "pinned":
-        return full_system(case), None
+        return full_system(case, point=point), None
     if settings.stiffness == "rigid":
         raise CaseError(
             "wellbore.contact.stiffness: 'rigid' cannot be integrated in time; give the wall's "
@@ -93,13 +97,13 @@ def wall_and_system(case: Case, contact: bool = True) -> tuple[StringSystem, Wal
     state = None
     if uses_contact(case):
         try:
-            state = contact_state(case)
+            state = contact_state(case, 1.0, point)
         except ContactConvergenceError as exc:
             raise CaseError(
                 f"simulation.model: coupled needs the contact statics to start from, which did "
                 f"not converge ({exc})"
             ) from None
-    system = state._problem.system if state is not None else full_system(case)
+    system = state._problem.system if state is not None else full_system(case, point=point)
     problem = state._problem if state is not None else contact_problem(system)
     n = system.mesh.n_nodes
     u_static = np.zeros(4 * n) if state is None else np.asarray(state._displacement, float)

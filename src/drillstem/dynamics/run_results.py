@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from ..case.errors import CaseError
+from ..case.operating_point import OperatingPoint
 from ..case.units import GRAVITY
 
 G0 = GRAVITY  # m/s² per g (standard gravity)
@@ -85,6 +86,7 @@ class SimulationResult:
     #: s: the stepping of the run and its outputs (set-up, statics and the summaries excluded;
     #: a coupled run also excludes the kernel's compilation), None where not measured
     wall_time_s: float | None = None
+    point: OperatingPoint | None = None  # the operating point the run was made at
 
     @property
     def summary_mask(self) -> np.ndarray:

@@ -24,6 +24,7 @@ from ..case.errors import CaseError
 from ..case.file_limits import MAX_WHOLE_LOG_BYTES, check_file_size, check_lines
 from ..case.file_reference import case_file
 from ..case.model import Case
+from ..case.operating_point import OperatingPoint
 from .bit_rock import rgd_axial, rgd_torque
 
 NONE, CONSTANT, VELOCITY_WEAKENING, SERIES, RGD_TORQUE, RGD_AXIAL = range(6)
@@ -102,7 +103,9 @@ def solve_law(kind, lp, st, sv, t, xa, cx, va, cv, guess, aux):  # pragma: no co
     return d
 
 
-def torque_law(case: Case, bit_t: int, rgd_params: np.ndarray | None):
+def torque_law(
+    case: Case, bit_t: int, rgd_params: np.ndarray | None, point: OperatingPoint | None = None
+):
     """(kind, parameters, series times, series values) of the torque law on the bit twist."""
     sim = case.simulation
     empty = np.zeros(1)
@@ -132,7 +135,7 @@ def torque_law(case: Case, bit_t: int, rgd_params: np.ndarray | None):
         raise CaseError("simulation.torque_on_bit.bit_radius: give it or bit.diameter")
     params = np.array(
         [
-            case.operation.wob,
+            (OperatingPoint.from_case(case) if point is None else point).wob_n,
             2 * radius / 3,
             tob.static_friction,
             tob.dynamic_friction,

@@ -25,6 +25,7 @@ from ..analysis.system import StringSystem, full_system
 from ..case.errors import CaseError
 from ..case.loader import load_case
 from ..case.model import Case
+from ..case.operating_point import OperatingPoint
 from .block_runs import _lateral_run, _linear_run, _scaled
 from .clearance import FULL_CHECK_LIMIT, clearance_warning, first_exceedance, node_clearance
 from .integrators import AUTO_FRACTION, KnownLoads, central_difference_limit, integrate
@@ -64,9 +65,10 @@ def _speed_profile(rpm: float, spin_up: float):
     return omega, omega_dot, angle
 
 
-def _torque_law(case: Case, omega):
-    """The torque-on-bit law F(t, θ_bit, θ̇_bit) → (N·m, dF/dθ̇), or None (:mod:`.scalar_laws`)."""
-    kind, params, times, torques = torque_law(case, 0, None)  # the bit twist is checked below
+def _torque_law(case: Case, omega, point: OperatingPoint):
+    """The torque-on-bit law F(t, θ_bit, θ̇_bit) → (N·m, dF/dθ̇) at ``point``, or None
+    (:mod:`.scalar_laws`)."""
+    kind, params, times, torques = torque_law(case, 0, None, point)  # bit twist checked below
     if kind == NONE:
         return None
     aux = np.zeros(4)
@@ -86,11 +88,15 @@ def _probe_nodes(system: StringSystem, depths: list[float]) -> list[int]:
 def simulate(
     case: Case | dict | str,
     *,
+    wob: float | None = None,
+    rpm: float | None = None,
     progress=None,
     interruptible: bool = False,
     allow_long: bool = False,
 ) -> SimulationResult:
     """Run the case's ``simulation`` section; returns time series and summaries at the probes.
+
+    ``wob`` (N) and ``rpm`` (rev/min) set the operating point (None: the case's ``operation``).
 
     ``interruptible``: a run stopped by Ctrl-C returns the rows done (``interrupted`` set,
     ``stopped`` says where); the linear model then integrates its remaining blocks up to the
@@ -102,25 +108,32 @@ def simulate(
     sim = case.simulation
     if sim is None:
         raise CaseError("simulation: the case has no simulation section (see docs/casefile.md)")
+    point = OperatingPoint.of(case, wob=wob, rpm=rpm)
     if sim.model == "coupled":
         from .coupled import coupled_run
 
         return coupled_run(
-            case, progress=progress, interruptible=interruptible, allow_long=allow_long
-        )
+            case, point=point, progress=progress, interruptible=interruptible,
+            allow_long=allow_long,
+        )  # fmt: skip
     with ctrl_c(interruptible, second_aborts=True) as pressed:
-        return _linear_simulate(case, progress, allow_long, pressed if interruptible else None)
+        return _linear_simulate(
+            case, progress, allow_long, pressed if interruptible else None, point
+        )
 
 
-def _linear_simulate(case: Case, progress, allow_long: bool, stop) -> SimulationResult:
-    """The linear model's run (:func:`simulate`); ``stop()`` true (Ctrl-C) ends it early."""
+def _linear_simulate(
+    case: Case, progress, allow_long: bool, stop, point: OperatingPoint | None = None
+) -> SimulationResult:
+    """The linear model's run (:func:`simulate`) at ``point`` (None: the case's own);
+    ``stop()`` true (Ctrl-C) ends it early."""
     sim = case.simulation
-    system = full_system(case)
+    system = full_system(case, point=point)
     state = static_state(system, find_buckling_wob=False)  # only a buckled case is refused
     require_stable(state, "a time run")
     warnings = list(state.warnings)
     force = system.axial_force()
-    rpm = case.operation.rpm
+    rpm = system.point.rpm
     omega, omega_dot, angle = _speed_profile(rpm, sim.spin_up)
     # blocks, reduced
     kt, mt, ct = system.torsion_block(force)
@@ -157,7 +170,7 @@ def _linear_simulate(case: Case, progress, allow_long: bool, stop) -> Simulation
     inertia = -(Mt @ np.ones(n_t))
     bit_free = ct_cons.free.tolist()
     j_bit = bit_free.index(system.bit_node) if system.bit_node in bit_free else None
-    law = _torque_law(case, omega)
+    law = _torque_law(case, omega, system.point)
     if law is not None and j_bit is None:
         raise CaseError(
             "simulation.torque_on_bit: the bit twist is fixed (boundary.bit.torsion); "
@@ -305,6 +318,7 @@ def _linear_simulate(case: Case, progress, allow_long: bool, stop) -> Simulation
         exc = sim.bit_excitation
         bit = system.bit_node
         order = exc.order
+        wob = system.point.wob_n
         theta_bit, dtheta_bit, ddtheta_bit = theta[:, bit], theta_v[:, bit], theta_a[:, bit]
         if kind == "displacement":
             cols = [sp.csr_matrix(A)[ca_cons.free][:, [bit]] for A in (ka, ma, ca)]
@@ -326,7 +340,7 @@ def _linear_simulate(case: Case, progress, allow_long: bool, stop) -> Simulation
 
             def axial_rows(i0, i1):
                 psi = angle(t_all[i0:i1]) + theta_bit[i0:i1]
-                return (case.operation.wob * exc.amplitude * np.sin(order * psi))[:, None]
+                return (wob * exc.amplitude * np.sin(order * psi))[:, None]
 
         (ax_x, _), _ = _linear_run(
             Ma,
@@ -409,6 +423,7 @@ def _linear_simulate(case: Case, progress, allow_long: bool, stop) -> Simulation
     result.clearance = clearance
     result.stall_threshold = sim.stall_threshold
     result.wall_time_s = wall_time
+    result.point = system.point
     if method == "runge-kutta":
         result.solver = {"rk_method": sim.rk_method, "rtol": sim.rtol, "atol": sim.atol}
     return result
