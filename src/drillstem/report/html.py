@@ -77,6 +77,15 @@ def _assessment(case, outcomes: dict, system: str):
         return None, str(exc)
 
 
+def _point(case, outcome):
+    """The operating point of the report: the one the statics was solved at (the case's own
+    where the statics failed)."""
+    from ..case.operating_point import OperatingPoint
+
+    point = getattr(outcome.result, "point", None) if outcome.ok else None
+    return point if point is not None else OperatingPoint.from_case(case)
+
+
 def report_sections(
     case,
     system: str = "field",
@@ -109,7 +118,7 @@ def report_sections(
     assessment, reason = _assessment(case, outcomes, system)
     sections = [
         assessment_section(assessment, reason, u),
-        summary_section(case, u),
+        summary_section(case, u, _point(case, outcomes["statics"])),
         survey_section(case, u),
     ]
     sections += [

@@ -25,8 +25,9 @@ def table(title: str, columns: list[str], rows: list[list]) -> dict:
     return {"title": title, "columns": columns, "rows": [[str(c) for c in r] for r in rows]}
 
 
-def summary_section(case: Case, u: Units) -> dict:
-    """The string from top to bit, stabilizers, bit, fluid and operating point."""
+def summary_section(case: Case, u: Units, point) -> dict:
+    """The string from top to bit, stabilizers, bit, fluid and the operating point ``point`` (an
+    ``OperatingPoint``: the one the analyses' results say they were solved at)."""
     rows = string_rows(case)
     string = table(
         "string, top to bit",
@@ -104,8 +105,8 @@ def summary_section(case: Case, u: Units) -> dict:
             ["fluid density", u.show("density", fluid.density or None, 2)],
             ["flow rate", u.show("flow", fluid.flow_rate, 0)],
             ["bit nozzles", nozzles],
-            ["WOB", u.show("force", case.operation.wob, 1)],
-            ["rotary speed", f"{case.operation.rpm:g} rpm"],
+            ["WOB", u.show("force", point.wob_n, 1)],
+            ["rotary speed", f"{point.rpm:g} rpm"],
             ["BHA length", u.show("length", case.total_length - case.bha_top_depth, 2)],
         ],
     )

@@ -23,6 +23,7 @@ from ..analysis.mode_families import CAUTION_FACTOR, DESCRIPTIONS, counted
 from ..case.errors import CaseError
 from ..case.loader import load_case
 from ..case.model import Case
+from ..case.operating_point import OperatingPoint
 
 VERDICTS = ("ok", "caution", "avoid")
 BUCKLING_CAUTION = 0.9  # WOB at or above this fraction of its buckling limit: caution
@@ -356,13 +357,8 @@ def assess(
     from .sweep import critical_speeds
 
     case = load_case(case)
-    op = case.operation
-    point = {
-        "depth_m": case.total_length,
-        "wob_n": op.wob,
-        "rpm": op.rpm,
-        "bit_torque_nm": op.bit_torque,
-    }
+    own = OperatingPoint.from_case(case)
+    point = {"depth_m": case.total_length, **own.to_dict()}
     if table is None:
         table = critical_speeds(
             case,
@@ -391,12 +387,12 @@ def assess(
             case, depths=[case.total_length], include_pipe_modes=include_pipe_modes
         ).rows[0]
     families = family_rows(here, margin, include_pipe_modes)
-    items = _critical_items(families, op.rpm, margin)
+    items = _critical_items(families, own.rpm, margin)
     notes = _pipe_notes(families)
     if here["error"]:
         notes.append(f"critical speeds at the bit depth: {here['error']}")
     state = statics(case)
-    items.append(_buckling_item(state, op.wob))
+    items.append(_buckling_item(state, own.wob_n))
     warnings = list(table.warnings)
     if run is None and time_run and case.simulation is not None:
         from ..dynamics.simulation import simulate

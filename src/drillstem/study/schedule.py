@@ -8,6 +8,7 @@ from ..case.errors import CaseError
 from ..case.file_limits import MAX_WHOLE_LOG_BYTES, check_file_size, check_lines
 from ..case.file_reference import case_file
 from ..case.model import Case, LogSchedule, TableSchedule
+from ..case.operating_point import OperatingPoint
 
 DEPTH_NAMES = ("dept", "depth", "depth_m", "md")
 
@@ -47,7 +48,8 @@ def schedule_values(case: Case, field: str, depths: np.ndarray) -> np.ndarray:
     sweep = case.sweep
     value = getattr(sweep, field) if sweep is not None else None
     if value is None:
-        return np.full(len(depths), getattr(case.operation, field), dtype=float)
+        own = OperatingPoint.from_case(case)
+        return np.full(len(depths), own.wob_n if field == "wob" else own.rpm, dtype=float)
     if isinstance(value, int | float):
         return np.full(len(depths), float(value))
     if isinstance(value, TableSchedule):

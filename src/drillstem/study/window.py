@@ -20,6 +20,7 @@ from ..case.errors import CaseError
 from ..case.file_reference import case_file
 from ..case.loader import load_case
 from ..case.model import Range
+from ..case.operating_point import OperatingPoint
 from .sweep import _si_mapping
 from .window_bands import critical_speed_bands
 from .window_check import PLANNING_NOTE, rop_check
@@ -251,9 +252,10 @@ def operating_window(
     w_eff = np.minimum(w_grid, founder) if founder is not None else w_grid
     rop = np.asarray(model.grid(w_eff, n_grid), dtype=float)
     data = _si_mapping(case)
-    rotary = case.operation.rpm
+    own = OperatingPoint.from_case(case)
+    rotary = own.rpm
     depths = (top, bottom)
-    reference_wob = case.operation.wob if planning else float(np.nanmedian(frame["wob"]))
+    reference_wob = own.wob_n if planning else float(np.nanmedian(frame["wob"]))
     limit = window_buckling_limit(data, depths, reference_wob, rotary)
     unsafe, bands, free_buckled = critical_speed_bands(
         data, wobs, rpms, depths, rotary, case.analysis.modes_per_type, margin

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..case.model import Case
+from ..case.operating_point import OperatingPoint
 from .buckling import point_limits
 from .depth_grids import DepthGrids, depth_grids, lane_points
 from .grid import DEFAULT_STEP
@@ -165,8 +166,15 @@ def _operation_arrays(case, grids, name, limits, stages, wob, m_drill, weight_sc
     return tension, torque, side, (locked | slack).tolist(), lock_md, slack
 
 
-def broomstick(case: Case, depths, operations=OPERATIONS, step: float = DEFAULT_STEP) -> Broomstick:
-    """Torque and drag at each bit depth (m): the top-most drill pipe grows as in the sweeps.
+def broomstick(
+    case: Case,
+    depths,
+    operations=OPERATIONS,
+    step: float = DEFAULT_STEP,
+    point: OperatingPoint | None = None,
+) -> Broomstick:
+    """Torque and drag at each bit depth (m): the top-most drill pipe grows as in the sweeps;
+    drilling at ``point`` (None: the case's own operating point).
 
     A depth below the survey's last station is refused (CaseError naming the survey), and so is
     one the string cannot reach or does not fit at (``depth_grids``).
@@ -176,8 +184,9 @@ def broomstick(case: Case, depths, operations=OPERATIONS, step: float = DEFAULT_
     grids = depth_grids(case, depths, step)
     limits = point_limits(grids)
     stages = stage_vectors(grids)
-    wob = case.operation.wob
-    m_drill, note = bit_torque(case)
+    point = OperatingPoint.from_case(case) if point is None else point
+    wob = point.wob_n
+    m_drill, note = bit_torque(case, point)
     weight_scale = np.add.reduceat(grids.weight * grids.length, grids.first) + wob + 1.0
     arrays = {
         name: _operation_arrays(case, grids, name, limits, stages, wob, m_drill, weight_scale)

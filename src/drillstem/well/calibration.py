@@ -19,6 +19,7 @@ import numpy as np
 
 from ..case.errors import CaseError
 from ..case.model import MAX_FORCE_N, Case
+from ..case.operating_point import OperatingPoint
 from .calibration_result import (
     BOUNDS,
     MISFIT_WARNING,
@@ -157,8 +158,8 @@ def calibrate_friction(
     block, block_source = block_weight_of(block_weight_n, hook, labels, usable, notes)
     if wob is None and np.any(usable & (labels == "rotary_drilling")):
         warnings.append(
-            f"no WOB logged: the case's WOB {case.operation.wob / 1e3:.1f} kN is taken for every "
-            "drilling row"
+            f"no WOB logged: the case's WOB {OperatingPoint.from_case(case).wob_n / 1e3:.1f} kN "
+            "is taken for every drilling row"
         )
     if bit_torque is None and np.any(usable & (labels == "rotary_drilling")):
         notes.append("no bit torque logged: the case's bit torque (or its law) per drilling row")

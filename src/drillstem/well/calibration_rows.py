@@ -10,6 +10,7 @@ import numpy as np
 from ..case.depth import case_at_depth
 from ..case.loader import load_case
 from ..case.model import MAX_FORCE_N
+from ..case.operating_point import OperatingPoint
 from .calibration_result import finite
 from .grid import string_grid
 from .hole import is_cased
@@ -100,8 +101,9 @@ def block_weight_of(given, hook, labels, usable, notes):
 
 def make_row(case, data, grids, step, i, op, md, hook, tq, wob, bit_torque) -> Row:
     row_wob = float(np.asarray(wob, float)[i]) if wob is not None and op == "drilling" else None
+    point = OperatingPoint.from_case(case)
     mapping = case_at_depth(
-        data, float(md[i]), case.operation.wob if row_wob is None else row_wob, case.operation.rpm
+        data, float(md[i]), point.wob_n if row_wob is None else row_wob, point.rpm
     )
     if op != "drilling":
         mapping["operation"]["wob"] = 0.0
