@@ -24,9 +24,9 @@ import numpy as np  # noqa: E402
 import scipy.linalg as la  # noqa: E402
 
 import drillstem as ds  # noqa: E402
+from drillstem.analysis.build import full_system  # noqa: E402
 from drillstem.analysis.eigen import undamped_modes  # noqa: E402
 from drillstem.analysis.statics import static_state  # noqa: E402
-from drillstem.analysis.system import full_system  # noqa: E402
 from drillstem.case import load_case  # noqa: E402
 from drillstem.fem import FEModel, build_mesh  # noqa: E402
 

@@ -27,7 +27,7 @@ sys.path.insert(0, str(Path(__file__).parent))
 
 import drillstem as ds  # noqa: E402
 from drillstem.analysis import linear_buckling as lb  # noqa: E402
-from drillstem.analysis.system import full_system  # noqa: E402
+from drillstem.analysis.build import full_system  # noqa: E402
 from drillstem.case import load_case  # noqa: E402
 from modal import string_case  # noqa: E402
 from timing import median_time  # noqa: E402

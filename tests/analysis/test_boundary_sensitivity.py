@@ -6,13 +6,13 @@ import numpy as np
 import pytest
 
 import drillstem as ds
+from drillstem.analysis.build import bha_system
 from drillstem.analysis.modal import (
     BOUNDARY_SENSITIVE,
     RPM_TO_RAD_S,
     bha_lateral_modes,
     lateral_modes,
 )
-from drillstem.analysis.system import bha_system
 from drillstem.examples import example_path
 
 

@@ -10,9 +10,9 @@ import pytest
 
 import drillstem as ds
 from drillstem.analysis import eigen
+from drillstem.analysis.build import bha_system
 from drillstem.analysis.eigen import first_order_modes
 from drillstem.analysis.reduced import CHECK_RTOL, MIN_BASIS, ReducedLateral
-from drillstem.analysis.system import bha_system
 from drillstem.examples import example_path
 
 RPM = np.arange(0, 301, 10.0)

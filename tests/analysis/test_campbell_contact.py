@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 
 import drillstem as ds
+from drillstem.analysis.build import bha_system
 from drillstem.analysis.eigen import first_order_modes
 from drillstem.analysis.reduced import CHECK_RTOL, ReducedLateral
-from drillstem.analysis.system import bha_system
 from drillstem.examples import example_path
 
 TOP = 300 * np.pi / 30  # rad/s

@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from drillstem.analysis.build import bha_system, full_system
 from drillstem.analysis.contact_statics import contact_state
 from drillstem.analysis.modal import modal
 from drillstem.analysis.statics import statics
-from drillstem.analysis.system import bha_system, full_system
 from drillstem.case.loader import load_case
 from drillstem.dynamics.simulation import simulate
 from drillstem.fem.contact import WallContact

@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
+from drillstem.analysis.build import full_system
 from drillstem.analysis.contact_statics import contact_state
 from drillstem.analysis.contact_support import held_stiffness
 from drillstem.analysis.modal import bha_lateral_modes
-from drillstem.analysis.system import full_system
 from drillstem.case.errors import CaseError
 from drillstem.case.loader import load_case
 from drillstem.fem.contact import WallContact

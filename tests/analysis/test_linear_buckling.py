@@ -10,7 +10,7 @@ from scipy.special import jv
 
 from conftest import uniform_beam_case
 from drillstem.analysis import linear_buckling as lb
-from drillstem.analysis.system import full_system
+from drillstem.analysis.build import full_system
 from drillstem.case import load_case
 from drillstem.examples import example_path
 from drillstem.fem.sections import GRAVITY

@@ -59,8 +59,8 @@ def test_assembled_system_gives_the_block_frequencies():
     assert abs(system.gyroscopic).max() == 0.0  # rpm 0
     w2 = la.eigh(K, M, eigvals_only=True, subset_by_index=[0, 29])
     dense = np.sqrt(w2) / (2 * np.pi)
+    from drillstem.analysis.build import full_system
     from drillstem.analysis.modal import bar_modes, lateral_modes
-    from drillstem.analysis.system import full_system
 
     full = full_system(ds.load_case(data))
     blocks = [m.frequency_hz for m in bar_modes(full, "axial", 30, [1])]

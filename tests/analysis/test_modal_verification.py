@@ -141,8 +141,9 @@ def test_c2_three_readings():
 
 
 def test_mesh_convergence_full_string_and_bha_model():
+    from drillstem.analysis.build import bha_system
     from drillstem.analysis.modal import lateral_modes
-    from drillstem.analysis.system import StringSystem, bha_system
+    from drillstem.analysis.system import StringSystem
     from drillstem.case import load_case
 
     case = load_case(example_path("C3"))

@@ -8,8 +8,8 @@ import scipy.sparse.linalg as spla
 
 import drillstem as ds
 from conftest import buoyancy_case, component
+from drillstem.analysis.build import full_system
 from drillstem.analysis.statics import buckling_check
-from drillstem.analysis.system import full_system
 from drillstem.case import load_case
 from drillstem.fem.sections import GRAVITY
 

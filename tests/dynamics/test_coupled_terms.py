@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from drillstem.analysis.system import full_system
+from drillstem.analysis.build import full_system
 from drillstem.case import read_mapping
 from drillstem.case.loader import load_case
 from drillstem.dynamics.coupled_forces import axial_lateral_terms

@@ -10,8 +10,8 @@ import scipy.sparse as sp
 from ..case.loader import load_case
 from ..case.model import Case
 from ..case.operating_point import OperatingPoint
+from .build import full_system
 from .modal import RPM_TO_RAD_S
-from .system import full_system
 
 DOF_NAMES = ("u", "v", "phi_v", "w", "phi_w", "theta")
 

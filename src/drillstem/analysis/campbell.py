@@ -10,9 +10,9 @@ from scipy.optimize import brentq, linear_sum_assignment
 from ..case.loader import load_case
 from ..case.model import MAX_RPM, Case
 from ..case.operating_point import OperatingPoint
+from .build import bha_system, full_system
 from .modal import RPM_TO_RAD_S, Mode, bar_modes, lateral_modes
 from .statics import static_state
-from .system import bha_system, full_system
 
 
 @dataclass
@@ -163,7 +163,7 @@ def campbell(
         return CampbellDiagram(
             case.name, rpm, branches, _all_orders(orders), crossings, warnings, point=point
         )
-    system = bha_system(case, point=point)
+    system = bha_system(case, point=point, wall=full.wall)
     support = state.support
     solver = None
     if not full_solve:

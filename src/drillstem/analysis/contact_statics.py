@@ -28,7 +28,7 @@ from .contact_solver import (
     solve_contact,
 )
 from .contact_spans import SpanInput, patches, stabilizer_spans, tangency
-from .system import StringSystem, full_system
+from .system import StringSystem
 
 MAX_REFINEMENT = 16  # the contact mesh refines itself up to this factor (spans that buckle)
 TANGENCY_SHARE = 1e-3  # a node touches above this share of the bit force (or the largest)
@@ -263,28 +263,19 @@ def solve_contact_state(system: StringSystem) -> ContactState:
 def contact_state(
     case: Case, refine: float = 1.0, point: OperatingPoint | None = None
 ) -> ContactState | None:
-    """The case's contact state at ``point``'s WOB (None: the case's own point; cached on the
-    case); None where the pins of today hold (a vertical hole with full-gauge rigid
-    stabilizers) or no hole size is known."""
+    """The case's contact state at ``point``'s WOB (None: the case's own point), solved anew
+    (the builders' ``build.WallState`` holds it for the systems that share it); None where the
+    pins of today hold (a vertical hole with full-gauge rigid stabilizers) or no hole size is
+    known."""
     if not uses_contact(case) or missing_hole(case):
         return None
     point = OperatingPoint.from_case(case) if point is None else point
-    key = ("contact_state", point.wob_n, refine)
-    failed = case._derived.get(("contact_failed",) + key[1:])
-    if failed is not None:
-        raise ContactConvergenceError(failed)
-    if key not in case._derived:
-        try:
-            case._derived[key] = _solve_cached(case, refine, point)
-        except ContactConvergenceError as exc:
-            case._derived[("contact_failed",) + key[1:]] = str(exc)
-            raise
-    return case._derived[key]
+    return _solve(case, refine, point)
 
 
-def _solve_cached(case: Case, refine: float, point: OperatingPoint) -> ContactState:
+def _solve(case: Case, refine: float, point: OperatingPoint) -> ContactState:
     """The full string's contact state, on a mesh fine enough that no span buckles alone."""
-    system = full_system(case, refine=refine, point=point)
+    system = StringSystem(case, point, refine=refine)
     finer = span_refinement(system)
     if finer > MAX_REFINEMENT:
         raise ContactConvergenceError(
@@ -293,5 +284,5 @@ def _solve_cached(case: Case, refine: float, point: OperatingPoint) -> ContactSt
             f"(string[i].element_length), more than the {MAX_REFINEMENT}× it refines itself"
         )
     if finer > 1:
-        system = full_system(case, refine=refine * finer, point=point)
+        system = StringSystem(case, point, refine=refine * finer)
     return solve_contact_state(system)

@@ -27,8 +27,7 @@ import scipy.sparse as sp
 
 from ..fem.constraints import Constraints, plane_constraints
 from ..fem.contact import support_stiffness
-from .contact_solver import ContactConvergenceError
-from .contact_statics import ContactState, contact_state
+from .contact_statics import ContactState
 
 _TOL = 1e-6  # m: two nodes this close in depth are the same node
 
@@ -60,14 +59,9 @@ def held_stiffness(force: float, stiffness: float, amplitude: float) -> float:
     return float(force / amplitude)
 
 
-def lateral_support(system) -> LateralSupport | None:
-    """The contact support of ``system`` (full string or BHA sub-model); None: today's pins."""
-    try:
-        state = contact_state(system.case, system.refine, system.point)
-    except ContactConvergenceError:
-        return None  # statics has said so, and falls back to the free string's check
-    if state is None:
-        return None
+def lateral_support(system, state: ContactState) -> LateralSupport:
+    """The contact support of ``system`` (full string or BHA sub-model) about the full
+    string's contact ``state``."""
     mesh = system.mesh
     n = mesh.n_nodes
     full_index = _match(state.depth_m, mesh.x)

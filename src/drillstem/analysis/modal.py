@@ -8,11 +8,12 @@ import scipy.sparse as sp
 from ..case.loader import load_case
 from ..case.model import Case
 from ..case.operating_point import OperatingPoint
+from .build import WallState, bha_system, full_system
 from .eigen import first_order_modes, undamped_modes
 from .mode_families import STRING_FAMILIES, lateral_location
 from .modes import ModalResult, Mode
 from .statics import static_state
-from .system import StringSystem, bha_system, full_system
+from .system import StringSystem
 
 RPM_TO_RAD_S = 2 * np.pi / 60
 EQUAL_FREQUENCY = 1e-6  # relative: two lateral modes closer than this are one, multiplicity 2
@@ -253,20 +254,22 @@ def bha_lateral_modes(
     spin: float,
     refine: float = 1.0,
     point: OperatingPoint | None = None,
+    wall: WallState | None = None,
 ) -> list[Mode]:
     """Lateral critical-speed modes of the BHA sub-model at ``point`` (None: the case's own),
-    with ``boundary_sensitive`` marked."""
+    with ``boundary_sensitive`` marked; ``wall``: the full string's wall state to share."""
     orders = case.excitation_orders()["lateral"]
     stub = case.analysis.bha_model.pipe_length
-    base = bha_system(case, refine=refine, point=point)
+    base = bha_system(case, refine=refine, point=point, wall=wall)
     modes = lateral_modes(base, count, spin, "bha", orders)
     if base.top == 0.0:
         return modes  # the sub-model is the whole string: no pin to be sensitive to
     if not modes:
         return modes
     alternative = bha_system(
-        case, pipe_length=2 * stub if stub > 0 else 28.0, refine=refine, point=point
-    )
+        case, pipe_length=2 * stub if stub > 0 else 28.0, refine=refine, point=base.point,
+        wall=base.wall,
+    )  # fmt: skip
     # the candidates: the alternative's modes up to PARTNER_COVER above the highest base mode
     top = max(m.frequency_hz for m in modes)
     asked = count + 4
@@ -342,7 +345,7 @@ def modal(
                 "the string has no BHA below its drill pipe: no lateral critical speeds"
             )
         else:
-            modes += bha_lateral_modes(case, count, spin, point=point)
+            modes += bha_lateral_modes(case, count, spin, point=point, wall=system.wall)
         if all_lateral and case.has_drill_pipe:
             modes += lateral_modes(system, count, spin, "string", orders["lateral"])
     modes.sort(key=lambda m: (m.frequency_hz, m.type))

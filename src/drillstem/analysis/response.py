@@ -11,10 +11,10 @@ import scipy.sparse.linalg as spla
 from ..case.loader import load_case
 from ..case.model import MAX_RPM, Case
 from ..case.operating_point import OperatingPoint
+from .build import bha_system, full_system
 from .excitation import bit_excitation_kind, has_unbalance, unbalance_amplitude
 from .modal import RPM_TO_RAD_S
 from .statics import require_stable, static_state
-from .system import bha_system, full_system
 
 
 @dataclass
@@ -143,7 +143,7 @@ def harmonic_response(
     torsion = {d: np.zeros(n) for d in depths}
     force = full.axial_force()
     # lateral: BHA sub-model inside it, the full string above it
-    sub = bha_system(case, point=point)
+    sub = bha_system(case, point=point, wall=full.wall)
     if has_unbalance(full):
         sources.append("unbalance")
         for system, chosen in (

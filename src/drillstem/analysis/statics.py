@@ -10,6 +10,7 @@ from ..case.errors import CaseError
 from ..case.loader import load_case
 from ..case.model import Case
 from ..case.operating_point import OperatingPoint
+from .build import WallState, full_system
 from .linear_buckling import (  # noqa: F401  (re-exported: the statics' buckling check)
     WOB_RELATIVE_TOLERANCE,
     BucklingCheck,
@@ -17,7 +18,7 @@ from .linear_buckling import (  # noqa: F401  (re-exported: the statics' bucklin
     is_positive_definite,
     lowest_mode,
 )
-from .system import AxialForce, StringSystem, full_system
+from .system import AxialForce, StringSystem
 
 
 @dataclass
@@ -242,7 +243,6 @@ def static_state(
 def _contact(system: StringSystem, warnings: list[str]):
     """The string's contact state with the wall (WELLBORE.md §4), None for today's pins."""
     from .contact_model import missing_hole, uses_contact
-    from .contact_statics import contact_state
 
     if system.top > 0 or not uses_contact(system.case):
         return None
@@ -254,8 +254,11 @@ def _contact(system: StringSystem, warnings: list[str]):
         return None
     from .contact_solver import ContactConvergenceError
 
+    wall = system.wall  # a system built without one: the contact state solved here
+    if not isinstance(wall, WallState):
+        wall = WallState(system.case, system.point, system.refine)
     try:
-        return contact_state(system.case, system.refine, system.point)
+        return wall.state
     except ContactConvergenceError as exc:
         warnings.append(f"{exc} — the free-string check stands in for the wall")
         return None

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from functools import cached_property
+from typing import Protocol
 
 import numpy as np
 import scipy.sparse as sp
@@ -35,13 +36,21 @@ class AxialForce:
         return np.append(self.top, self.bottom[-1])
 
 
+class Wall(Protocol):
+    """The wall a builder attaches to a system (``build.WallState``): its lateral supports."""
+
+    def support(self, system: StringSystem):
+        """The lateral supports of ``system`` about the wall-contact state, or None."""
+
+
 @dataclass
 class StringSystem:
     """The string (or its BHA sub-model, ``top > 0``) ready to assemble.
 
     ``top_pinned`` gives the sub-model's top end: lateral fixed, slope free, axial and torsion
     free. Depths are from the top of the full string, m. ``point`` is the operating point the
-    system is solved at (None: the case's own ``operation``).
+    system is solved at (None: the case's own ``operation``). ``wall`` is the wall-contact state
+    the builders (:mod:`.build`) attach; None: no wall, the pins of the boundary conditions.
     """
 
     case: Case
@@ -50,6 +59,7 @@ class StringSystem:
     top_pinned: bool = False
     refine: float = 1.0
     min_elements_top: int = 1
+    wall: Wall | None = field(default=None, repr=False)
     _cache: dict = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
@@ -88,10 +98,9 @@ class StringSystem:
     @cached_property
     def support(self):
         """Lateral supports about the wall-contact state (``contact_support.LateralSupport``);
-        None where today's pins hold (vertical hole, full-gauge rigid stabilizers)."""
-        from .contact_support import lateral_support
-
-        return lateral_support(self)
+        None where today's pins hold (vertical hole, full-gauge rigid stabilizers) or the system
+        has no wall."""
+        return None if self.wall is None else self.wall.support(self)
 
     # -- static state ---------------------------------------------------------------------------
     def axial_force(self, wob: float | None = None) -> AxialForce:
@@ -260,26 +269,3 @@ class StringSystem:
         """Row sums of the consistent translational mass per node (kg), for the whirl index."""
         M = self.plane_block(self.axial_force())[1]
         return np.asarray(M.sum(axis=1)).ravel()[0::2]
-
-
-def full_system(
-    case: Case, refine: float = 1.0, point: OperatingPoint | None = None
-) -> StringSystem:
-    """The whole string at ``point`` (None: the case's own)."""
-    return StringSystem(case, point, refine=refine)
-
-
-def bha_system(
-    case: Case,
-    pipe_length: float | None = None,
-    refine: float = 1.0,
-    point: OperatingPoint | None = None,
-) -> StringSystem:
-    """The lateral BHA sub-model of MODEL.md §6: BHA plus a drill-pipe stub, top pinned."""
-    stub = case.analysis.bha_model.pipe_length if pipe_length is None else pipe_length
-    if not case.has_drill_pipe:
-        return StringSystem(case, point, refine=refine)
-    top = case.bha_top_depth - stub
-    if top <= 1e-6:
-        return StringSystem(case, point, refine=refine)
-    return StringSystem(case, point, top=top, top_pinned=True, refine=refine, min_elements_top=2)

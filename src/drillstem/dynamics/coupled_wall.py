@@ -17,10 +17,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..analysis.build import WallState, full_system
 from ..analysis.contact_model import contact_problem, missing_hole, uses_contact
 from ..analysis.contact_solver import ContactConvergenceError
-from ..analysis.contact_statics import contact_state
-from ..analysis.system import StringSystem, full_system
+from ..analysis.system import StringSystem
 from ..case.errors import CaseError
 from ..case.model import Case
 from ..case.operating_point import OperatingPoint
@@ -95,15 +95,18 @@ def wall_and_system(
             "stiffness in N/m (e.g. 1e8) for a coupled run"
         )
     state = None
+    walls = WallState(case, OperatingPoint.from_case(case) if point is None else point)
     if uses_contact(case):
         try:
-            state = contact_state(case, 1.0, point)
+            state = walls.state
         except ContactConvergenceError as exc:
             raise CaseError(
                 f"simulation.model: coupled needs the contact statics to start from, which did "
                 f"not converge ({exc})"
             ) from None
     system = state._problem.system if state is not None else full_system(case, point=point)
+    if state is not None:
+        system.wall = walls  # the wall it was solved for: the run's statics reuses its state
     problem = state._problem if state is not None else contact_problem(system)
     n = system.mesh.n_nodes
     u_static = np.zeros(4 * n) if state is None else np.asarray(state._displacement, float)

@@ -18,10 +18,11 @@ import time
 import numpy as np
 import scipy.sparse as sp
 
+from ..analysis.build import full_system
 from ..analysis.excitation import bit_excitation_kind, unbalance_sources
 from ..analysis.modal import RPM_TO_RAD_S
 from ..analysis.statics import require_stable, static_state
-from ..analysis.system import StringSystem, full_system
+from ..analysis.system import StringSystem
 from ..case.errors import CaseError
 from ..case.loader import load_case
 from ..case.model import Case

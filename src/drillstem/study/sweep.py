@@ -6,10 +6,10 @@ import copy
 from dataclasses import dataclass, field
 
 from .._blas import single_threaded_blas
+from ..analysis.build import full_system
 from ..analysis.modal import RPM_TO_RAD_S, bar_modes, bha_lateral_modes
 from ..analysis.mode_families import counted, mode_bands
 from ..analysis.statics import static_state
-from ..analysis.system import full_system
 from ..case.depth import case_at_depth
 from ..case.errors import CaseError
 from ..case.loader import load_case

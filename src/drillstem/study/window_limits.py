@@ -92,9 +92,9 @@ def window_buckling_limit(
     """The window's buckling limit with the bit at each of ``depths`` (m); ``data``: the case
     mapping in SI; ``reference_wob`` (N): the WOB of the contact state whose tangent stiffness
     gives the wall-contact buckling WOB (the drilled median, else the case's WOB)."""
+    from ..analysis.build import full_system
     from ..analysis.contact_model import missing_hole
     from ..analysis.statics import static_state
-    from ..analysis.system import full_system
 
     candidates: list[dict] = []
     free: list[float] = []
