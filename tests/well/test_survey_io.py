@@ -1,6 +1,7 @@
 """Survey files, case validation of wells, and the vertical well left exactly as it was."""
 
 import json
+import os
 
 import numpy as np
 import pytest
@@ -153,3 +154,25 @@ def test_portable_mapping_carries_the_survey_file_as_stations(tmp_path):
     assert "survey_file" not in data["wellbore"]
     again = load_case(data)
     assert np.allclose(trajectory(again).md, trajectory(case).md)
+
+
+def test_the_path_is_a_value_of_its_survey_not_state_on_the_case(tmp_path):
+    """The well path is derived from the survey's value (the stations, or the file's version):
+    two cases with one survey share one path, and a survey file rewritten gives the new path,
+    with nothing stored on the case."""
+    stations = [[0, 0, 0], [500, 0, 0], [1000, 20, 45]]
+    a = load_case(with_wellbore(survey=stations))
+    b = load_case(with_wellbore(survey=stations))
+    assert trajectory(a) is trajectory(b)
+    file = tmp_path / "s.csv"
+    file.write_text("MD,INC,AZI\n0,0,0\n500,0,0\n1000,20,45\n")
+    (tmp_path / "case.json").write_text(json.dumps(with_wellbore(survey_file="s.csv")))
+    case = load_case(tmp_path / "case.json")
+    first = trajectory(case)
+    np.testing.assert_array_equal(first.md, trajectory(a).md)
+    file.write_text("MD,INC,AZI\n0,0,0\n500,0,0\n1000,30,45\n")
+    os.utime(file, ns=(1, 1))  # a new version of the file even within the clock's resolution
+    second = trajectory(case)
+    assert second is not first
+    assert second.inclination[-1] == pytest.approx(np.radians(30.0), rel=1e-15)  # rounding only
+    assert not hasattr(case, "_derived")

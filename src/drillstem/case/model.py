@@ -227,7 +227,6 @@ class Case(Strict):
 
     _source_dir: Path | None = PrivateAttr(default=None)
     _files_root: Path | None = PrivateAttr(default=None)  # on the server: the job folder
-    _derived: dict = PrivateAttr(default_factory=dict)  # caches of derived objects (trajectory)
 
     @property
     def total_length(self) -> float:

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import csv
 import io
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -28,27 +29,37 @@ _NULL = -999.25
 
 
 def caliper_curve(case: Case) -> tuple[np.ndarray, np.ndarray]:
-    """Depth (m, sorted) and hole diameter (m) of the case's caliper curve, cached on the case."""
+    """Depth (m, sorted) and hole diameter (m) of the case's caliper curve (read-only arrays).
+
+    A pure function of the log's value: read once per (file path, modification time, size,
+    curve) and shared by every case that names it."""
     spec = case.wellbore.caliper
-    key = ("caliper", spec.log, spec.curve)
-    if key in case._derived:
-        return case._derived[key]
     path = case_file(case, f"{FIELD_CALIPER}.log", spec.log)
+    info = path.stat()
+    return _read_curve(str(path), info.st_mtime_ns, info.st_size, spec.curve)
+
+
+@lru_cache(maxsize=16)
+def _read_curve(name: str, mtime_ns: int, size: int, curve: str) -> tuple[np.ndarray, np.ndarray]:
+    """The sorted, checked caliper curve ``curve`` of the log file ``name`` (one version)."""
+    path = Path(name)
     check_file_size(path, MAX_WHOLE_LOG_BYTES, f"{FIELD_CALIPER}.log")
     check_lines(path, f"{FIELD_CALIPER}.log")
     if path.suffix.lower() == ".las":
-        depth, diameter = _from_las(path, spec.curve)
+        depth, diameter = _from_las(path, curve)
     else:
-        depth, diameter = _from_csv(path, spec.curve)
+        depth, diameter = _from_csv(path, curve)
     keep = np.isfinite(depth) & np.isfinite(diameter) & (diameter > 0)
     keep &= ~np.isclose(diameter, _NULL * 0.0254) & ~np.isclose(depth, _NULL)
     depth, diameter = depth[keep], diameter[keep]
     if len(depth) == 0:
-        raise CaseError(f"{FIELD_CALIPER}.curve: {spec.curve!r} has no values in {path.name}")
-    _check_bounds(depth, diameter, path.name, spec.curve)
+        raise CaseError(f"{FIELD_CALIPER}.curve: {curve!r} has no values in {path.name}")
+    _check_bounds(depth, diameter, path.name, curve)
     order = np.argsort(depth, kind="stable")
-    case._derived[key] = (depth[order], diameter[order])
-    return case._derived[key]
+    depth, diameter = depth[order], diameter[order]
+    depth.setflags(write=False)
+    diameter.setflags(write=False)
+    return depth, diameter
 
 
 def _check_bounds(depth: np.ndarray, diameter: np.ndarray, name: str, curve: str) -> None:

@@ -117,7 +117,6 @@ class _Depths:
             for s in case.stabilizers
         ]
         moved = case.model_copy(update={"string": string, "stabilizers": stabilizers})
-        moved._derived = dict(case._derived)  # the survey's path and the caliper curve, not back
         return moved
 
     def lengths_at(self, depth: float) -> np.ndarray:

@@ -26,10 +26,7 @@ def _caliper(case: Case) -> tuple[np.ndarray, np.ndarray]:
             "bit) has no reading — extend the log, give hole intervals, or set "
             "caliper.beyond: nominal to take the nominal diameter there"
         )
-    checked = ("caliper checked", spec.log, spec.curve, case.total_length)
-    if checked not in case._derived:
-        check_fits_caliper(case, *curve)
-        case._derived[checked] = True
+    check_fits_caliper(case, *curve)  # the string in this log's hole (a few comparisons)
     return curve
 
 

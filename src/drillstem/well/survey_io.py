@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import io
 import re
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -197,8 +198,7 @@ def survey_stations(case: Case) -> tuple[np.ndarray, np.ndarray, np.ndarray] | N
         )
     if wellbore.survey_file is None:
         return None
-    path = case_file(case, FIELD, wellbore.survey_file)
-    md, inc, azi = read_survey_file(path)
+    md, inc, azi = _read_survey(*_file_key(case_file(case, FIELD, wellbore.survey_file)))
     if md[-1] < case.total_length - 1e-6:
         raise CaseError(
             f"{FIELD}: the last station is at md {md[-1]:g} m, above the bit at "
@@ -207,23 +207,48 @@ def survey_stations(case: Case) -> tuple[np.ndarray, np.ndarray, np.ndarray] | N
     return md, inc, azi
 
 
+def _file_key(path: Path) -> tuple[str, int, int]:
+    """A file by its contents' identity: (path, modification time in ns, size in bytes)."""
+    info = path.stat()
+    return str(path), info.st_mtime_ns, info.st_size
+
+
+@lru_cache(maxsize=16)
+def _read_survey(path: str, mtime_ns: int, size: int) -> tuple[np.ndarray, ...]:
+    """The stations of a survey file (read once per version of the file; read-only arrays)."""
+    arrays = read_survey_file(Path(path))
+    for a in arrays:
+        a.setflags(write=False)
+    return arrays
+
+
+@lru_cache(maxsize=64)
+def _path_of(source: tuple) -> Trajectory:
+    """The well path of a survey given by value: ``("stations", ((md, inc, azi), …))`` or
+    ``("file", (path, mtime_ns, size))``; one object per survey, shared (a Trajectory is
+    immutable)."""
+    kind, data = source
+    if kind == "stations":
+        md, inc, azi = (np.array(column) for column in zip(*data, strict=True))
+        return Trajectory.from_degrees(md, inc, azi)
+    return Trajectory.from_degrees(*_read_survey(*data))
+
+
 def trajectory(case: Case) -> Trajectory | None:
-    """The case's well path, or None for a vertical well (no survey): cached on the case."""
+    """The case's well path, or None for a vertical well (no survey).
+
+    A pure function of the survey's value: the path is computed once per survey (the stations,
+    or the file's path, modification time and size) and shared by every case that has it, so a
+    survey assigned or a file edited later is never served an old path."""
     wellbore = case.wellbore
-    # keyed by the survey itself, so a survey assigned later is never served from the cache
-    stations = (
-        None
-        if wellbore.survey is None
-        else tuple((s.md, s.inclination, s.azimuth) for s in wellbore.survey)
-    )
-    key = ("trajectory", stations, wellbore.survey_file)
-    cache = case._derived
-    if key not in cache:
-        stations = survey_stations(case)
-        for old in [k for k in cache if k[0] == "trajectory"]:
-            del cache[old]
-        cache[key] = None if stations is None else Trajectory.from_degrees(*stations)
-    return cache[key]
+    if wellbore.survey is not None:
+        source = ("stations", tuple((s.md, s.inclination, s.azimuth) for s in wellbore.survey))
+    elif wellbore.survey_file is not None:
+        survey_stations(case)  # the file is read (once) and must reach the bit
+        source = ("file", _file_key(case_file(case, FIELD, wellbore.survey_file)))
+    else:
+        return None
+    return _path_of(source)
 
 
 def path_or_vertical(case: Case) -> Trajectory:
