@@ -210,10 +210,10 @@ def test_drill_pipe_modes_make_no_cell_unsafe(monkeypatch):
     trough mode at 100 rpm leaves 100 rpm safe, a BHA mode at 150 rpm does not."""
     from drillstem.study import window_bands
 
-    def point(data, depth, wob, rpm, types, count):
+    def point(data, depth, wob, rpm, types, count, case=None):
         return {"error": None, "buckled": False, "modes": []}
 
-    def lateral(data, wob, rpm, count):
+    def lateral(data, wob, rpm, count, case=None):
         return [
             {"type": "lateral", "family": "pipe_trough", "critical_rpm": [100.0]},
             {"type": "lateral", "family": "bha_between_stabilizers", "critical_rpm": [150.0]},

@@ -14,6 +14,7 @@ from ..case.depth import case_at_depth
 from ..case.errors import CaseError
 from ..case.loader import load_case
 from ..case.model import Case
+from ..case.operating_point import OperatingPoint
 from ..well.survey_io import check_depths_within_survey, portable_mapping
 from .schedule import schedule_values, sweep_depths
 
@@ -47,19 +48,29 @@ def _mode_dicts(modes) -> list[dict]:
 
 
 def bha_modes(
-    data: dict, wob: float, rpm: float, count: int, depth: float | None = None
+    data: dict,
+    wob: float,
+    rpm: float,
+    count: int,
+    depth: float | None = None,
+    case: Case | None = None,
 ) -> list[dict] | str:
     """Lateral BHA critical-speed modes at (WOB, rpm), or the reason there are none.
 
     ``depth`` puts the bit there first (in a directional well the BHA's inclination, and so its
-    axial force, depends on it); None keeps the case's own depth.
+    axial force, depends on it); None keeps the case's own depth. ``case``: the case already
+    validated with the bit there (any operating point): solved at (WOB, rpm) without a new one.
     """
-    if depth is None:
-        depth = sum(float(c["length"]) for c in data["string"])
-    case = load_case(case_at_depth(data, depth, wob, rpm))
+    point = None
+    if case is None:
+        if depth is None:
+            depth = sum(float(c["length"]) for c in data["string"])
+        case = load_case(case_at_depth(data, depth, wob, rpm))
+    else:
+        point = OperatingPoint.of(case, wob=wob, rpm=rpm)
     if case.bha_top_depth >= case.total_length - 1e-9:
         return "no BHA below the drill pipe"
-    return _mode_dicts(bha_lateral_modes(case, count, rpm * RPM_TO_RAD_S))
+    return _mode_dicts(bha_lateral_modes(case, count, rpm * RPM_TO_RAD_S, point=point))
 
 
 def analyse_point(
@@ -82,8 +93,10 @@ def analyse_point(
     return _finish(row, lateral, mode_types, margin)
 
 
-def _string_point(data, depth, wob, rpm, mode_types, count) -> dict:
-    """The full-string part of a row: axial and torsional modes, buckling."""
+def _string_point(data, depth, wob, rpm, mode_types, count, case: Case | None = None) -> dict:
+    """The full-string part of a row: axial and torsional modes, buckling. ``case``: the case
+    already validated with the bit at ``depth`` (any operating point), solved at (``wob``,
+    ``rpm``) without validating a new one."""
     row = {
         "depth_m": float(depth),
         "tvd_m": None,
@@ -96,8 +109,12 @@ def _string_point(data, depth, wob, rpm, mode_types, count) -> dict:
         "support": None,  # contact: the BHA lies on the wall (issue 11); pinned: today's pins
     }
     try:
-        case = load_case(case_at_depth(data, depth, wob, rpm))
-        system = full_system(case)
+        point = None
+        if case is None:
+            case = load_case(case_at_depth(data, depth, wob, rpm))
+        else:
+            point = OperatingPoint.of(case, wob=wob, rpm=rpm)
+        system = full_system(case, point=point)
         # the buckling WOB is searched for only to name it in a buckled row
         state = static_state(system, find_buckling_wob=False)
         orders = case.excitation_orders()
@@ -118,7 +135,9 @@ def _string_point(data, depth, wob, rpm, mode_types, count) -> dict:
             if case.bha_top_depth >= case.total_length - 1e-9:
                 row["lateral"] = "no BHA below the drill pipe"
             else:
-                modes = bha_lateral_modes(case, count, rpm * RPM_TO_RAD_S)
+                modes = bha_lateral_modes(
+                    case, count, rpm * RPM_TO_RAD_S, point=system.point, wall=system.wall
+                )
                 row["lateral"] = _mode_dicts(modes)
     except (CaseError, ValueError) as exc:
         row["error"] = str(exc)

@@ -256,9 +256,10 @@ def operating_window(
     rotary = own.rpm
     depths = (top, bottom)
     reference_wob = own.wob_n if planning else float(np.nanmedian(frame["wob"]))
-    limit = window_buckling_limit(data, depths, reference_wob, rotary)
+    cases = _cases_at(data, depths, rotary)
+    limit = window_buckling_limit(data, depths, reference_wob, rotary, cases)
     unsafe, bands, free_buckled = critical_speed_bands(
-        data, wobs, rpms, depths, rotary, case.analysis.modes_per_type, margin
+        data, wobs, rpms, depths, rotary, case.analysis.modes_per_type, margin, cases
     )
     if free_buckled and limit.wall_supported:
         notes.append(
@@ -280,7 +281,7 @@ def operating_window(
             + (f", {limit.where}" if limit.where else "")
             + f"); rows from {BUCKLING_FRACTION:.0%} of it are unsafe"
         )
-    support = _support(data, depths, rotary)
+    support = _support(data, depths, rotary, cases)
     if win is not None and win.max_torque is not None:
         bit = case.bit.diameter or case.wellbore.diameter
         r_eff = 2 * (bit / 2) / 3
@@ -346,13 +347,31 @@ def _full_row(kind: str, wob: float, rpms: np.ndarray, criterion: str | None = N
     return band
 
 
-def _support(data: dict, depths, rotary: float) -> str:
+def _cases_at(data: dict, depths, rotary: float) -> dict:
+    """The case validated once with the bit at each depth (m) of the zone and at the case's own
+    depth (key None), at zero WOB and the rotary speed: the window solves every WOB row on them.
+    A depth whose case is refused is left out, so that its first use says why, as before."""
+    from ..case.depth import case_at_depth
+
+    own = sum(float(c["length"]) for c in data["string"])
+    out: dict = {}
+    for key, depth in [(d, d) for d in depths] + [(None, own)]:
+        same = next((out[d] for d in depths if d in out and abs(d - depth) < 1e-9), None)
+        try:
+            out[key] = same or load_case(case_at_depth(data, depth, 0.0, rotary))
+        except (CaseError, ValueError):
+            continue
+    return out
+
+
+def _support(data: dict, depths, rotary: float, cases=None) -> str:
     """``contact`` when the contact statics decides the lateral state at either depth."""
     from ..analysis.contact_model import missing_hole, uses_contact
     from ..case.depth import case_at_depth
 
+    cases = {} if cases is None else cases
     for depth in depths:
-        case = load_case(case_at_depth(data, depth, 0.0, rotary))
+        case = cases.get(depth) or load_case(case_at_depth(data, depth, 0.0, rotary))
         if uses_contact(case) and not missing_hole(case):
             return "contact"
     return "pinned"

@@ -12,10 +12,15 @@ from .sweep import _string_point, bha_modes
 MODE_TYPES = ("axial", "torsional", "lateral")
 
 
-def _row_criticals(data, wob, depths, rotary, count) -> tuple[dict[str, set[float]], bool]:
+def _row_criticals(
+    data, wob, depths, rotary, count, cases=None
+) -> tuple[dict[str, set[float]], bool]:
     """Critical rpm per mode type at one WOB (N), over the bit depths, of the families that count
     in critical-speed verdicts (``mode_families.counted``: the BHA's, the string's axial and
-    torsional; not the drill pipe's); and whether the free string's linear model is buckled."""
+    torsional; not the drill pipe's); and whether the free string's linear model is buckled.
+    ``cases``: the validated case per bit depth (m; None: the case's own depth), solved at this
+    WOB without validating a new one; a depth not in it is validated here."""
+    cases = {} if cases is None else cases
     criticals: dict[str, set[float]] = {t: set() for t in MODE_TYPES}
 
     def add(modes) -> None:
@@ -25,7 +30,7 @@ def _row_criticals(data, wob, depths, rotary, count) -> tuple[dict[str, set[floa
 
     free_buckled = False
     for depth in depths:
-        point = _string_point(data, depth, float(wob), rotary, MODE_TYPES, count)
+        point = _string_point(data, depth, float(wob), rotary, MODE_TYPES, count, cases.get(depth))
         if point.get("buckled") or (point["error"] and "buckled" in point["error"]):
             free_buckled = True
         elif point["error"]:
@@ -33,25 +38,26 @@ def _row_criticals(data, wob, depths, rotary, count) -> tuple[dict[str, set[floa
         add(point["modes"])  # axial and torsional, computed before the buckling check
         if isinstance(point.get("lateral"), list):  # an inclined well: the BHA at this depth
             add(point["lateral"])
-    lateral = bha_modes(data, float(wob), rotary, count)
+    lateral = bha_modes(data, float(wob), rotary, count, case=cases.get(None))
     if isinstance(lateral, list):
         add(lateral)
     return criticals, free_buckled
 
 
-def critical_speed_bands(data, wobs, rpms, depths, rotary, count, margin):
+def critical_speed_bands(data, wobs, rpms, depths, rotary, count, margin, cases=None):
     """(unsafe mask WOB × rpm, bands, WOB rows where the free string's linear model buckles).
 
     A cell is unsafe when its rpm lies within ± ``margin`` of a counted critical rpm of its row
     at either bit depth. Rows where the free string (pinned stabilizers, no wall) is buckled keep
     the string's axial and torsional modes and the BHA sub-model's lateral ones: the wall holds
-    the string there, and the window's buckling limit is the wall-supported one.
+    the string there, and the window's buckling limit is the wall-supported one. ``cases``: as
+    for :func:`_row_criticals`.
     """
     unsafe = np.zeros((len(wobs), len(rpms)), dtype=bool)
     bands: list[dict] = []
     free_buckled: list[float] = []
     for i, w in enumerate(wobs):
-        criticals, buckled = _row_criticals(data, w, depths, rotary, count)
+        criticals, buckled = _row_criticals(data, w, depths, rotary, count, cases)
         if buckled:
             free_buckled.append(float(w))
         for kind, values in criticals.items():

@@ -87,21 +87,26 @@ def helical_wob(state) -> tuple[float, object] | None:
 
 
 def window_buckling_limit(
-    data: dict, depths: tuple[float, ...], reference_wob: float, rpm: float
+    data: dict, depths: tuple[float, ...], reference_wob: float, rpm: float, cases=None
 ) -> BucklingLimit:
     """The window's buckling limit with the bit at each of ``depths`` (m); ``data``: the case
     mapping in SI; ``reference_wob`` (N): the WOB of the contact state whose tangent stiffness
-    gives the wall-contact buckling WOB (the drilled median, else the case's WOB)."""
+    gives the wall-contact buckling WOB (the drilled median, else the case's WOB). ``cases``: the
+    validated case per depth at zero WOB and ``rpm`` (a depth not in it is validated here)."""
     from ..analysis.build import full_system
     from ..analysis.contact_model import missing_hole
     from ..analysis.statics import static_state
+    from ..case.operating_point import OperatingPoint
 
     candidates: list[dict] = []
     free: list[float] = []
     held = True
+    cases = {} if cases is None else cases
     for depth in depths:
-        case = load_case(case_at_depth(data, depth, 0.0, rpm))
-        state = static_state(full_system(case))
+        case = cases.get(depth)
+        if case is None:
+            case = load_case(case_at_depth(data, depth, 0.0, rpm))
+        state = static_state(full_system(case, point=OperatingPoint.of(case, wob=0.0, rpm=rpm)))
         if state.buckling_wob_n is not None:
             free.append(state.buckling_wob_n)
         if missing_hole(case):
@@ -119,8 +124,8 @@ def window_buckling_limit(
                 }
             )
         if state.contact is not None:
-            loaded = load_case(case_at_depth(data, depth, reference_wob, rpm))
-            contact = static_state(full_system(loaded), find_buckling_wob=False).contact
+            loaded = OperatingPoint.of(case, wob=reference_wob, rpm=rpm)
+            contact = static_state(full_system(case, point=loaded), find_buckling_wob=False).contact
             wall = None if contact is None else contact.wall_buckling_wob_n
             if wall is None and state.contact is not None:
                 wall = state.contact.wall_buckling_wob_n  # about the unloaded contact state
