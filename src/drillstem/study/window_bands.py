@@ -31,7 +31,7 @@ def _row_criticals(
     free_buckled = False
     for depth in depths:
         point = _string_point(data, depth, float(wob), rotary, MODE_TYPES, count, cases.get(depth))
-        if point.get("buckled") or (point["error"] and "buckled" in point["error"]):
+        if point["buckled"]:  # the row says so; its error text is for people, not control
             free_buckled = True
         elif point["error"]:
             raise CaseError(f"window.zone: {point['error']}")
