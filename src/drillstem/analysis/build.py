@@ -2,9 +2,10 @@
 derived from the case attached to it explicitly.
 
 The derived state of a system is its wall: the full string's contact state with the hole at the
-system's operating point (WELLBORE.md §4), solved once on first use and shared by every system
-built with the same :class:`WallState` (the full string and its BHA sub-models), and the lateral
-supports linearised about it. A system built without a wall (``StringSystem(case)``) has the pins.
+system's operating point (docs/theory/wellbore.md, The BHA on the wall), solved once on first
+use and shared by every system built with the same :class:`WallState` (the full string and its
+BHA sub-models), and the lateral supports linearised about it. A system built without a wall
+(``StringSystem(case)``) has the pins.
 """
 
 from __future__ import annotations
@@ -78,9 +79,9 @@ def bha_system(
     point: OperatingPoint | None = None,
     wall: WallState | None = None,
 ) -> StringSystem:
-    """The lateral BHA sub-model of MODEL.md §6: BHA plus a drill-pipe stub, top pinned, at
-    ``point`` (None: the case's own), about the full string's ``wall`` (a new
-    :class:`WallState` at ``refine`` unless one is given to share)."""
+    """The lateral BHA sub-model (docs/theory/model.md, Critical speeds): BHA plus a drill-pipe
+    stub, top pinned, at ``point`` (None: the case's own), about the full string's ``wall`` (a
+    new :class:`WallState` at ``refine`` unless one is given to share)."""
     point = _point(case, point)
     wall = WallState(case, point, refine) if wall is None else wall
     stub = case.analysis.bha_model.pipe_length if pipe_length is None else pipe_length

@@ -107,7 +107,8 @@ class StringSystem:
         """The axial force of the geometric stiffness, per element (N).
 
         The effective tension N; with ``fluid.bit_pressure_load: dissertation`` it is N_diss, N
-        less the non-hydrostatic pressures applied as end loads (MODEL.md §7).
+        less the non-hydrostatic pressures applied as end loads (docs/theory/model.md, Drilling
+        fluid).
         """
         force = self.effective_tension(wob)
         if not self.fluid.dissertation_load:
@@ -116,8 +117,8 @@ class StringSystem:
         return AxialForce(force.top - load_top, force.bottom - load_bottom)
 
     def effective_tension(self, wob: float | None = None) -> AxialForce:
-        """Effective axial force N(x) = −WOB + ∫ₓᴸ q ds (MODEL.md §4), per element; ``wob``
-        (N) defaults to the system's point."""
+        """Effective axial force N(x) = −WOB + ∫ₓᴸ q ds (docs/theory/model.md, Static state), per
+        element; ``wob`` (N) defaults to the system's point."""
         case, mesh, fluid = self.case, self.mesh, self.fluid
         wob = self.point.wob_n if wob is None else wob
         rho_f = fluid.density

@@ -29,6 +29,7 @@ from .log_files import (
     split_annotation,
 )
 from .log_units import is_unitless, parses_as_unit
+from .text_cells import TextCells
 
 #: rows after a candidate first data row that must look like data too
 _CONFIRM = 3
@@ -91,20 +92,40 @@ def read_csv_log(
             f"{path}: large file; {len(left)} column(s) named as no quantity not read: "
             f"{', '.join(left)[:300]}"
         )
-    values: list[list[np.ndarray]] = [[] for _ in range(n)]
+    # each numeric column filled in place in an array of an upper bound of its rows (the
+    # file's line ends), cut to the rows read at the end: no second copy of a column
+    bound = _line_count(path)
+    values: list[np.ndarray | None] = [None] * n
     line_blocks: list[np.ndarray] = []
+    filled = 0
     text = [False] * n
+    # text columns from the first block on: their cells kept in this pass; a column that turns
+    # to text in a later block is read again, as text, in a second pass
+    cells: dict[int, TextCells] = {}
     columns = [i for i in range(n) if read[i]]
     for chunk in _blocks(chain(body, rows)):
         line_blocks.append(np.fromiter((line for _, line in chunk), dtype=np.int64))
+        first = len(line_blocks) == 1
         for i in columns:
-            if not text[i]:
-                numbers = _chunk_numbers([row[i] if i < len(row) else "" for row, _ in chunk])
+            column = [row[i] if i < len(row) else "" for row, _ in chunk]
+            if i in cells:
+                cells[i].append([c.strip() for c in column])
+            elif not text[i]:
+                numbers = _chunk_numbers(column)
                 if numbers is None:
-                    text[i], values[i] = True, []
+                    text[i], values[i] = True, None
+                    if first:
+                        cells[i] = TextCells()
+                        cells[i].append([c.strip() for c in column])
                 else:
-                    values[i].append(numbers)
-    cells = _text_columns(path, text, header_end) if any(text) else {}
+                    if values[i] is None:
+                        values[i] = np.empty(bound)  # pages unwritten take no memory
+                    values[i][filled : filled + len(chunk)] = numbers
+        filled += len(chunk)
+        del chunk
+    later = [t and i not in cells for i, t in enumerate(text)]
+    if any(later):
+        cells.update(_text_columns(path, later, header_end))
     curves = []
     for i, (name, unit) in enumerate(zip(names, units, strict=True)):
         if not read[i]:
@@ -113,7 +134,9 @@ def read_csv_log(
         if text[i]:
             curve = _Curve(name, unit, None, cells[i], headers[i], str(path), annotation=label)
         else:
-            numbers = np.concatenate(values[i]) if values[i] else np.zeros(0)
+            numbers = values[i] if values[i] is not None else np.zeros(0)
+            values[i] = None
+            numbers.resize(filled, refcheck=False)  # in place: no other view of it exists
             infinite = np.isinf(numbers)
             numbers[_is_null(numbers, None)] = np.nan
             curve = _Curve(
@@ -125,9 +148,19 @@ def read_csv_log(
     return curves, lines, notes
 
 
-#: rows parsed together (a block of each column converted at once); also the most rows looked
-#: at to find the header below title lines
-_CHUNK_ROWS = 65536
+#: rows parsed together (a block of each column converted at once; its cells are Python
+#: strings while it is read, about 2 kB a row of 30 columns); also the most rows looked at to
+#: find the header below title lines
+_CHUNK_ROWS = 16384
+
+
+def _line_count(path: Path) -> int:
+    """An upper bound of the file's rows: its line ends (LF and CR, each counted) + 1."""
+    count = 1
+    with open(path, "rb") as handle:
+        while block := handle.read(1 << 20):
+            count += block.count(b"\n") + block.count(b"\r")
+    return count
 
 
 def _head(rows: Iterator[tuple[list[str], int]], header_row: int | None):
@@ -181,18 +214,16 @@ def _chunk_numbers(cells: list[str]) -> np.ndarray | None:
     return out
 
 
-def _text_columns(path: Path, text: list[bool], after_line: int) -> dict[int, np.ndarray]:
+def _text_columns(path: Path, text: list[bool], after_line: int) -> dict[int, TextCells]:
     """The cells of the text columns (``text[i]`` True) of the rows below line ``after_line``
-    (the header, or its units row)."""
+    (the header, or its units row), a block at a time."""
     wanted = [i for i, is_text in enumerate(text) if is_text]
-    cells: dict[int, list[str]] = {i: [] for i in wanted}
-    for row, line in _rows(path):
-        if line <= after_line:
-            continue
-        width = len(row)
+    cells = {i: TextCells() for i in wanted}
+    body = ((row, line) for row, line in _rows(path) if line > after_line)
+    for chunk in _blocks(body):
         for i in wanted:
-            cells[i].append(row[i].strip() if i < width else "")
-    return {i: np.array(c, dtype=object) for i, c in cells.items()}
+            cells[i].append([row[i].strip() if i < len(row) else "" for row, _ in chunk])
+    return cells
 
 
 def _rows(path: Path) -> Iterator[tuple[list[str], int]]:
