@@ -11,11 +11,12 @@ import scipy.sparse.linalg as spla
 from .._saved import Saved
 from ..case.loader import load_case
 from ..case.model import Case
+from ..case.operating_point import OperatingPoint
 from ..case.schema_base import MAX_RPM
+from .build import bha_system, full_system
 from .excitation import bit_excitation_kind, has_unbalance, unbalance_amplitude
 from .modal import RPM_TO_RAD_S
 from .statics import require_stable, static_state
-from .system import bha_system, full_system
 
 
 @dataclass
@@ -36,6 +37,7 @@ class ResponseResult(Saved):
     probes: list[ProbeResponse]
     sources: list[str]
     warnings: list[str] = field(default_factory=list)
+    point: OperatingPoint | None = None  # the static state's point (WOB; rpm is the sweep's)
 
     def peaks(self) -> list[dict]:
         """Local maxima of each response curve: depth, rpm and response type."""
@@ -109,8 +111,11 @@ def _orbit(v: complex, w: complex) -> float:
     return float(np.sqrt(a))
 
 
-def harmonic_response(case: Case | dict | str, rpm, probes=None) -> ResponseResult:
-    """Steady-state amplitudes at the probe depths over the rotary speeds ``rpm`` (rev/min).
+def harmonic_response(
+    case: Case | dict | str, rpm, probes=None, *, wob: float | None = None
+) -> ResponseResult:
+    """Steady-state amplitudes at the probe depths over the rotary speeds ``rpm`` (rev/min),
+    about the static state at ``wob`` (N; None: the case's ``operation.wob``).
 
     Lateral: synchronous unbalance (IVS, component eccentricity) on the BHA sub-model for probes
     inside it, on the full string above it. Axial: the bit excitation of ``simulation``; torsional:
@@ -133,7 +138,8 @@ def harmonic_response(case: Case | dict | str, rpm, probes=None) -> ResponseResu
     rpm = np.asarray(rpm, dtype=float)
     if not np.all((rpm >= 0) & (rpm <= MAX_RPM)):  # NaN and inf fail too
         raise ValueError(f"rpm: expected rotary speeds from 0 to {MAX_RPM:g}")
-    full = full_system(case)
+    point = OperatingPoint.of(case, wob=wob)
+    full = full_system(case, point=point)
     state = static_state(full)
     require_stable(state, "a forced response")
     sim = case.simulation
@@ -152,7 +158,7 @@ def harmonic_response(case: Case | dict | str, rpm, probes=None) -> ResponseResu
     torsion = {d: np.zeros(n) for d in depths}
     force = full.axial_force()
     # lateral: BHA sub-model inside it, the full string above it
-    sub = bha_system(case)
+    sub = bha_system(case, point=point, wall=full.wall)
     if has_unbalance(full):
         sources.append("unbalance")
         for system, chosen in (
@@ -196,7 +202,7 @@ def harmonic_response(case: Case | dict | str, rpm, probes=None) -> ResponseResu
                 f = -(col(K) - nu**2 * col(M) + 1j * nu * col(C)) * u_b
             else:
                 f = np.zeros(full.mesh.n_nodes, complex)
-                f[bit] = -1j * case.operation.wob * exc.amplitude
+                f[bit] = -1j * point.wob_n * exc.amplitude
                 f = f[cons.free]
             x = cons.expand(_solve(Kr, Mr, Cr, f, nu)[:, None])[:, 0]
             if kind == "displacement":
@@ -229,4 +235,6 @@ def harmonic_response(case: Case | dict | str, rpm, probes=None) -> ResponseResu
         ProbeResponse(float(d), lateral[d], axial[d], torsion[d], float(t))
         for d, t in zip(depths, tvd, strict=True)
     ]
-    return ResponseResult(case.name, rpm, probes_out, sources, warnings + state.warnings)
+    return ResponseResult(
+        case.name, rpm, probes_out, sources, warnings + state.warnings, point=point
+    )

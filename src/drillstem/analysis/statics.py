@@ -11,6 +11,8 @@ from .._saved import Saved
 from ..case.errors import CaseError
 from ..case.loader import load_case
 from ..case.model import Case
+from ..case.operating_point import OperatingPoint
+from .build import WallState, full_system
 from .linear_buckling import (  # noqa: F401  (re-exported: the statics' buckling check)
     WOB_RELATIVE_TOLERANCE,
     BucklingCheck,
@@ -18,7 +20,7 @@ from .linear_buckling import (  # noqa: F401  (re-exported: the statics' bucklin
     is_positive_definite,
     lowest_mode,
 )
-from .system import AxialForce, StringSystem, full_system
+from .system import AxialForce, StringSystem
 
 
 @dataclass
@@ -49,6 +51,7 @@ class StaticsResult(Saved):
     buckling_sections: list = field(default_factory=list)  # well.buckling.BucklingSection
     contact: object | None = None  # contact_statics.ContactState: the string on the wall
     buckling_wob_searched_up_to_n: float | None = None  # the WOB search's top (None: none)
+    point: OperatingPoint | None = None  # the operating point it was solved at
 
     def buckling_wob_text(self, show=None) -> str:
         """The buckling WOB for a message, or why there is none (``buckling_wob_text``)."""
@@ -160,13 +163,13 @@ def neutral_point(depths: np.ndarray, force: np.ndarray) -> float | None:
 def static_state(
     system: StringSystem, force: AxialForce | None = None, find_buckling_wob: bool = True
 ) -> StaticsResult:
-    """The static state of ``system`` (a full string) at the case's WOB.
+    """The static state of ``system`` (a full string) at its point's WOB.
 
     ``find_buckling_wob=False`` leaves ``buckling_wob_n`` None (not computed) for a string that is
     stable at its WOB, for callers that only need to refuse a buckled one.
     """
     case = system.case
-    wob = case.operation.wob
+    wob = system.point.wob_n
     force = system.axial_force(wob) if force is None else force
     depth = system.mesh.x
     values = force.at_nodes()
@@ -236,6 +239,7 @@ def static_state(
         contact=contact,
         free_string_buckled=None if contact is None else check.buckled,
         buckling_wob_searched_up_to_n=check.searched_up_to,
+        point=system.point,
     )
 
 
@@ -243,7 +247,6 @@ def _contact(system: StringSystem, warnings: list[str]):
     """The string's contact state with the wall (docs/theory/wellbore.md, The BHA on the wall),
     None for today's pins."""
     from .contact_model import missing_hole, uses_contact
-    from .contact_statics import contact_state
 
     if system.top > 0 or not uses_contact(system.case):
         return None
@@ -255,8 +258,11 @@ def _contact(system: StringSystem, warnings: list[str]):
         return None
     from .contact_solver import ContactConvergenceError
 
+    wall = system.wall  # a system built without one: the contact state solved here
+    if not isinstance(wall, WallState):
+        wall = WallState(system.case, system.point, system.refine)
     try:
-        return contact_state(system.case, system.refine)
+        return wall.state
     except ContactConvergenceError as exc:
         warnings.append(f"{exc} — the free-string check stands in for the wall")
         return None
@@ -298,8 +304,9 @@ def _bore_pressure_at_top(system: StringSystem, warnings: list[str]) -> float:
     return float(result.inside_pressure(0.0))
 
 
-def statics(case: Case | dict | str) -> StaticsResult:
-    """Static state of a case (path, mapping or ``Case``) at its operating WOB.
+def statics(case: Case | dict | str, wob: float | None = None) -> StaticsResult:
+    """Static state of a case (path, mapping or ``Case``) at ``wob`` (N; None: the case's
+    operating WOB).
 
     Examples:
         Payne's BHA (C2) hangs in air with 100 kN on the bit, so the force at its top is its
@@ -317,7 +324,7 @@ def statics(case: Case | dict | str) -> StaticsResult:
         (-100000.0, False)
     """
     case = load_case(case)
-    return static_state(full_system(case))
+    return static_state(full_system(case, point=OperatingPoint.of(case, wob=wob)))
 
 
 def buckling_wob_text(value: float | None, searched_up_to: float | None, show=None) -> str:

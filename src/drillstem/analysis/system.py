@@ -4,11 +4,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from functools import cached_property
+from typing import Protocol
 
 import numpy as np
 import scipy.sparse as sp
 
 from ..case.model import AxialSpring, Case
+from ..case.operating_point import OperatingPoint
 from ..case.units import GRAVITY
 from ..fem.assembly import FEModel
 from ..fem.constraints import Constraints, nodal_constraints, plane_constraints
@@ -34,20 +36,35 @@ class AxialForce:
         return np.append(self.top, self.bottom[-1])
 
 
+class Wall(Protocol):
+    """The wall a builder attaches to a system (``build.WallState``): its lateral supports."""
+
+    def support(self, system: StringSystem):
+        """The lateral supports of ``system`` about the wall-contact state, or None."""
+
+
 @dataclass
 class StringSystem:
     """The string (or its BHA sub-model, ``top > 0``) ready to assemble.
 
     ``top_pinned`` gives the sub-model's top end: lateral fixed, slope free, axial and torsion
-    free. Depths are from the top of the full string, m.
+    free. Depths are from the top of the full string, m. ``point`` is the operating point the
+    system is solved at (None: the case's own ``operation``). ``wall`` is the wall-contact state
+    the builders (:mod:`.build`) attach; None: no wall, the pins of the boundary conditions.
     """
 
     case: Case
+    point: OperatingPoint | None = None
     top: float = 0.0
     top_pinned: bool = False
     refine: float = 1.0
     min_elements_top: int = 1
+    wall: Wall | None = field(default=None, repr=False)
     _cache: dict = field(default_factory=dict, repr=False)
+
+    def __post_init__(self) -> None:
+        if self.point is None:
+            self.point = OperatingPoint.from_case(self.case)
 
     @cached_property
     def mesh(self) -> Mesh:
@@ -67,24 +84,23 @@ class StringSystem:
     @cached_property
     def torque(self) -> np.ndarray | None:
         """Drilling torque per element (N·m) for Greenhill's lateral stiffness: the torque-and-
-        drag profile on bottom from ``operation.bit_torque``; None where no bit torque is given
-        (a time run's bit law does not count: its torque is not a static state) or
+        drag profile on bottom from the point's ``bit_torque_nm``; None where no bit torque is
+        given (a time run's bit law does not count: its torque is not a static state) or
         ``analysis.greenhill`` is off."""
         case = self.case
-        if not case.analysis.greenhill or not case.operation.bit_torque:
+        if not case.analysis.greenhill or not self.point.bit_torque_nm:
             return None
         from ..well.torque_drag import torque_drag
 
-        drilling = torque_drag(case, ("drilling",)).operations["drilling"]
+        drilling = torque_drag(case, ("drilling",), point=self.point).operations["drilling"]
         return np.interp(self.mesh.element_midpoints, drilling.md_m, drilling.torque_nm)
 
     @cached_property
     def support(self):
         """Lateral supports about the wall-contact state (``contact_support.LateralSupport``);
-        None where today's pins hold (vertical hole, full-gauge rigid stabilizers)."""
-        from .contact_support import lateral_support
-
-        return lateral_support(self)
+        None where today's pins hold (vertical hole, full-gauge rigid stabilizers) or the system
+        has no wall."""
+        return None if self.wall is None else self.wall.support(self)
 
     # -- static state ---------------------------------------------------------------------------
     def axial_force(self, wob: float | None = None) -> AxialForce:
@@ -102,9 +118,9 @@ class StringSystem:
 
     def effective_tension(self, wob: float | None = None) -> AxialForce:
         """Effective axial force N(x) = −WOB + ∫ₓᴸ q ds (docs/theory/model.md, Static state), per
-        element."""
+        element; ``wob`` (N) defaults to the system's point."""
         case, mesh, fluid = self.case, self.mesh, self.fluid
-        wob = case.operation.wob if wob is None else wob
+        wob = self.point.wob_n if wob is None else wob
         rho_f = fluid.density
         a_o = np.pi / 4 * mesh.od**2
         a_i = np.pi / 4 * mesh.id**2
@@ -255,19 +271,3 @@ class StringSystem:
         """Row sums of the consistent translational mass per node (kg), for the whirl index."""
         M = self.plane_block(self.axial_force())[1]
         return np.asarray(M.sum(axis=1)).ravel()[0::2]
-
-
-def full_system(case: Case, refine: float = 1.0) -> StringSystem:
-    return StringSystem(case, refine=refine)
-
-
-def bha_system(case: Case, pipe_length: float | None = None, refine: float = 1.0) -> StringSystem:
-    """The lateral BHA sub-model (docs/theory/model.md, Critical speeds): BHA plus a drill-pipe
-    stub, top pinned."""
-    stub = case.analysis.bha_model.pipe_length if pipe_length is None else pipe_length
-    if not case.has_drill_pipe:
-        return StringSystem(case, refine=refine)
-    top = case.bha_top_depth - stub
-    if top <= 1e-6:
-        return StringSystem(case, refine=refine)
-    return StringSystem(case, top=top, top_pinned=True, refine=refine, min_elements_top=2)

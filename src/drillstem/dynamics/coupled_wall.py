@@ -18,12 +18,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..analysis.build import WallState, full_system
 from ..analysis.contact_model import contact_problem, missing_hole, uses_contact
 from ..analysis.contact_solver import ContactConvergenceError
-from ..analysis.contact_statics import contact_state
-from ..analysis.system import StringSystem, full_system
+from ..analysis.system import StringSystem
 from ..case.errors import CaseError
 from ..case.model import Case
+from ..case.operating_point import OperatingPoint
 from ..well.hole import wall_friction
 from .contact_law import HERTZ, LINEAR, wall_force
 
@@ -78,29 +79,35 @@ def lumped_mass(system: StringSystem) -> np.ndarray:
     return out + mesh.point_mass
 
 
-def wall_and_system(case: Case, contact: bool = True) -> tuple[StringSystem, Wall | None]:
-    """The full-string system of the run (the contact statics' mesh when there is one) and its
-    wall; None where the run has no wall (``contact=False``, no hole size, support: pinned)."""
+def wall_and_system(
+    case: Case, contact: bool = True, point: OperatingPoint | None = None
+) -> tuple[StringSystem, Wall | None]:
+    """The full-string system of the run at ``point`` (None: the case's own; the contact
+    statics' mesh when there is one) and its wall; None where the run has no wall
+    (``contact=False``, no hole size, support: pinned)."""
     if not contact or case.wellbore is None or missing_hole(case):
-        return full_system(case), None
+        return full_system(case, point=point), None
     settings = case.wellbore.contact
     if settings.support == "pinned":
-        return full_system(case), None
+        return full_system(case, point=point), None
     if settings.stiffness == "rigid":
         raise CaseError(
             "wellbore.contact.stiffness: 'rigid' cannot be integrated in time; give the wall's "
             "stiffness in N/m (e.g. 1e8) for a coupled run"
         )
     state = None
+    walls = WallState(case, OperatingPoint.from_case(case) if point is None else point)
     if uses_contact(case):
         try:
-            state = contact_state(case)
+            state = walls.state
         except ContactConvergenceError as exc:
             raise CaseError(
                 f"simulation.model: coupled needs the contact statics to start from, which did "
                 f"not converge ({exc})"
             ) from None
-    system = state.problem.system if state is not None else full_system(case)
+    system = state.problem.system if state is not None else full_system(case, point=point)
+    if state is not None:
+        system.wall = walls  # the wall it was solved for: the run's statics reuses its state
     problem = state.problem if state is not None else contact_problem(system)
     n = system.mesh.n_nodes
     u_static = np.zeros(4 * n) if state is None else np.asarray(state.dofs, float)

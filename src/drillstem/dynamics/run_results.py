@@ -15,6 +15,7 @@ import numpy as np
 
 from .._saved import Saved
 from ..case.errors import CaseError
+from ..case.operating_point import OperatingPoint
 from ..case.units import GRAVITY
 
 G0 = GRAVITY  # m/s² per g (standard gravity)
@@ -86,6 +87,7 @@ class SimulationResult(Saved):
     #: s: the stepping of the run and its outputs (set-up, statics and the summaries excluded;
     #: a coupled run also excludes the kernel's compilation), None where not measured
     wall_time_s: float | None = None
+    point: OperatingPoint | None = None  # the operating point the run was made at
 
     @property
     def summary_mask(self) -> np.ndarray:

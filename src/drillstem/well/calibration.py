@@ -19,6 +19,7 @@ import numpy as np
 
 from ..case.errors import CaseError
 from ..case.model import Case
+from ..case.operating_point import OperatingPoint
 from ..case.schema_base import MAX_FORCE_N
 from .calibration_result import (
     BOUNDS,
@@ -169,8 +170,8 @@ def calibrate_friction(
     block, block_source = block_weight_of(block_weight_n, hook, labels, usable, notes)
     if wob is None and np.any(usable & (labels == "rotary_drilling")):
         warnings.append(
-            f"no WOB logged: the case's WOB {case.operation.wob / 1e3:.1f} kN is taken for every "
-            "drilling row"
+            f"no WOB logged: the case's WOB {OperatingPoint.from_case(case).wob_n / 1e3:.1f} kN "
+            "is taken for every drilling row"
         )
     if bit_torque is None and np.any(usable & (labels == "rotary_drilling")):
         notes.append("no bit torque logged: the case's bit torque (or its law) per drilling row")
