@@ -11,12 +11,12 @@ import numpy as np
 
 def same(a, b, where: str = "result") -> None:
     """``a`` and ``b`` equal to the last bit, field by field (arrays with their dtype and
-    shape, NaN equal to NaN, the sign of a zero kept); fields named ``_…`` (a solver's working
-    state, not saved) skipped."""
+    shape, NaN equal to NaN, the sign of a zero kept); fields named ``_…`` or marked
+    ``metadata={"saved": False}`` (a solver's working state, not saved) skipped."""
     assert type(a) is type(b), f"{where}: {type(a).__name__} != {type(b).__name__}"
     if dataclasses.is_dataclass(a):
         for f in dataclasses.fields(a):
-            if not f.name.startswith("_"):
+            if not f.name.startswith("_") and f.metadata.get("saved", True):
                 same(getattr(a, f.name), getattr(b, f.name), f"{where}.{f.name}")
     elif isinstance(a, np.ndarray):
         assert a.dtype == b.dtype and a.shape == b.shape, where

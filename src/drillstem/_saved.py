@@ -3,8 +3,9 @@
 A saved result is one JSON object ``{"format": "drillstem-result", "version": 1, "type": …,
 "result": …}`` holding every field of the result's dataclass (and of the dataclasses inside
 it) as it was computed, in SI: loading it back gives an object whose ``to_dict()``, tables and
-figures are those of the original. Fields whose names start with ``_`` are a solver's working
-state (an assembled problem, a factorisation) and are not saved; a loaded result has their
+figures are those of the original. Fields whose names start with ``_`` or that are marked
+``metadata={"saved": False}`` are a solver's working state (an assembled problem, a
+factorisation) and are not saved; a loaded result has their
 defaults, so what needs them (a further solve on the contact state) is not available from a
 loaded result. Values a result computes on first use and keeps (cached properties) are saved
 once computed; :meth:`Saved.to_json` computes them first by building the result's
@@ -91,9 +92,9 @@ def _encode_dataclass(value: Any, where: str) -> dict:
         raise TypeError(f"{where}: a {cls.__name__} is not a drillstem result part")
     names = {f.name for f in dataclasses.fields(value)}
     fields = {
-        name: encode(getattr(value, name), f"{where}.{name}")
-        for name in (f.name for f in dataclasses.fields(value))
-        if not name.startswith("_")
+        f.name: encode(getattr(value, f.name), f"{where}.{f.name}")
+        for f in dataclasses.fields(value)
+        if not f.name.startswith("_") and f.metadata.get("saved", True)
     }
     out = {"__dataclass__": _type_name(cls), "fields": fields}
     extra = {

@@ -65,7 +65,8 @@ class ContactState:
     warnings: list[str] = field(default_factory=list)
     wob_n: float = 0.0
     spans: list[dict] = field(default_factory=list)  # free span of each stabilizer interval
-    problem: object = field(default=None, repr=False)  # the ContactProblem it solved
+    # the ContactProblem it solved: solver working state, not saved with a result
+    problem: object = field(default=None, repr=False, metadata={"saved": False})
     dofs: np.ndarray | None = field(default=None, repr=False)  # the solution, 4 DOFs per node, m
 
     @property
