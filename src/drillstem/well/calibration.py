@@ -5,10 +5,12 @@ rotating off bottom, drilling with the row's logged WOB and, when logged, bit to
 bit at the row's depth. The logged hook load is the string's hook load plus the block
 (travelling equipment) weight: given, the median hook load of the in-slips rows, or fitted.
 Least squares (scipy ``least_squares``) over the free factors (cased, open hole, each in
-[0, 2]) and the block weight; 95 % intervals from the Jacobian with each curve weighted by its
-own residual scatter. Each factor is judged (``calibration_result.judge``): a factor at a
-bound, without a usable interval, with an interval wider than 0.5 or reaching outside 0–2, one
-the data do not depend on, or one fixed by the user is reported as not determined, with why.
+[0, 2]) and the block weight; 95 % intervals from the Jacobian, one σ per curve from its own
+residuals, the covariance of the fit's own weighting (``calibration_result.intervals_95``) and
+the uncertainty of an in-slips block weight carried in. Each factor is judged
+(``calibration_result.judge``): a factor at a bound, without a usable interval, with an
+interval wider than 0.5 or reaching outside 0–2, one the data do not depend on, or one fixed by
+the user is reported as not determined, with why.
 """
 
 from __future__ import annotations
@@ -167,7 +169,7 @@ def calibrate_friction(
             int(mixed.sum()),
         )
         usable &= ~mixed
-    block, block_source = block_weight_of(block_weight_n, hook, labels, usable, notes)
+    block, block_source, block_var = block_weight_of(block_weight_n, hook, labels, usable, notes)
     if wob is None and np.any(usable & (labels == "rotary_drilling")):
         warnings.append(
             f"no WOB logged: the case's WOB {OperatingPoint.from_case(case).wob_n / 1e3:.1f} kN "
@@ -215,6 +217,7 @@ def calibrate_friction(
         notes,
         skipped,
         operation,
+        block_var,
     )
 
 
@@ -231,6 +234,7 @@ def _fit(
     notes,
     skipped,
     operation,
+    block_var=None,
 ) -> FrictionFit:
     from scipy import optimize
 
@@ -321,7 +325,16 @@ def _fit(
         x, jac = x0, np.zeros((m, 0))
     mu, weight = unpack(x)
     r = residuals(x)
-    intervals, no_interval = intervals_95(x, r, jac, names, len(hook_rows), scale_h, scale_t)
+    intervals, no_interval = intervals_95(
+        x,
+        r,
+        jac,
+        names,
+        len(hook_rows),
+        scale_h,
+        scale_t,
+        block_var=None if fit_block else block_var,
+    )
     for k, name in enumerate(free):
         factors[name] = judge(float(x[k]), intervals.get(name), no_interval)
     h, t = predict(mu, weight)

@@ -181,9 +181,22 @@ class FrictionFit:
         }
 
 
-def intervals_95(x, r, jac, names, n_hook, scale_h, scale_t):
-    """95 % intervals of the parameters: each curve weighted by its own residual scatter, the
-    covariance (Jᵀ W J)⁻¹, Student's t on m − p degrees of freedom."""
+def intervals_95(x, r, jac, names, n_hook, scale_h, scale_t, block_var=None):
+    """95 % intervals of the parameters ``x`` of the fit whose residuals ``r`` (hook loads first,
+    ``n_hook`` of them, divided by ``scale_h`` N; then torques divided by ``scale_t`` N·m) and
+    Jacobian ``jac`` (of ``r``) are given.
+
+    The fit weights each curve by its logged RMS, not by its scatter, so the covariance is that
+    of a least-squares estimator whose weights are not the inverse variances (the "sandwich",
+    Seber and Wild, *Nonlinear Regression*, 1989, §2.1.4; White 1980):
+    cov = (JᵀJ)⁻¹ Jᵀ Σ J (JᵀJ)⁻¹ with Σ = diag(σ²/scale²), one σ per curve (hook load, torque)
+    estimated from that curve's own residuals on its share of the m − p degrees of freedom, and
+    Student's t on m − p. With one curve it is the textbook σ²(JᵀJ)⁻¹.
+
+    ``block_var`` (N²): the variance of a block weight estimated outside the fit (the in-slips
+    rows' median) and held fixed in it. The parameters move with it by
+    g = ∂x/∂B = −(JᵀJ)⁻¹ Jᵀ ∂r/∂B (∂r/∂B = 1/scale_h on each hook-load row), so it adds
+    g gᵀ Var(B) (first-order propagation of an independent estimate, Seber and Wild §1.2)."""
     from scipy import stats
 
     m, p = len(r), len(names)
@@ -191,24 +204,28 @@ def intervals_95(x, r, jac, names, n_hook, scale_h, scale_t):
         return {}, None
     if m - p <= 0:
         return {}, f"{m} measurements for {p} parameters: no degrees of freedom for an interval"
-    raw = r * np.where(np.arange(m) < n_hook, scale_h, scale_t)
-    jraw = jac * np.where(np.arange(m) < n_hook, scale_h, scale_t)[:, None]
-    weights = np.empty(m)
-    for group, scale in ((np.arange(m) < n_hook, scale_h), (np.arange(m) >= n_hook, scale_t)):
+    hook = np.arange(m) < n_hook
+    raw = r * np.where(hook, scale_h, scale_t)
+    noise = np.empty(m)  # each row's residual variance, in the fit's scaled units
+    for group, scale in ((hook, scale_h), (~hook, scale_t)):
         if group.any():
             k = int(group.sum())
             s2 = float(np.sum(raw[group] ** 2)) / max(k - p * k / m, 1.0)
             sigma = max(math.sqrt(s2), 1e-9 * scale)
-            weights[group] = 1.0 / sigma
-    jw = jraw * weights[:, None]
-    if not np.all(np.isfinite(jw)):
+            noise[group] = (sigma / scale) ** 2
+    jac = np.asarray(jac, float)
+    if not np.all(np.isfinite(jac)):
         return {}, "the fit's Jacobian is not finite: no interval"
-    col = np.linalg.norm(jw, axis=0)
+    col = np.linalg.norm(jac, axis=0)
     col[col == 0] = 1.0
-    sv, vt = np.linalg.svd(jw / col, full_matrices=False)[1:]
+    u, sv, vt = np.linalg.svd(jac / col, full_matrices=False)
     if sv[-1] <= 1e-10 * sv[0]:
         weak = [nm for nm, v in zip(names, vt[-1], strict=True) if abs(v) > 0.3]
         return {}, f"the log cannot separate {', '.join(weak)} (singular Jacobian): no interval"
-    vs = (vt.T / sv) / col[:, None]
-    half = stats.t.ppf(0.975, m - p) * np.sqrt(np.diag(vs @ vs.T))
+    pinv = ((vt.T / sv) / col[:, None]) @ u.T  # (JᵀJ)⁻¹Jᵀ, p × m
+    variance = np.einsum("ij,j,ij->i", pinv, noise, pinv)
+    if block_var is not None and math.isfinite(block_var) and block_var > 0 and hook.any():
+        g = -pinv @ np.where(hook, 1.0 / scale_h, 0.0)  # ∂x/∂B per N
+        variance = variance + g**2 * float(block_var)
+    half = stats.t.ppf(0.975, m - p) * np.sqrt(variance)
     return {nm: (float(v - h), float(v + h)) for nm, v, h in zip(names, x, half, strict=True)}, None

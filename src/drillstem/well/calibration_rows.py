@@ -83,20 +83,30 @@ class Row:
 
 
 def block_weight_of(given, hook, labels, usable, notes):
-    """(block weight N or None to fit, source)."""
+    """(block weight N or None to fit, source, variance N² of the value or None).
+
+    The median of the in-slips rows' hook loads carries the variance of a sample median,
+    π/2 · σ²/n for Gaussian scatter (the asymptotic variance of the median; e.g. Kendall and
+    Stuart, *The Advanced Theory of Statistics* I, §10.10), σ from the rows' median absolute
+    deviation × 1.4826 (consistent for Gaussian scatter, robust to the odd spike). A given
+    block weight is taken as exact (variance None)."""
     if hook is None:
-        return None, None
+        return None, None, None
     if given is not None:
-        return float(given), "given"
+        return float(given), "given", None
     slips = np.isfinite(hook) & (labels == "in_slips")
     if slips.sum() >= MIN_SLIPS_ROWS:
-        value = float(np.median(hook[slips]))
+        values = hook[slips]
+        value = float(np.median(values))
+        sigma = 1.4826 * float(np.median(np.abs(values - value)))
+        variance = math.pi / 2 * sigma**2 / len(values)
+        half = 1.96e-3 * math.sqrt(variance)
         notes.append(
-            f"block weight {value / 1e3:.1f} kN: the median hook load of "
-            f"{int(slips.sum())} in-slips rows"
+            f"block weight {value / 1e3:.1f} kN: the median hook load of {int(slips.sum())} "
+            f"in-slips rows (±{half:.2f} kN at 95 %, carried into the factors' intervals)"
         )
-        return value, f"median hook load of {int(slips.sum())} in-slips rows"
-    return None, "fitted"
+        return value, f"median hook load of {int(slips.sum())} in-slips rows", variance
+    return None, "fitted", None
 
 
 def make_row(case, data, grids, step, i, op, md, hook, tq, wob, bit_torque) -> Row:
