@@ -10,6 +10,12 @@ A ratio near 1 and a coverage whose interval holds 0.95 mean the intervals are h
 
 The coupled run (the slow part of the generator) is made once and its samples reused.
 
+Measured (100 draws, 2-core CPU, some 5–9 minutes): with the inverse-variance covariance
+applied to the RMS-scaled fit and the in-slips block weight taken as exact, the cased interval
+held the truth 83/100 (CP [0.742, 0.898]), the open 87/100 ([0.788, 0.929]), the spread
+1.37× / 1.32× the reported σ; with the fit's own (sandwich) covariance and the block weight's
+variance carried in, 99/100 each ([0.946, 1.000]), the spread 0.94× / 0.95× the reported σ.
+
 Run: ``python benchmarks/calibration_coverage.py [N]`` (default 60 draws); prints the numbers,
 exits 1 when 0.95 lies outside the coverage's Clopper–Pearson interval for a factor.
 """

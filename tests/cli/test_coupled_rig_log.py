@@ -7,9 +7,9 @@ The hook loads and torques are the package's own soft-string model (tests/couple
 these are inverse-problem round trips (the fit must recover what generated the data), not
 checks of the model against the field, which tests/well/test_torque_drag.py does against
 exact solutions. Without the noise the fit returns the factors to 1e-9. With it, the noise
-draw is fixed (seed 12 of ``coupled_rig_rows``): over the draws of seeds 1–8 and 12–20 the
-cased factor's 95 % interval held the truth in 13 of 17 (open hole alike), fewer than the 16
-a 95 % interval should, so this check is of one draw, not of the interval's coverage.
+draw is fixed (seed 12 of ``coupled_rig_rows``), so this check is of one draw; the intervals'
+coverage is measured over 100 draws by ``benchmarks/calibration_coverage.py`` (99 of 100 for
+each factor, the fitted values' spread 0.94–0.95× the reported σ).
 """
 
 import json
