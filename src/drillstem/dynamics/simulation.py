@@ -29,6 +29,7 @@ from ..case.model import Case
 from ..case.operating_point import OperatingPoint
 from .block_runs import lateral_run, linear_run, scaled_progress
 from .clearance import FULL_CHECK_LIMIT, clearance_warning, first_exceedance, node_clearance
+from .drive import bit_torque_law, speed_profile
 from .integrators import AUTO_FRACTION, integrate
 from .interrupts import ctrl_c
 from .run_budget import check_run_size, estimate
@@ -38,48 +39,8 @@ from .run_results import (
     ProbeSeries,
     SimulationResult,
 )
-from .scalar_laws import NONE, law_value, torque_law
 from .stability import central_difference_limit
 from .stepping import KnownLoads
-
-
-def _speed_profile(rpm: float, spin_up: float):
-    """Ω(t) (rad/s), Ω̇(t) and ∫Ω dt of a linear ramp over ``spin_up`` s to ``rpm``."""
-    final = rpm * RPM_TO_RAD_S
-
-    def omega(t):
-        if isinstance(t, float):  # the bit law's scalar calls
-            return final * min(t / spin_up, 1.0) if spin_up > 0 else final
-        return final * np.minimum(np.asarray(t) / spin_up, 1.0) if spin_up > 0 else final + 0 * t
-
-    def omega_dot(t):
-        t = np.asarray(t)
-        return np.where(t < spin_up, final / spin_up, 0.0) if spin_up > 0 else 0 * t
-
-    def angle(t):
-        t = np.asarray(t, float)
-        if spin_up <= 0:
-            return final * t
-        ramp = 0.5 * final * np.minimum(t, spin_up) ** 2 / spin_up
-        return ramp + final * np.maximum(t - spin_up, 0.0)
-
-    return omega, omega_dot, angle
-
-
-def _torque_law(case: Case, omega, point: OperatingPoint):
-    """The torque-on-bit law F(t, θ_bit, θ̇_bit) → (N·m, dF/dθ̇) at ``point``, or None
-    (:mod:`.scalar_laws`)."""
-    kind, params, times, torques = torque_law(case, 0, None, point)  # bit twist checked below
-    if kind == NONE:
-        return None
-    aux = np.zeros(4)
-
-    def law(t, x, v):
-        aux[0] = float(omega(t))
-        value, slope, _ = law_value(kind, params, times, torques, t, x, v, aux)
-        return value, slope
-
-    return law
 
 
 def _probe_nodes(system: StringSystem, depths: list[float]) -> list[int]:
@@ -149,7 +110,7 @@ def _linear_simulate(
     warnings = list(state.warnings)
     force = system.axial_force()
     rpm = system.point.rpm
-    omega, omega_dot, angle = _speed_profile(rpm, sim.spin_up)
+    omega, omega_dot, angle = speed_profile(rpm, sim.spin_up)
     # blocks, reduced
     kt, mt, ct = system.torsion_block(force)
     ct_cons = system.torsion_constraints()
@@ -185,7 +146,7 @@ def _linear_simulate(
     inertia = -(Mt @ np.ones(n_t))
     bit_free = ct_cons.free.tolist()
     j_bit = bit_free.index(system.bit_node) if system.bit_node in bit_free else None
-    law = _torque_law(case, omega, system.point)
+    law = bit_torque_law(case, omega, system.point)
     if law is not None and j_bit is None:
         raise CaseError(
             "simulation.torque_on_bit: the bit twist is fixed (boundary.bit.torsion); "
