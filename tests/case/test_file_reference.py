@@ -20,19 +20,8 @@ from drillstem.case.file_reference import case_file, names_a_file, references, r
 from drillstem.case.loader import load_case
 from drillstem.case.model import Case
 from drillstem.cli.main import app as cli_app
+from file_fields import FIELDS, STRING
 
-STRING = [{"kind": "drill_collar", "length": 100, "od": 0.2, "id": 0.07}]
-#: every field that names a file, with the smallest case section that holds it
-FIELDS = {
-    "wellbore.survey_file": lambda x: {"wellbore": {"survey_file": x}},
-    "wellbore.caliper.log": lambda x: {"wellbore": {"caliper": {"log": x, "curve": "cal"}}},
-    "sweep.wob.log": lambda x: {"sweep": {"depths": [100], "wob": {"log": x, "curve": "wob"}}},
-    "sweep.rpm.log": lambda x: {"sweep": {"depths": [100], "rpm": {"log": x, "curve": "rpm"}}},
-    "window.log": lambda x: {"window": {"log": x}},
-    "simulation.torque_on_bit.file": lambda x: {
-        "simulation": {"torque_on_bit": {"model": "series", "file": x}}
-    },
-}
 HOSTILE = [
     "/etc/passwd",
     "/proc/self/environ",

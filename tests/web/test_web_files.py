@@ -13,18 +13,8 @@ from webtools import example_text, wait
 
 from drillstem.case.errors import CaseError
 from drillstem.web.worker import execute
+from file_fields import FIELDS, STRING
 
-STRING = [{"kind": "drill_collar", "length": 100, "od": 0.2, "id": 0.07}]
-FIELDS = {
-    "wellbore.survey_file": lambda x: {"wellbore": {"survey_file": x}},
-    "wellbore.caliper.log": lambda x: {"wellbore": {"caliper": {"log": x, "curve": "cal"}}},
-    "sweep.wob.log": lambda x: {"sweep": {"depths": [100], "wob": {"log": x, "curve": "wob"}}},
-    "sweep.rpm.log": lambda x: {"sweep": {"depths": [100], "rpm": {"log": x, "curve": "rpm"}}},
-    "window.log": lambda x: {"window": {"log": x}},
-    "simulation.torque_on_bit.file": lambda x: {
-        "simulation": {"torque_on_bit": {"model": "series", "file": x}}
-    },
-}
 HOSTILE = [
     "/etc/passwd",
     "/proc/self/environ",
